@@ -1,0 +1,3 @@
+add_executable(PhantomCheck Cxx/PhantomCheck.cxx)
+target_link_libraries(PhantomCheck PRIVATE VirtualIntervention::Filters VTK::IOXML)
+vi_target_warnings(PhantomCheck)

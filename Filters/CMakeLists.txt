@@ -1,0 +1,30 @@
+set(classes
+  vtkSurfaceIntegrity
+  vtkVesselPhantomSource)
+
+# Geometry cores: free functions that know nothing of the pipeline, tested
+# on their own (Testing/Cxx). Not wrapped, not installed.
+set(core_sources
+  viBoundaryLoops.cxx
+  viCenterlineGeometry.cxx
+  viMeshIntegrity.cxx
+  viSurfaceInput.cxx
+  viSurfaceMesh.cxx
+  viVesselPhantom.cxx)
+set(core_headers
+  viBoundaryLoops.h
+  viCenterlineGeometry.h
+  viMeshIntegrity.h
+  viSurfaceInput.h
+  viSurfaceMesh.h
+  viVesselPhantom.h)
+
+vtk_module_add_module(VirtualIntervention::Filters
+  CLASSES         ${classes}
+  SOURCES         ${core_sources}
+  PRIVATE_HEADERS ${core_headers})
+vtk_module_link(VirtualIntervention::Filters PRIVATE CGAL::CGAL Eigen3::Eigen)
+if(TARGET CGAL::TBB_support)
+  vtk_module_link(VirtualIntervention::Filters PRIVATE CGAL::TBB_support)
+endif()
+vtk_module_compile_options(VirtualIntervention::Filters PRIVATE ${VI_WARNING_FLAGS})

@@ -1,0 +1,163 @@
+#include "viBoundaryLoops.h"
+
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <unordered_map>
+
+namespace vi
+{
+namespace
+{
+std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
+{
+  return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
+}
+} // namespace
+
+BoundaryLoop MeasureLoop(const std::vector<Eigen::Vector3d>& points)
+{
+  BoundaryLoop loop;
+  const std::size_t n = points.size();
+  if (n < 2)
+  {
+    if (n == 1)
+    {
+      loop.Centroid = points[0];
+    }
+    return loop;
+  }
+
+  // Weight every vertex by half of its two incident edges: the centroid and
+  // covariance of the polygon's outline rather than of its vertex sample.
+  std::vector<double> weight(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double length = (points[(i + 1) % n] - points[i]).norm();
+    loop.Perimeter += length;
+    weight[i] += 0.5 * length;
+    weight[(i + 1) % n] += 0.5 * length;
+  }
+  if (loop.Perimeter <= 0.0)
+  {
+    std::fill(weight.begin(), weight.end(), 1.0); // all points coincide
+  }
+  const double totalWeight = loop.Perimeter > 0.0 ? loop.Perimeter : static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    loop.Centroid += weight[i] * points[i];
+  }
+  loop.Centroid /= totalWeight;
+
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d vectorArea = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d d = points[i] - loop.Centroid;
+    covariance += weight[i] * d * d.transpose();
+    loop.MeanRadius += weight[i] * d.norm();
+    vectorArea += 0.5 * d.cross(points[(i + 1) % n] - loop.Centroid);
+  }
+  loop.MeanRadius /= totalWeight;
+  loop.Area = vectorArea.norm();
+
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  Eigen::Vector3d normal = solver.eigenvectors().col(0);
+  if (normal.dot(vectorArea) < 0.0)
+  {
+    normal = -normal;
+  }
+  loop.PlaneNormal = normal.normalized();
+  for (const auto& p : points)
+  {
+    loop.PlaneDeviation = std::max(loop.PlaneDeviation, std::abs((p - loop.Centroid).dot(normal)));
+  }
+  return loop;
+}
+
+void MeasureLoop(vtkPolyData* surface, BoundaryLoop& loop)
+{
+  std::vector<Eigen::Vector3d> points(loop.PointIds.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    surface->GetPoint(loop.PointIds[i], points[i].data());
+  }
+  std::vector<vtkIdType> ids = std::move(loop.PointIds);
+  loop = MeasureLoop(points);
+  loop.PointIds = std::move(ids);
+}
+
+std::vector<BoundaryLoop> ExtractBoundaryLoops(vtkPolyData* surface)
+{
+  std::vector<BoundaryLoop> loops;
+  if (!surface || !surface->GetPolys())
+  {
+    return loops;
+  }
+
+  // Count undirected edges; remember each directed half-edge.
+  std::unordered_map<std::uint64_t, int> useCount;
+  std::vector<std::pair<vtkIdType, vtkIdType>> halfEdges;
+  vtkCellArray* polys = surface->GetPolys();
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    if (npts != 3)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = pts[k];
+      const vtkIdType b = pts[(k + 1) % 3];
+      if (a == b)
+      {
+        continue;
+      }
+      ++useCount[EdgeKey(std::min(a, b), std::max(a, b))];
+      halfEdges.emplace_back(a, b);
+    }
+  }
+
+  // A boundary loop runs along the boundary half-edges in the direction of
+  // their triangles.
+  std::unordered_multimap<vtkIdType, vtkIdType> next;
+  for (const auto& [a, b] : halfEdges)
+  {
+    if (useCount[EdgeKey(std::min(a, b), std::max(a, b))] == 1)
+    {
+      next.emplace(a, b);
+    }
+  }
+
+  while (!next.empty())
+  {
+    BoundaryLoop loop;
+    const vtkIdType start = next.begin()->first;
+    vtkIdType current = start;
+    while (true)
+    {
+      auto it = next.find(current);
+      if (it == next.end())
+      {
+        break; // an open chain: cannot happen on a consistently oriented mesh
+      }
+      loop.PointIds.push_back(current);
+      current = it->second;
+      next.erase(it);
+      if (current == start)
+      {
+        break;
+      }
+    }
+    MeasureLoop(surface, loop);
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+} // namespace vi

@@ -1,0 +1,120 @@
+/**
+ * @class   vtkVesselPhantomSource
+ * @brief   synthetic vessel surfaces triangulated the way a segmentation is
+ *
+ * vtkVesselPhantomSource voxelizes a union of spheres swept along centerline
+ * curves with a radius profile, extracts the wall with flying edges, smooths
+ * it lightly and cuts the ends open flat, perpendicular to the centerline.
+ * The result has the irregular triangles and slivers of a real segmentation,
+ * with a known centerline to test against.
+ *
+ * Output 0 is the open triangle surface (outward normals). Output 1 is the
+ * exact centerline: one polyline per inlet-to-outlet path with point data
+ * `MaximumInscribedSphereRadius` and `Abscissa` and cell data
+ * `CenterlineIds`, its endpoints at the centroids of the openings. Both carry
+ * field-data landmarks, each a one-tuple, three-component array named after
+ * the device parameter it is meant for: `ProximalPoint`, `DistalPoint` (or
+ * `DistalPoint1`, `DistalPoint2`), `SideBranchPoint`, `LesionPoint`,
+ * `BifurcationPoint`, as the model has them.
+ *
+ * Models (in mm, times UnitScale):
+ * - Tube: a gently curved 4 mm radius vessel, 105 mm long.
+ * - ThoracicAneurysm: aortic arch and descending aorta (12 mm) with a
+ *   fusiform aneurysm (22 mm).
+ * - Coarctation: aorta (10 mm) narrowed to 40 % of its diameter at the isthmus.
+ * - AbdominalAneurysm: infrarenal aneurysm (24 mm) just above an iliac
+ *   bifurcation of small angle.
+ * - CoronaryStenosis: a 3 mm (diameter) coronary artery with a 70 % stenosis
+ *   just proximal to a side branch leaving at about 60 degrees.
+ *
+ * VoxelSize sets the density (0: a model-specific default of about a tenth
+ * of the radius, a few tens of thousands of triangles; halve it for four
+ * times as many). Seed 0 gives the nominal shape, any other value a
+ * reproducible perturbation of the curves and radii.
+ */
+#ifndef vtkVesselPhantomSource_h
+#define vtkVesselPhantomSource_h
+
+#include "VirtualInterventionFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class VIRTUALINTERVENTIONFILTERS_EXPORT vtkVesselPhantomSource : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkVesselPhantomSource* New();
+  vtkTypeMacro(vtkVesselPhantomSource, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Models
+  {
+    TUBE = 0,
+    THORACIC_ANEURYSM,
+    COARCTATION,
+    ABDOMINAL_ANEURYSM,
+    CORONARY_STENOSIS
+  };
+
+  ///@{
+  /**
+   * The vessel to generate (default Tube).
+   */
+  vtkSetClampMacro(Model, int, TUBE, CORONARY_STENOSIS);
+  vtkGetMacro(Model, int);
+  void SetModelToTube() { this->SetModel(TUBE); }
+  void SetModelToThoracicAneurysm() { this->SetModel(THORACIC_ANEURYSM); }
+  void SetModelToCoarctation() { this->SetModel(COARCTATION); }
+  void SetModelToAbdominalAneurysm() { this->SetModel(ABDOMINAL_ANEURYSM); }
+  void SetModelToCoronaryStenosis() { this->SetModel(CORONARY_STENOSIS); }
+  const char* GetModelAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Edge length of the voxels, in output units (default 0: about a tenth of
+   * the model's radius). At most half the vessel radius.
+   */
+  vtkSetMacro(VoxelSize, double);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * 0 (default): the nominal shape; otherwise a reproducible perturbation.
+   */
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /**
+   * Length of one millimetre in output units (default 1; 0.1 for cm,
+   * 0.001 for m). Must be positive.
+   */
+  vtkSetMacro(UnitScale, double);
+  vtkGetMacro(UnitScale, double);
+  ///@}
+
+  /**
+   * The voxel size that the last update used.
+   */
+  vtkGetMacro(VoxelSizeUsed, double);
+
+protected:
+  vtkVesselPhantomSource();
+  ~vtkVesselPhantomSource() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Model = TUBE;
+  double VoxelSize = 0.0;
+  int Seed = 0;
+  double UnitScale = 1.0;
+  double VoxelSizeUsed = 0.0;
+
+private:
+  vtkVesselPhantomSource(const vtkVesselPhantomSource&) = delete;
+  void operator=(const vtkVesselPhantomSource&) = delete;
+};
+
+#endif
