@@ -24,7 +24,4 @@ vtk_module_add_module(VirtualIntervention::Filters
   SOURCES         ${core_sources}
   PRIVATE_HEADERS ${core_headers})
 vtk_module_link(VirtualIntervention::Filters PRIVATE CGAL::CGAL Eigen3::Eigen)
-if(TARGET CGAL::TBB_support)
-  vtk_module_link(VirtualIntervention::Filters PRIVATE CGAL::TBB_support)
-endif()
 vtk_module_compile_options(VirtualIntervention::Filters PRIVATE ${VI_WARNING_FLAGS})

@@ -6,18 +6,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <unordered_map>
 
 namespace vi
 {
-namespace
-{
-std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
-{
-  return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
-}
-} // namespace
-
 BoundaryLoop MeasureLoop(const std::vector<Eigen::Vector3d>& points)
 {
   BoundaryLoop loop;
@@ -93,44 +86,68 @@ void MeasureLoop(vtkPolyData* surface, BoundaryLoop& loop)
 std::vector<BoundaryLoop> ExtractBoundaryLoops(vtkPolyData* surface)
 {
   std::vector<BoundaryLoop> loops;
-  if (!surface || !surface->GetPolys())
+  if (!surface || !surface->GetPolys() || surface->GetNumberOfPoints() == 0)
   {
     return loops;
   }
 
-  // Count undirected edges; remember each directed half-edge.
-  std::unordered_map<std::uint64_t, int> useCount;
-  std::vector<std::pair<vtkIdType, vtkIdType>> halfEdges;
+  // Half-edges grouped by their first vertex (a counting sort), so that
+  // the twin of a -> b is found among the few half-edges leaving b.
+  const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
+  std::vector<vtkIdType> first(numberOfPoints + 1, 0);
+  std::vector<vtkIdType> target;
   vtkCellArray* polys = surface->GetPolys();
   vtkIdType npts = 0;
   const vtkIdType* pts = nullptr;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  for (int pass = 0; pass < 2; ++pass)
   {
-    if (npts != 3)
+    std::vector<vtkIdType> fill;
+    if (pass == 1)
     {
-      continue;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType a = pts[k];
-      const vtkIdType b = pts[(k + 1) % 3];
-      if (a == b)
+      for (vtkIdType p = 0; p < numberOfPoints; ++p)
       {
-        continue;
+        first[p + 1] += first[p];
       }
-      ++useCount[EdgeKey(std::min(a, b), std::max(a, b))];
-      halfEdges.emplace_back(a, b);
+      target.resize(first[numberOfPoints]);
+      fill.assign(first.begin(), first.end() - 1);
+    }
+    for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+    {
+      for (vtkIdType k = 0; npts == 3 && k < 3; ++k)
+      {
+        const vtkIdType a = pts[k];
+        const vtkIdType b = pts[(k + 1) % 3];
+        if (a == b)
+        {
+          continue;
+        }
+        if (pass == 0)
+        {
+          ++first[a + 1];
+        }
+        else
+        {
+          target[fill[a]++] = b;
+        }
+      }
     }
   }
+  auto count = [&](vtkIdType from, vtkIdType to) {
+    return std::count(target.begin() + first[from], target.begin() + first[from + 1], to);
+  };
 
-  // A boundary loop runs along the boundary half-edges in the direction of
-  // their triangles.
+  // A boundary edge is used by exactly one triangle; its loop runs in the
+  // direction of that triangle.
   std::unordered_multimap<vtkIdType, vtkIdType> next;
-  for (const auto& [a, b] : halfEdges)
+  for (vtkIdType a = 0; a < numberOfPoints; ++a)
   {
-    if (useCount[EdgeKey(std::min(a, b), std::max(a, b))] == 1)
+    for (vtkIdType h = first[a]; h < first[a + 1]; ++h)
     {
-      next.emplace(a, b);
+      const vtkIdType b = target[h];
+      if (count(a, b) + count(b, a) == 1)
+      {
+        next.emplace(a, b);
+      }
     }
   }
 
@@ -144,7 +161,7 @@ std::vector<BoundaryLoop> ExtractBoundaryLoops(vtkPolyData* surface)
       auto it = next.find(current);
       if (it == next.end())
       {
-        break; // an open chain: cannot happen on a consistently oriented mesh
+        break; // an open chain: only on an inconsistently oriented mesh
       }
       loop.PointIds.push_back(current);
       current = it->second;

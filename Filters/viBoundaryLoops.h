@@ -28,8 +28,8 @@ struct BoundaryLoop
   // Length-weighted mean distance from the centroid to the loop.
   double MeanRadius = 0.0;
   // Least-squares plane through the loop; the normal follows the loop's
-  // orientation (right-hand rule), so it points out of an outward-oriented
-  // surface's opening.
+  // orientation (right-hand rule). Loops run as their triangles do, so at an
+  // opening of an outward-oriented surface it points into the vessel.
   Eigen::Vector3d PlaneNormal = Eigen::Vector3d::UnitZ();
   // Largest distance of a loop vertex from the best-fit plane.
   double PlaneDeviation = 0.0;

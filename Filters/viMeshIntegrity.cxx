@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <numeric>
 
@@ -122,6 +121,17 @@ bool TrianglesIntersect(const TriangleSoup& soup, const Triangle& a, const Trian
   const Point& a2 = P[a[(ia + 2) % 3]];
   const Point& b1 = P[b[(ib + 1) % 3]];
   const Point& b2 = P[b[(ib + 2) % 3]];
+  // Most neighbours around a vertex are settled here: when the other two
+  // vertices of one triangle lie strictly on one side of the other's plane,
+  // the two meet in that plane only at v.
+  auto strictlyOnOneSide = [](const Point& p, const Point& q, const Point& r, const Point& x, const Point& y) {
+    const CGAL::Orientation side = CGAL::orientation(p, q, r, x);
+    return side != CGAL::COPLANAR && side == CGAL::orientation(p, q, r, y);
+  };
+  if (strictlyOnOneSide(v, a1, a2, b1, b2) || strictlyOnOneSide(v, b1, b2, a1, a2))
+  {
+    return false;
+  }
   if (CGAL::do_intersect(Kernel::Segment_3(a1, a2), Kernel::Triangle_3(v, b1, b2)) ||
     CGAL::do_intersect(Kernel::Segment_3(b1, b2), Kernel::Triangle_3(v, a1, a2)))
   {
@@ -154,19 +164,16 @@ vtkIdType CountIntersectingPairs(const TriangleSoup& soup, const std::vector<boo
     const CGAL::Bbox_3 box = soup.Points[t[0]].bbox() + soup.Points[t[1]].bbox() + soup.Points[t[2]].bbox();
     boxes.emplace_back(box, f);
   }
-  std::atomic<vtkIdType> count{ 0 };
-  auto report = [&](const Box& a, const Box& b) {
+  // Sequential on purpose: CGAL's parallel version copies the boxes and
+  // measured slower here on two cores.
+  vtkIdType count = 0;
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
     if (TrianglesIntersect(soup, soup.Triangles[a.info()], soup.Triangles[b.info()]))
     {
       ++count;
     }
-  };
-#ifdef CGAL_LINKED_WITH_TBB
-  CGAL::box_self_intersection_d<CGAL::Parallel_tag>(boxes.begin(), boxes.end(), report);
-#else
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), report);
-#endif
-  return count.load();
+  });
+  return count;
 }
 
 double MinimumAngleDegrees(const TriangleSoup& soup, const Triangle& t)

@@ -209,20 +209,20 @@ CenterlinePath SampleBranch(const BranchSpec& spec, const Point3& origin, Pertur
     dense.Points.push_back(
       origin + spec.Curve(u) - start + std::sin(Pi * u) * wobble1 + std::sin(2 * Pi * u) * wobble2);
   }
-  const std::vector<double> s = ArcLengths(dense.Points);
-  double smallest = std::numeric_limits<double>::infinity();
-  for (double si : s)
-  {
-    smallest = std::min(smallest, spec.Radius(si));
-  }
-  // A sphere every eighth of the smallest radius: the scallops between
+  // A sphere every eighth of the local radius: the scallops between
   // neighbours are then 1/500 of the radius deep.
-  CenterlinePath branch = ResamplePath(dense, smallest / 8.0);
-  const std::vector<double> t = ArcLengths(branch.Points);
-  branch.Radii.resize(branch.Points.size());
-  for (std::size_t i = 0; i < t.size(); ++i)
+  const std::vector<double> s = ArcLengths(dense.Points);
+  CenterlinePath branch;
+  double last = 0.0;
+  for (std::size_t i = 0; i < dense.Points.size(); ++i)
   {
-    branch.Radii[i] = radiusScale * spec.Radius(t[i]);
+    const bool isEnd = i == 0 || i + 1 == dense.Points.size();
+    if (isEnd || s[i] - last >= spec.Radius(s[i]) / 8.0)
+    {
+      branch.Points.push_back(dense.Points[i]);
+      branch.Radii.push_back(radiusScale * spec.Radius(s[i]));
+      last = s[i];
+    }
   }
   return branch;
 }
@@ -357,22 +357,96 @@ double DefaultPhantomVoxelSize(const PhantomDescription& description)
   return description.ReferenceRadius / 8.0;
 }
 
+namespace
+{
+struct Ball
+{
+  Point3 Center; // relative to the ray origin
+  double Radius;
+};
+
+// How far a ray from the origin along unit `u` runs inside the union of
+// `balls` before it first leaves it.
+double ExitAlong(const std::vector<Ball>& balls, const Point3& u, std::vector<std::pair<double, double>>& spans)
+{
+  spans.clear();
+  for (const Ball& ball : balls)
+  {
+    const double along = ball.Center.dot(u);
+    const double half2 = ball.Radius * ball.Radius - (ball.Center.squaredNorm() - along * along);
+    if (half2 > 0.0)
+    {
+      const double half = std::sqrt(half2);
+      if (along + half > 0.0)
+      {
+        spans.emplace_back(along - half, along + half);
+      }
+    }
+  }
+  std::sort(spans.begin(), spans.end());
+  double exit = 0.0;
+  for (const auto& [enter, leave] : spans)
+  {
+    if (enter > exit)
+    {
+      break; // a gap: the ray has left the union
+    }
+    exit = std::max(exit, leave);
+  }
+  return exit;
+}
+
+// Distance from `p` (inside) to the boundary of the union of all branch
+// spheres: the shortest exit over 400 near-uniform directions, at most
+// 0.1 % too long from the angular sampling. Near a junction it exceeds the
+// radius of every single sphere.
+double DistanceToUnionBoundary(const std::vector<PhantomBranch>& branches, const Point3& p)
+{
+  std::vector<Ball> all;
+  for (const PhantomBranch& b : branches)
+  {
+    for (std::size_t i = 0; i < b.Curve.Points.size(); ++i)
+    {
+      all.push_back({ b.Curve.Points[i] - p, b.Curve.Radii[i] });
+    }
+  }
+  // The exits along the axes bound the distance from above; balls that do
+  // not come that near cannot change the shortest exit.
+  std::vector<std::pair<double, double>> spans;
+  double upperBound = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    upperBound = std::min(upperBound, ExitAlong(all, Point3::Unit(axis), spans));
+    upperBound = std::min(upperBound, ExitAlong(all, -Point3::Unit(axis), spans));
+  }
+  std::vector<Ball> near;
+  for (const Ball& ball : all)
+  {
+    if (ball.Center.norm() - ball.Radius < upperBound)
+    {
+      near.push_back(ball);
+    }
+  }
+  const int directions = 400;
+  const double golden = Pi * (3.0 - std::sqrt(5.0));
+  double best = upperBound;
+  for (int k = 0; k < directions; ++k)
+  {
+    const double z = 1.0 - (2.0 * k + 1.0) / directions;
+    const double ring = std::sqrt(1.0 - z * z);
+    best = std::min(best, ExitAlong(near, Point3(ring * std::cos(golden * k), ring * std::sin(golden * k), z), spans));
+  }
+  return best;
+}
+} // namespace
+
 std::vector<CenterlinePath> PhantomCenterlinePaths(const PhantomDescription& description)
 {
   const auto& branches = description.Branches;
-  // The largest sphere of the union centred at a point: a point deep in a
-  // parent is covered by the parent's spheres, not just the child's.
-  auto inscribedRadius = [&branches](const Point3& p) {
-    double best = 0.0;
-    for (const PhantomBranch& b : branches)
-    {
-      for (std::size_t i = 0; i < b.Curve.Points.size(); ++i)
-      {
-        best = std::max(best, b.Curve.Radii[i] - (p - b.Curve.Points[i]).norm());
-      }
-    }
-    return best;
-  };
+  // The largest sphere centred at a point inside the union of the swept
+  // spheres: the nearest exit from the union over many directions. Near a
+  // junction it is larger than any single sphere of the union.
+  auto inscribedRadius = [&branches](const Point3& p) { return DistanceToUnionBoundary(branches, p); };
 
   std::vector<CenterlinePath> paths;
   for (std::size_t leaf = 0; leaf < branches.size(); ++leaf)

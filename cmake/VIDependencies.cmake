@@ -10,8 +10,3 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# Parallel box intersection in the self-intersection count, when TBB is here.
-find_package(TBB QUIET)
-if(TBB_FOUND)
-  include(CGAL_TBB_support)
-endif()

@@ -1,0 +1,59 @@
+"""pvbatch test: the VirtualIntervention plugin loads and its proxies run.
+
+    pvbatch test_plugin.py <path to VirtualIntervention.so> <Testing/Data>
+"""
+import os
+import sys
+
+from paraview import servermanager
+from paraview.simple import LoadPlugin, OpenDataFile
+
+plugin_path, data_dir = sys.argv[1], sys.argv[2]
+LoadPlugin(plugin_path, remote=False, ns=globals())
+VesselPhantomSource = globals()["VesselPhantomSource"]
+SurfaceIntegrity = globals()["SurfaceIntegrity"]
+
+
+def field_value(data, name):
+    array = data.GetFieldData().GetArray(name)
+    assert array is not None, "missing field array " + name
+    return array.GetTuple1(0)
+
+
+def check(condition, message):
+    if not condition:
+        print("FAILED: " + message)
+        sys.exit(1)
+
+
+# Every phantom model through the integrity proxy.
+expected_openings = {"Tube": 2, "ThoracicAneurysm": 2, "Coarctation": 2,
+                     "AbdominalAneurysm": 3, "CoronaryStenosis": 3}
+for model, openings in expected_openings.items():
+    phantom = VesselPhantomSource(Model=model)
+    integrity = SurfaceIntegrity(Input=phantom)
+    integrity.UpdatePipeline()
+    data = servermanager.Fetch(integrity)
+    check(data.GetNumberOfCells() > 5000, model + ": too few triangles")
+    check(field_value(data, "NumberOfBoundaryLoops") == openings, model + ": wrong number of openings")
+    check(field_value(data, "NumberOfSelfIntersections") == 0, model + ": self-intersections")
+    check(field_value(data, "NumberOfNonManifoldEdges") == 0, model + ": non-manifold edges")
+    check(field_value(data, "IsConsistentlyOriented") == 1, model + ": inconsistent orientation")
+    print(model, "ok:", data.GetNumberOfCells(), "triangles")
+
+# The second output port is the centerline.
+phantom = VesselPhantomSource(Model="AbdominalAneurysm")
+phantom.UpdatePipeline()
+centerline = servermanager.Fetch(phantom, idx=1)
+check(centerline.GetNumberOfLines() == 2, "AbdominalAneurysm centerline should have 2 paths")
+check(centerline.GetPointData().GetArray("MaximumInscribedSphereRadius") is not None, "radius array missing")
+
+# A real mesh, read by ParaView's own reader.
+reader = OpenDataFile(os.path.join(data_dir, "thoracic_aorta_arch.vtp"))
+integrity = SurfaceIntegrity(Input=reader)
+integrity.UpdatePipeline()
+data = servermanager.Fetch(integrity)
+check(field_value(data, "NumberOfBoundaryLoops") == 6, "thoracic aorta should have 6 openings")
+check(field_value(data, "NumberOfSelfIntersections") == 0, "thoracic aorta should not self-intersect")
+print("thoracic aorta ok")
+print("1 passed, 0 failed")

@@ -1,0 +1,8 @@
+# The ParaView plugin: the Filters module built against ParaView's own VTK,
+# with one server-manager proxy per public filter.
+paraview_add_plugin(VirtualIntervention
+  VERSION            "${PROJECT_VERSION}"
+  MODULES            VirtualIntervention::Filters
+  MODULE_FILES       "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
+  SERVER_MANAGER_XML VirtualIntervention.xml
+  XML_DOCUMENTATION  OFF)
