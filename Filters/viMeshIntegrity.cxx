@@ -165,14 +165,19 @@ vtkIdType CountIntersectingPairs(const TriangleSoup& soup, const std::vector<boo
     boxes.emplace_back(box, f);
   }
   // Sequential on purpose: CGAL's parallel version copies the boxes and
-  // measured slower here on two cores.
+  // measured slower here on two cores. A large cutoff (CGAL's PMP uses the
+  // same) leaves small subproblems to the quadratic scan, which is faster
+  // on meshes whose boxes are all small.
   vtkIdType count = 0;
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
-    if (TrianglesIntersect(soup, soup.Triangles[a.info()], soup.Triangles[b.info()]))
-    {
-      ++count;
-    }
-  });
+  const std::ptrdiff_t cutoff = 2000;
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
+    [&](const Box& a, const Box& b) {
+      if (TrianglesIntersect(soup, soup.Triangles[a.info()], soup.Triangles[b.info()]))
+      {
+        ++count;
+      }
+    },
+    cutoff);
   return count;
 }
 

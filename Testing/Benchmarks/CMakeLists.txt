@@ -1,1 +1,11 @@
-
+# Google Benchmark: each filter against what a user would run instead, in
+# the same executable. Not a test; run it by hand (see README).
+find_package(benchmark REQUIRED)
+add_executable(viBenchmarks
+  BenchSurfaceIntegrity.cxx
+  BenchVesselPhantomSource.cxx)
+target_include_directories(viBenchmarks PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+target_link_libraries(viBenchmarks PRIVATE
+  VirtualIntervention::Filters benchmark::benchmark benchmark::benchmark_main CGAL::CGAL Eigen3::Eigen
+  VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources)
+vi_target_warnings(viBenchmarks)

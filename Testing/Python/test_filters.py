@@ -1,0 +1,116 @@
+"""The Python face: `import virtualintervention as vi` and the filters in
+ordinary VTK pipelines."""
+import os
+
+import pytest
+import vtk
+
+import virtualintervention as vi
+
+MODELS = {
+    "Tube": 2,
+    "ThoracicAneurysm": 2,
+    "Coarctation": 2,
+    "AbdominalAneurysm": 3,
+    "CoronaryStenosis": 3,
+}
+
+
+def field(data, name):
+    array = data.GetFieldData().GetArray(name)
+    assert array is not None, name
+    return array.GetTuple1(0)
+
+
+def test_import_names_every_public_class():
+    for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity"):
+        assert hasattr(vi, name), name
+    assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
+
+
+@pytest.mark.parametrize("model,openings", MODELS.items())
+def test_phantom_is_clean(model, openings):
+    phantom = vi.vtkVesselPhantomSource()
+    getattr(phantom, "SetModelTo" + model)()
+    integrity = vi.vtkSurfaceIntegrity()
+    integrity.SetInputConnection(phantom.GetOutputPort(0))
+    integrity.Update()
+    out = integrity.GetOutput()
+    assert phantom.GetModelAsString() == model
+    assert out.GetNumberOfCells() > 20000
+    assert field(out, "NumberOfBoundaryLoops") == openings
+    assert field(out, "NumberOfNonManifoldEdges") == 0
+    assert field(out, "NumberOfSelfIntersections") == 0
+    assert field(out, "NumberOfDegenerateTriangles") == 0
+    assert field(out, "IsConsistentlyOriented") == 1
+    assert integrity.IsClean()
+    centerline = phantom.GetOutput(1)
+    assert centerline.GetNumberOfLines() == openings - 1
+    assert centerline.GetPointData().GetArray("MaximumInscribedSphereRadius") is not None
+    assert out.GetFieldData().GetArray("ProximalPoint").GetNumberOfComponents() == 3
+
+
+def test_results_survive_a_round_trip_through_a_file(tmp_path):
+    phantom = vi.vtkVesselPhantomSource()
+    integrity = vi.vtkSurfaceIntegrity()
+    integrity.SetInputConnection(phantom.GetOutputPort())
+    path = str(tmp_path / "tube.vtp")
+    writer = vtk.vtkXMLPolyDataWriter()
+    writer.SetInputConnection(integrity.GetOutputPort())
+    writer.SetFileName(path)
+    writer.Write()
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    assert field(reader.GetOutput(), "NumberOfBoundaryLoops") == 2
+    assert reader.GetOutput().GetFieldData().GetArray("DistalPoint") is not None
+
+
+def test_real_meshes_check_clean(data_dir):
+    for name, openings, reader_class in (
+        ("thoracic_aorta_arch.vtp", 6, vtk.vtkXMLPolyDataReader),
+        ("abdominal_aorta_open_ends.stl", 3, vtk.vtkSTLReader),
+    ):
+        reader = reader_class()
+        reader.SetFileName(os.path.join(data_dir, name))
+        integrity = vi.vtkSurfaceIntegrity()
+        integrity.SetInputConnection(reader.GetOutputPort())
+        integrity.Update()
+        assert integrity.GetNumberOfBoundaryLoops() == openings, name
+        assert integrity.GetNumberOfSelfIntersections() == 0, name
+        assert integrity.IsClean(), name
+
+
+def test_progress_is_reported():
+    phantom = vi.vtkVesselPhantomSource()
+    phantom.SetModelToAbdominalAneurysm()
+    progress = []
+    phantom.AddObserver("ProgressEvent", lambda o, e: progress.append(o.GetProgress()))
+    phantom.Update()
+    assert len(progress) > 3
+    assert progress[-1] == pytest.approx(1.0)
+
+
+def test_bad_input_gives_one_error_and_an_empty_output(messages):
+    integrity = messages.watch(vi.vtkSurfaceIntegrity())
+    integrity.SetInputData(vtk.vtkPolyData())
+    integrity.Update()
+    assert len(messages.errors) == 1
+    assert integrity.GetOutput().GetNumberOfPoints() == 0
+
+    phantom = messages.watch(vi.vtkVesselPhantomSource())
+    phantom.SetUnitScale(-1.0)
+    phantom.Update()
+    assert len(messages.errors) == 2
+    assert phantom.GetOutput().GetNumberOfPoints() == 0
+
+
+def test_units_scale_the_phantom():
+    lengths = []
+    for scale in (1.0, 0.1, 0.001):
+        phantom = vi.vtkVesselPhantomSource()
+        phantom.SetUnitScale(scale)
+        phantom.Update()
+        lengths.append(phantom.GetOutput().GetLength())
+    assert lengths[1] / lengths[0] == pytest.approx(0.1, rel=1e-6)
+    assert lengths[2] / lengths[0] == pytest.approx(0.001, rel=1e-6)
