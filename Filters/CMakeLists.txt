@@ -1,20 +1,25 @@
 set(classes
   vtkSurfaceIntegrity
+  vtkVesselCenterline
   vtkVesselPhantomSource)
 
 # Geometry cores: free functions that know nothing of the pipeline, tested
 # on their own (Testing/Cxx). Not wrapped, not installed.
 set(core_sources
   viBoundaryLoops.cxx
+  viCenterlineExtraction.cxx
   viCenterlineGeometry.cxx
   viMeshIntegrity.cxx
+  viOpenings.cxx
   viSurfaceInput.cxx
   viSurfaceMesh.cxx
   viVesselPhantom.cxx)
 set(core_headers
   viBoundaryLoops.h
+  viCenterlineExtraction.h
   viCenterlineGeometry.h
   viMeshIntegrity.h
+  viOpenings.h
   viSurfaceInput.h
   viSurfaceMesh.h
   viVesselPhantom.h)

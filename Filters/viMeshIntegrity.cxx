@@ -215,7 +215,36 @@ struct DisjointSets
   void Join(vtkIdType a, vtkIdType b) { Parent[Find(a)] = Find(b); }
 };
 
+vtkIdType CountComponents(DisjointSets& components, const std::vector<bool>& used)
+{
+  vtkIdType count = 0;
+  for (std::size_t p = 0; p < used.size(); ++p)
+  {
+    if (used[p] && components.Find(static_cast<vtkIdType>(p)) == static_cast<vtkIdType>(p))
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
 } // namespace
+
+vtkIdType CountConnectedComponents(vtkPolyData* surface)
+{
+  const TriangleSoup soup = ReadTriangles(surface);
+  DisjointSets components(soup.Points.size());
+  std::vector<bool> used(soup.Points.size(), false);
+  for (const Triangle& t : soup.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      used[t[k]] = true;
+      components.Join(t[k], t[(k + 1) % 3]);
+    }
+  }
+  return CountComponents(components, used);
+}
 
 vtkIdType CountSelfIntersections(vtkPolyData* surface)
 {
@@ -301,13 +330,7 @@ IntegrityReport CheckSurfaceIntegrity(vtkPolyData* surface, const std::function<
     }
     i = j;
   }
-  for (std::size_t p = 0; p < soup.Points.size(); ++p)
-  {
-    if (used[p] && components.Find(static_cast<vtkIdType>(p)) == static_cast<vtkIdType>(p))
-    {
-      ++result.NumberOfConnectedComponents;
-    }
-  }
+  result.NumberOfConnectedComponents = CountComponents(components, used);
   result.NumberOfBoundaryLoops = static_cast<vtkIdType>(ExtractBoundaryLoops(surface).size());
   report(0.3);
 

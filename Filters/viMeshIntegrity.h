@@ -37,6 +37,9 @@ VIRTUALINTERVENTIONFILTERS_EXPORT IntegrityReport CheckSurfaceIntegrity(
 // share vertices count only when they meet beyond what they share.
 VIRTUALINTERVENTIONFILTERS_EXPORT vtkIdType CountSelfIntersections(vtkPolyData* surface);
 
+// Number of pieces of triangles joined by shared vertices.
+VIRTUALINTERVENTIONFILTERS_EXPORT vtkIdType CountConnectedComponents(vtkPolyData* surface);
+
 } // namespace vi
 
 #endif
