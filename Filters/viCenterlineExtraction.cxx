@@ -713,12 +713,15 @@ CenterlineExtraction ExtractCenterlines(vtkPolyData* surface, const OpeningsResu
     // radius at a time.
     for (int pass = 0; pass < 3; ++pass)
     {
-      const std::vector<Point3> tangents = Tangents(control);
       std::vector<Point3> centred = control;
       for (std::size_t i = 1; i + 1 < control.size(); ++i)
       {
         const double radius = std::sqrt(model.Wall2[NearestVoxel(grid, control[i])]) * voxelSize;
-        const Point3 c = CrossSectionCentre(model, control[i], tangents[i], 1.6 * radius + 2.0 * voxelSize);
+        // The tangent over a chord of about a radius, so that the voxel
+        // steps of the path do not tilt the section.
+        const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(radius / (4.0 * voxelSize)), 1, 10);
+        const Point3 chord = control[std::min(i + k, control.size() - 1)] - control[i >= k ? i - k : 0];
+        const Point3 c = CrossSectionCentre(model, control[i], chord.normalized(), 1.6 * radius + 2.0 * voxelSize);
         const Point3 move = c - control[i];
         centred[i] = control[i] + std::min(1.0, radius / 3.0 / std::max(move.norm(), 1e-300)) * move;
       }

@@ -148,11 +148,38 @@ std::vector<std::vector<vtkIdType>> CapCandidates(vtkPolyData* surface)
     }
     groups.push_back(std::move(members));
   }
-  // A cap is a large flat region; the wall's flat patches have few cells.
+  // A cap meets the wall at a crease; a flat patch of the wall runs on
+  // smoothly. Keep the regions whose border creases by more than 45
+  // degrees on average.
   std::vector<std::vector<vtkIdType>> caps;
   for (auto& g : groups)
   {
-    if (g.size() >= 8)
+    if (g.size() < 3)
+    {
+      continue;
+    }
+    const int id = region[g.front()];
+    double crease = 0.0;
+    int borderEdges = 0;
+    for (vtkIdType c : g)
+    {
+      vtkIdType npts = 0;
+      const vtkIdType* pts = nullptr;
+      surface->GetCellPoints(c, npts, pts);
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        surface->GetCellEdgeNeighbors(c, pts[k], pts[(k + 1) % npts], neighbours);
+        for (vtkIdType n = 0; n < neighbours->GetNumberOfIds(); ++n)
+        {
+          if (region[neighbours->GetId(n)] != id)
+          {
+            crease += std::acos(std::clamp(normals[c].dot(normals[neighbours->GetId(n)]), -1.0, 1.0));
+            ++borderEdges;
+          }
+        }
+      }
+    }
+    if (borderEdges > 0 && crease / borderEdges > 0.25 * M_PI)
     {
       caps.push_back(std::move(g));
     }
@@ -203,7 +230,40 @@ OpeningsResult FindOpenings(vtkPolyData* surface)
   }
   std::sort(result.Openings.begin(), result.Openings.end(),
     [](const Opening& a, const Opening& b) { return a.Rim.Area > b.Rim.Area; });
+
+  // The normals above assume outward-facing triangles; segmentations come
+  // either way, so ask the closed surface's volume.
+  if (!result.Openings.empty() && SignedVolume(CloseOpenings(surface, result)) < 0.0)
+  {
+    result.InwardOriented = true;
+    for (Opening& opening : result.Openings)
+    {
+      opening.OutwardNormal = -opening.OutwardNormal;
+    }
+  }
   return result;
+}
+
+double SignedVolume(vtkPolyData* closed)
+{
+  double volume = 0.0;
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  vtkCellArray* polys = closed->GetPolys();
+  Point3 origin;
+  closed->GetPoint(0, origin.data());
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    Point3 a, b, c;
+    closed->GetPoint(pts[0], a.data());
+    for (vtkIdType k = 1; k + 1 < npts; ++k)
+    {
+      closed->GetPoint(pts[k], b.data());
+      closed->GetPoint(pts[k + 1], c.data());
+      volume += (a - origin).dot((b - origin).cross(c - origin)) / 6.0;
+    }
+  }
+  return volume;
 }
 
 vtkSmartPointer<vtkPolyData> CloseOpenings(vtkPolyData* surface, const OpeningsResult& openings)

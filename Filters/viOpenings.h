@@ -35,11 +35,16 @@ struct OpeningsResult
 {
   std::vector<Opening> Openings;
   bool Capped = false; // the openings are caps of a closed surface
+  bool InwardOriented = false; // the triangles face into the vessel
   std::string Error;
 };
 
 // The openings of a triangle surface, largest area first.
 VIRTUALINTERVENTIONFILTERS_EXPORT OpeningsResult FindOpenings(vtkPolyData* surface);
+
+// The volume enclosed by a closed surface, negative when its triangles
+// face inward.
+VIRTUALINTERVENTIONFILTERS_EXPORT double SignedVolume(vtkPolyData* closed);
 
 // The surface closed: open rims get a fan of triangles around their
 // centroid, oriented with the surface; capped surfaces come back as they are.

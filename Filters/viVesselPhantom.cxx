@@ -1,6 +1,7 @@
 #include "viVesselPhantom.h"
 
 #include "viBoundaryLoops.h"
+#include "viOpenings.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -570,24 +571,6 @@ vtkSmartPointer<vtkImageData> VoxelizeSpheres(const PhantomDescription& descript
   }
   image->GetPointData()->SetScalars(field);
   return image;
-}
-
-double SignedVolume(vtkPolyData* surface)
-{
-  double volume = 0.0;
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  vtkCellArray* polys = surface->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
-  {
-    Point3 p[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      surface->GetPoint(pts[k], p[k].data());
-    }
-    volume += p[0].dot(p[1].cross(p[2])) / 6.0;
-  }
-  return volume;
 }
 
 // Cuts the closed surface open at every opening: the part behind each

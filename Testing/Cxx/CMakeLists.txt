@@ -6,6 +6,7 @@ add_executable(viTests
   TestCenterlineGeometry.cxx
   TestSurfaceIntegrity.cxx
   TestSurfaceMesh.cxx
+  TestVesselCenterline.cxx
   TestVesselPhantomSource.cxx
   viTestUtilities.cxx)
 # The tests reach the geometry cores through their private headers.
@@ -13,6 +14,6 @@ target_include_directories(viTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
 target_compile_definitions(viTests PRIVATE VI_TEST_DATA_DIR="${VI_TEST_DATA_DIR}")
 target_link_libraries(viTests PRIVATE
   VirtualIntervention::Filters GTest::gtest GTest::gtest_main CGAL::CGAL Eigen3::Eigen
-  VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOGeometry VTK::IOXML)
+  VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOXML)
 vi_target_warnings(viTests)
 gtest_discover_tests(viTests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 LABELS cxx)
