@@ -12,6 +12,7 @@ plugin_path, data_dir = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin_path, remote=False, ns=globals())
 VesselPhantomSource = globals()["VesselPhantomSource"]
 SurfaceIntegrity = globals()["SurfaceIntegrity"]
+VesselCenterline = globals()["VesselCenterline"]
 
 
 def field_value(data, name):
@@ -56,4 +57,16 @@ data = servermanager.Fetch(integrity)
 check(field_value(data, "NumberOfBoundaryLoops") == 6, "thoracic aorta should have 6 openings")
 check(field_value(data, "NumberOfSelfIntersections") == 0, "thoracic aorta should not self-intersect")
 print("thoracic aorta ok")
+
+# Centerlines of a phantom and of the real aorta, through the proxy.
+phantom = VesselPhantomSource(Model="CoronaryStenosis")
+lines = servermanager.Fetch(VesselCenterline(Input=phantom))
+check(lines.GetNumberOfLines() == 2, "CoronaryStenosis should give 2 centerline paths")
+check(lines.GetPointData().GetArray("MaximumInscribedSphereRadius") is not None, "radius array missing")
+lines = servermanager.Fetch(VesselCenterline(Input=reader))
+check(lines.GetNumberOfLines() == 5, "the thoracic aorta should give 5 centerline paths")
+# An inlet point far from every opening: an error and an empty output.
+far = VesselCenterline(Input=phantom, UseInletPoint=1, InletPoint=[1000, 1000, 1000])
+check(servermanager.Fetch(far).GetNumberOfPoints() == 0, "a far inlet point should give an empty output")
+print("centerlines ok")
 print("1 passed, 0 failed")

@@ -23,7 +23,7 @@ def field(data, name):
 
 
 def test_import_names_every_public_class():
-    for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity"):
+    for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
 
@@ -114,3 +114,33 @@ def test_units_scale_the_phantom():
         lengths.append(phantom.GetOutput().GetLength())
     assert lengths[1] / lengths[0] == pytest.approx(0.1, rel=1e-6)
     assert lengths[2] / lengths[0] == pytest.approx(0.001, rel=1e-6)
+
+
+@pytest.mark.parametrize("model,openings", MODELS.items())
+def test_centerline_has_one_path_per_outlet_ending_at_the_openings(model, openings):
+    phantom = vi.vtkVesselPhantomSource()
+    getattr(phantom, "SetModelTo" + model)()
+    centerline = vi.vtkVesselCenterline()
+    centerline.SetInputConnection(phantom.GetOutputPort(0))
+    centerline.Update()
+    out = centerline.GetOutput()
+    assert out.GetNumberOfLines() == openings - 1
+    assert out.GetPointData().GetArray("MaximumInscribedSphereRadius") is not None
+    assert out.GetCellData().GetArray("CenterlineIds") is not None
+    truth = phantom.GetOutput(1)
+    # The inlet is the largest opening: the first point of every path is the
+    # same opening centroid as one end of the true centerline.
+    ends = [truth.GetPoint(i) for i in range(truth.GetNumberOfPoints())]
+    first = out.GetPoint(0)
+    assert min(sum((a - b) ** 2 for a, b in zip(first, e)) for e in ends) < 1e-12
+
+
+def test_centerline_rejects_an_inlet_point_far_from_the_openings(messages):
+    phantom = vi.vtkVesselPhantomSource()
+    centerline = messages.watch(vi.vtkVesselCenterline())
+    centerline.SetInputConnection(phantom.GetOutputPort(0))
+    centerline.SetInletPoint(500.0, 500.0, 500.0)
+    centerline.UseInletPointOn()
+    centerline.Update()
+    assert len(messages.errors) == 1
+    assert centerline.GetOutput().GetNumberOfPoints() == 0
