@@ -33,9 +33,8 @@ struct CenterlineExtraction
 // The mean edge length of the triangles.
 VIRTUALINTERVENTIONFILTERS_EXPORT double MeanEdgeLength(vtkPolyData* surface);
 
-// The default voxel size: 1.25 mean edge lengths, which resolves a vessel
-// meshed with ten or more edges across its radius, and keeps 100k
-// triangles under a second.
+// The default voxel size: the mean edge length, so that a vessel meshed
+// with ten edges across its radius has ten voxels across it too.
 VIRTUALINTERVENTIONFILTERS_EXPORT double DefaultCenterlineVoxelSize(vtkPolyData* surface);
 
 // `surface`: triangles, one connected component; `openings`: from

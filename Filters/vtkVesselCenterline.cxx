@@ -40,7 +40,7 @@ int vtkVesselCenterline::RequestData(
   }
   if (!std::isfinite(this->VoxelSize) || this->VoxelSize < 0.0)
   {
-    vtkErrorMacro("VoxelSize is " << this->VoxelSize << "; set it to a positive size, or 0 for 1.25 mean edge lengths.");
+    vtkErrorMacro("VoxelSize is " << this->VoxelSize << "; set it to a positive size, or 0 for the mean edge length.");
     return 1;
   }
   const vtkIdType parts = vi::CountConnectedComponents(surface.Triangles);

@@ -52,8 +52,8 @@ public:
 
   ///@{
   /**
-   * Edge length of the voxels in input units (default 0: 1.25 mean edge
-   * lengths of the surface).
+   * Edge length of the voxels in input units (default 0: the mean edge
+   * length of the surface).
    */
   vtkSetMacro(VoxelSize, double);
   vtkGetMacro(VoxelSize, double);

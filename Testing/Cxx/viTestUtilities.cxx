@@ -2,13 +2,11 @@
 
 #include <vtkVesselPhantomSource.h>
 
-#include <vtkCellArray.h>
 #include <vtkObject.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkXMLPolyDataReader.h>
 
-#include <Eigen/Core>
 
 namespace vitest
 {
@@ -55,27 +53,6 @@ void MessageCapture::Watch(vtkObject* object)
 {
   object->AddObserver(vtkCommand::ErrorEvent, this);
   object->AddObserver(vtkCommand::WarningEvent, this);
-}
-
-double MeanEdgeLength(vtkPolyData* surface)
-{
-  double sum = 0.0;
-  vtkIdType count = 0;
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  vtkCellArray* polys = surface->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
-  {
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      Eigen::Vector3d a, b;
-      surface->GetPoint(pts[k], a.data());
-      surface->GetPoint(pts[(k + 1) % npts], b.data());
-      sum += (a - b).norm();
-      ++count;
-    }
-  }
-  return count ? sum / count : 0.0;
 }
 
 } // namespace vitest

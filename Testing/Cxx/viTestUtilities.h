@@ -38,8 +38,6 @@ public:
   std::vector<std::string> Warnings;
 };
 
-double MeanEdgeLength(vtkPolyData* surface);
-
 } // namespace vitest
 
 #endif
