@@ -9,6 +9,7 @@ set(core_sources
   viBoundaryLoops.cxx
   viCenterlineExtraction.cxx
   viCenterlineGeometry.cxx
+  viFilterInput.cxx
   viMeshIntegrity.cxx
   viOpenings.cxx
   viSurfaceInput.cxx
@@ -18,6 +19,7 @@ set(core_headers
   viBoundaryLoops.h
   viCenterlineExtraction.h
   viCenterlineGeometry.h
+  viFilterInput.h
   viMeshIntegrity.h
   viOpenings.h
   viSurfaceInput.h

@@ -2,7 +2,6 @@
 
 #include <vtkCellArray.h>
 #include <vtkGenericCell.h>
-#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPoints.h>
 #include <vtkStaticCellLocator.h>
@@ -11,7 +10,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <map>
 #include <queue>
 #include <thread>
 
@@ -298,9 +296,11 @@ std::vector<float> SquaredWallDistance(const std::vector<std::uint8_t>& wall, co
 }
 
 // First-order fast marching of the arrival time from the seeded voxels
-// through the inside ones, moving at `speed` voxels per unit time.
+// through the inside ones. The front moves at the squared wall distance (at
+// least a quarter voxel squared), so it runs fastest along the middle of
+// the lumen, and the minimal paths keep to it.
 std::vector<float> MarchFrom(const std::vector<std::size_t>& seeds, const std::vector<std::uint8_t>& inside,
-  const std::vector<float>& speed, const Grid& grid)
+  const std::vector<float>& wall2, const Grid& grid)
 {
   std::vector<float> t(inside.size(), Infinity);
   std::vector<std::uint8_t> known(inside.size(), 0);
@@ -357,7 +357,7 @@ std::vector<float> MarchFrom(const std::vector<std::size_t>& seeds, const std::v
         }
         std::sort(a, a + 3);
         // Solve sum (T - a_i)^2 = (1 / speed)^2 over the a_i below T.
-        const float h = 1.0f / speed[n];
+        const float h = 1.0f / std::max(wall2[n], 0.25f);
         float value = a[0] + h;
         for (int used = 2; used <= 3; ++used)
         {
@@ -533,7 +533,6 @@ CenterlineExtraction ExtractCenterlines(vtkPolyData* surface, const OpeningsResu
     }
   };
   CenterlineExtraction result;
-  result.VoxelSize = voxelSize;
   vtkSmartPointer<vtkPolyData> closed = CloseOpenings(surface, openings);
 
   // The grid, two voxels beyond the model on every side.
@@ -632,14 +631,7 @@ CenterlineExtraction ExtractCenterlines(vtkPolyData* surface, const OpeningsResu
       "; use a smaller VoxelSize.";
     return result;
   }
-  // Marching at the squared wall distance, the front runs fastest along
-  // the middle of the lumen, and the minimal paths keep to it.
-  std::vector<float> speed(model.Wall2.size());
-  for (std::size_t i = 0; i < speed.size(); ++i)
-  {
-    speed[i] = std::max(model.Wall2[i], 0.25f);
-  }
-  model.Arrival = MarchFrom(seeds, model.Inside, speed, grid);
+  model.Arrival = MarchFrom(seeds, model.Inside, model.Wall2, grid);
   report(0.6);
 
   auto locator = vtkSmartPointer<vtkStaticCellLocator>::New();
@@ -737,7 +729,6 @@ CenterlineExtraction ExtractCenterlines(vtkPolyData* surface, const OpeningsResu
       path.Radii[i] = wallDistance(path.Points[i]);
     }
     result.Paths.push_back(std::move(path));
-    result.OutletOfPath.push_back(o);
     report(0.6 + 0.4 * result.Paths.size() / (openings.Openings.size() - 1));
   }
   return result;

@@ -25,8 +25,6 @@ namespace vi
 struct CenterlineExtraction
 {
   std::vector<CenterlinePath> Paths; // inlet first; radius = distance to the wall
-  std::vector<std::size_t> OutletOfPath; // index into the openings, per path
-  double VoxelSize = 0.0;
   std::string Error;
 };
 

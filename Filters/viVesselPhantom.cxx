@@ -444,10 +444,6 @@ double DistanceToUnionBoundary(const std::vector<PhantomBranch>& branches, const
 std::vector<CenterlinePath> PhantomCenterlinePaths(const PhantomDescription& description)
 {
   const auto& branches = description.Branches;
-  // The largest sphere centred at a point inside the union of the swept
-  // spheres: the nearest exit from the union over many directions. Near a
-  // junction it is larger than any single sphere of the union.
-  auto inscribedRadius = [&branches](const Point3& p) { return DistanceToUnionBoundary(branches, p); };
 
   std::vector<CenterlinePath> paths;
   for (std::size_t leaf = 0; leaf < branches.size(); ++leaf)
@@ -476,7 +472,7 @@ std::vector<CenterlinePath> PhantomCenterlinePaths(const PhantomDescription& des
     }
     for (const Point3& p : path.Points)
     {
-      path.Radii.push_back(inscribedRadius(p));
+      path.Radii.push_back(DistanceToUnionBoundary(branches, p));
     }
     paths.push_back(std::move(path));
   }

@@ -1,7 +1,7 @@
 #include "vtkSurfaceIntegrity.h"
 
 #include "viMeshIntegrity.h"
-#include "viSurfaceInput.h"
+#include "viFilterInput.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -51,19 +51,14 @@ int vtkSurfaceIntegrity::RequestData(
   this->MinimumAngle = 0.0;
   this->IsConsistentlyOriented = false;
 
-  const vi::PreparedSurface surface = vi::PrepareSurface(input);
-  if (!surface.Error.empty())
+  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
+  if (!triangles)
   {
-    vtkErrorMacro(<< surface.Error);
     return 1;
-  }
-  if (surface.WasTriangulated)
-  {
-    vtkWarningMacro("The input has polygons other than triangles; they were triangulated for the check.");
   }
 
   const vi::IntegrityReport report =
-    vi::CheckSurfaceIntegrity(surface.Triangles, [this](double f) { this->UpdateProgress(f); });
+    vi::CheckSurfaceIntegrity(triangles, [this](double f) { this->UpdateProgress(f); });
   this->NumberOfBoundaryLoops = report.NumberOfBoundaryLoops;
   this->NumberOfNonManifoldEdges = report.NumberOfNonManifoldEdges;
   this->NumberOfSelfIntersections = report.NumberOfSelfIntersections;

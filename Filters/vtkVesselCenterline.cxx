@@ -3,7 +3,7 @@
 #include "viCenterlineExtraction.h"
 #include "viMeshIntegrity.h"
 #include "viOpenings.h"
-#include "viSurfaceInput.h"
+#include "viFilterInput.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -28,22 +28,17 @@ int vtkVesselCenterline::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
 
-  const vi::PreparedSurface surface = vi::PrepareSurface(input);
-  if (!surface.Error.empty())
+  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
+  if (!triangles)
   {
-    vtkErrorMacro(<< surface.Error);
     return 1;
-  }
-  if (surface.WasTriangulated)
-  {
-    vtkWarningMacro("The input has polygons other than triangles; they were triangulated.");
   }
   if (!std::isfinite(this->VoxelSize) || this->VoxelSize < 0.0)
   {
     vtkErrorMacro("VoxelSize is " << this->VoxelSize << "; set it to a positive size, or 0 for the mean edge length.");
     return 1;
   }
-  const vtkIdType parts = vi::CountConnectedComponents(surface.Triangles);
+  const vtkIdType parts = vi::CountConnectedComponents(triangles);
   if (parts != 1)
   {
     vtkErrorMacro("The surface has " << parts
@@ -51,7 +46,7 @@ int vtkVesselCenterline::RequestData(
                                         "vtkPolyDataConnectivityFilter's largest region.");
     return 1;
   }
-  const vi::OpeningsResult openings = vi::FindOpenings(surface.Triangles);
+  const vi::OpeningsResult openings = vi::FindOpenings(triangles);
   if (!openings.Error.empty())
   {
     vtkErrorMacro(<< openings.Error);
@@ -84,8 +79,8 @@ int vtkVesselCenterline::RequestData(
     }
   }
 
-  this->VoxelSizeUsed = this->VoxelSize > 0.0 ? this->VoxelSize : vi::DefaultCenterlineVoxelSize(surface.Triangles);
-  const vi::CenterlineExtraction extraction = vi::ExtractCenterlines(surface.Triangles, openings, inlet,
+  this->VoxelSizeUsed = this->VoxelSize > 0.0 ? this->VoxelSize : vi::DefaultCenterlineVoxelSize(triangles);
+  const vi::CenterlineExtraction extraction = vi::ExtractCenterlines(triangles, openings, inlet,
     this->VoxelSizeUsed, [this](double f) { this->UpdateProgress(f); });
   if (!extraction.Error.empty())
   {

@@ -46,31 +46,6 @@ std::pair<double, double> ToTrue(const std::vector<vi::CenterlinePath>& truth, c
   return { at.Location.Distance, vi::InterpolateAt(truth[at.Path].Radii, at.Location) };
 }
 
-// Inside the lumen: the wall's outward normal at the closest point faces
-// away from p (`facing` is -1 for a surface whose triangles face inward).
-bool InsideLumen(vtkStaticCellLocator* locator, vtkPolyData* surface, const vi::Point3& p, double facing = 1.0)
-{
-  double closest[3];
-  vtkIdType cellId = -1;
-  int subId = 0;
-  double distance2 = 0.0;
-  vtkNew<vtkGenericCell> cell;
-  locator->FindClosestPoint(p.data(), closest, cell, cellId, subId, distance2);
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  surface->GetCellPoints(cellId, npts, pts);
-  Eigen::Vector3d a, b, c;
-  surface->GetPoint(pts[0], a.data());
-  surface->GetPoint(pts[1], b.data());
-  surface->GetPoint(pts[2], c.data());
-  return facing * (p - Eigen::Vector3d(closest[0], closest[1], closest[2])).dot((b - a).cross(c - a)) < 0.0;
-}
-
-const char* ModelName(int model)
-{
-  static const char* names[] = { "Tube", "ThoracicAneurysm", "Coarctation", "AbdominalAneurysm", "CoronaryStenosis" };
-  return names[model];
-}
 } // namespace
 
 class CenterlineOfPhantom : public ::testing::TestWithParam<int>
@@ -127,7 +102,7 @@ TEST_P(CenterlineOfPhantom, FollowsTheTrueCenterline)
   EXPECT_LT(worstFar, 0.15) << "farther than two radii from a bifurcation";
   EXPECT_LT(worstNear, 0.50) << "nearer than two radii to a bifurcation";
   EXPECT_LT(worstRadius, 1.0) << "MaximumInscribedSphereRadius against the true radius, in tolerances";
-  std::cout << ModelName(model) << ": mean " << sum / count << ", max " << worstFar << " (far), " << worstNear
+  std::cout << vitest::ModelName(model) << ": mean " << sum / count << ", max " << worstFar << " (far), " << worstNear
             << " (near a bifurcation) of the local radius; radius error " << worstRadius << " of its tolerance\n";
 }
 
@@ -161,7 +136,7 @@ TEST_P(CenterlineOfPhantom, EndsExactlyAtTheOpeningCentroids)
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, CenterlineOfPhantom, ::testing::Range(0, 5),
-  [](const ::testing::TestParamInfo<int>& info) { return std::string(ModelName(info.param)); });
+  [](const ::testing::TestParamInfo<int>& info) { return vitest::ModelName(info.param); });
 
 TEST(VesselCenterline, RealMeshesGiveOnePathPerOutletInsideTheLumen)
 {
@@ -184,7 +159,7 @@ TEST(VesselCenterline, RealMeshesGiveOnePathPerOutletInsideTheLumen)
     {
       for (std::size_t i = 1; i + 1 < path.Points.size(); ++i)
       {
-        outside += InsideLumen(locator, surface, path.Points[i], facing) ? 0 : 1;
+        outside += vitest::ProbeWall(locator, surface, path.Points[i].data(), facing).Inside ? 0 : 1;
       }
     }
     EXPECT_EQ(outside, 0) << mesh.File;
@@ -227,7 +202,7 @@ TEST(VesselCenterline, MatchesVmtkOnTheThoracicAorta)
         nearAnOpening = nearAnOpening || offset.norm() < 2.0 * opening.Rim.MeanRadius ||
           (offset.dot(opening.OutwardNormal) > 0.0 && offset.norm() < 5.0 * opening.Rim.MeanRadius);
       }
-      if (nearAnOpening || !InsideLumen(locator, surface, path.Points[i], facing))
+      if (nearAnOpening || !vitest::ProbeWall(locator, surface, path.Points[i].data(), facing).Inside)
       {
         continue;
       }

@@ -25,19 +25,19 @@ namespace
 {
 struct ModelFacts
 {
-  const char* Name;
   int Openings;
   std::vector<std::string> Landmarks;
 };
 
+// Indexed by vtkVesselPhantomSource::Models.
 const ModelFacts& Facts(int model)
 {
   static const std::vector<ModelFacts> facts = {
-    { "Tube", 2, { "ProximalPoint", "DistalPoint" } },
-    { "ThoracicAneurysm", 2, { "ProximalPoint", "DistalPoint", "LesionPoint" } },
-    { "Coarctation", 2, { "ProximalPoint", "DistalPoint", "LesionPoint" } },
-    { "AbdominalAneurysm", 3, { "ProximalPoint", "DistalPoint1", "DistalPoint2", "LesionPoint", "BifurcationPoint" } },
-    { "CoronaryStenosis", 3, { "ProximalPoint", "DistalPoint", "SideBranchPoint", "LesionPoint", "BifurcationPoint" } },
+    { 2, { "ProximalPoint", "DistalPoint" } }, // Tube
+    { 2, { "ProximalPoint", "DistalPoint", "LesionPoint" } }, // ThoracicAneurysm
+    { 2, { "ProximalPoint", "DistalPoint", "LesionPoint" } }, // Coarctation
+    { 3, { "ProximalPoint", "DistalPoint1", "DistalPoint2", "LesionPoint", "BifurcationPoint" } }, // AbdominalAneurysm
+    { 3, { "ProximalPoint", "DistalPoint", "SideBranchPoint", "LesionPoint", "BifurcationPoint" } }, // CoronaryStenosis
   };
   return facts[model];
 }
@@ -47,27 +47,6 @@ double ModelSize(vtkPolyData* surface)
   return surface->GetLength(); // bounding-box diagonal
 }
 
-// Distance from `p` to the wall, and whether `p` is inside the lumen: the
-// wall's outward normal at the closest point faces away from `p`.
-std::pair<double, bool> WallDistance(vtkStaticCellLocator* locator, vtkPolyData* surface, const double p[3])
-{
-  double closest[3];
-  vtkIdType cellId = -1;
-  int subId = 0;
-  double distance2 = 0.0;
-  vtkNew<vtkGenericCell> cell;
-  locator->FindClosestPoint(p, closest, cell, cellId, subId, distance2);
-  const vtkIdType* pts = nullptr;
-  vtkIdType npts = 0;
-  surface->GetCellPoints(cellId, npts, pts);
-  Eigen::Vector3d a, b, c;
-  surface->GetPoint(pts[0], a.data());
-  surface->GetPoint(pts[1], b.data());
-  surface->GetPoint(pts[2], c.data());
-  const Eigen::Vector3d normal = (b - a).cross(c - a);
-  const Eigen::Vector3d toPoint = Eigen::Vector3d(p[0], p[1], p[2]) - Eigen::Vector3d(closest[0], closest[1], closest[2]);
-  return { std::sqrt(distance2), toPoint.dot(normal) < 0.0 };
-}
 } // namespace
 
 class PhantomAtSize : public ::testing::TestWithParam<std::tuple<int, double>>
@@ -107,7 +86,7 @@ TEST_P(PhantomAtSize, CenterlineIsInsideTheLumenWithTheWallDistanceAsRadius)
   {
     double p[3];
     phantom.Centerlines->GetPoint(i, p);
-    const auto [distance, inside] = WallDistance(locator, phantom.Surface, p);
+    const auto [distance, inside] = vitest::ProbeWall(locator, phantom.Surface, p);
     const double r = radius->GetTuple1(i);
     const double tolerance = std::max(0.1 * r, 0.5 * phantom.VoxelSize);
     outside += inside ? 0 : 1;
@@ -164,7 +143,7 @@ INSTANTIATE_TEST_SUITE_P(AllModels, PhantomAtSize,
   ::testing::Combine(::testing::Range(0, 5), ::testing::Values(2.0, 1.0, 0.5)),
   [](const ::testing::TestParamInfo<std::tuple<int, double>>& info) {
     const double factor = std::get<1>(info.param);
-    return std::string(Facts(std::get<0>(info.param)).Name) +
+    return vitest::ModelName(std::get<0>(info.param)) +
       (factor > 1.5 ? "Coarse" : factor > 0.75 ? "Default" : "Fine");
   });
 
@@ -193,7 +172,7 @@ TEST_P(PhantomModel, LandmarksLieOnTheCenterlineInsideTheLumen)
     phantom.Surface->GetFieldData()->GetArray(name.c_str())->GetTuple(0, p);
     const vi::CenterlineLocation at = vi::ProjectOntoCenterlines(paths, vi::Point3(p[0], p[1], p[2]));
     EXPECT_LT(at.Location.Distance, 1e-9 * ModelSize(phantom.Surface)) << name;
-    EXPECT_TRUE(WallDistance(locator, phantom.Surface, p).second) << name << " is outside the lumen";
+    EXPECT_TRUE(vitest::ProbeWall(locator, phantom.Surface, p).Inside) << name << " is outside the lumen";
   }
 }
 
@@ -247,7 +226,7 @@ TEST_P(PhantomModel, UnitScaleScalesTheWholeModel)
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, PhantomModel, ::testing::Range(0, 5),
-  [](const ::testing::TestParamInfo<int>& info) { return std::string(Facts(info.param).Name); });
+  [](const ::testing::TestParamInfo<int>& info) { return vitest::ModelName(info.param); });
 
 TEST(VesselPhantomSource, ReachesAQuarterMillionTriangles)
 {

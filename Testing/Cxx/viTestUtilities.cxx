@@ -2,10 +2,17 @@
 
 #include <vtkVesselPhantomSource.h>
 
+#include <vtkGenericCell.h>
+#include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
+#include <vtkStaticCellLocator.h>
 #include <vtkXMLPolyDataReader.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
 
 
 namespace vitest
@@ -41,6 +48,33 @@ Phantom MakePhantom(int model, double voxelFactor, int seed, double unitScale)
   phantom.Centerlines = source->GetOutput(1);
   phantom.VoxelSize = source->GetVoxelSizeUsed();
   return phantom;
+}
+
+std::string ModelName(int model)
+{
+  vtkNew<vtkVesselPhantomSource> source;
+  source->SetModel(model);
+  return source->GetModelAsString();
+}
+
+WallProbe ProbeWall(vtkStaticCellLocator* locator, vtkPolyData* surface, const double p[3], double facing)
+{
+  double closest[3];
+  vtkIdType cellId = -1;
+  int subId = 0;
+  double distance2 = 0.0;
+  vtkNew<vtkGenericCell> cell;
+  locator->FindClosestPoint(p, closest, cell, cellId, subId, distance2);
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  surface->GetCellPoints(cellId, npts, pts);
+  Eigen::Vector3d a, b, c;
+  surface->GetPoint(pts[0], a.data());
+  surface->GetPoint(pts[1], b.data());
+  surface->GetPoint(pts[2], c.data());
+  const Eigen::Vector3d toPoint =
+    Eigen::Vector3d(p[0], p[1], p[2]) - Eigen::Vector3d(closest[0], closest[1], closest[2]);
+  return { std::sqrt(distance2), facing * toPoint.dot((b - a).cross(c - a)) < 0.0 };
 }
 
 void MessageCapture::Execute(vtkObject*, unsigned long event, void* data)

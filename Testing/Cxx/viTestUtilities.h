@@ -10,6 +10,7 @@
 
 class vtkObject;
 class vtkPolyData;
+class vtkStaticCellLocator;
 
 namespace vitest
 {
@@ -25,6 +26,19 @@ struct Phantom
 };
 // `voxelFactor` multiplies the model's default voxel size.
 Phantom MakePhantom(int model, double voxelFactor = 1.0, int seed = 0, double unitScale = 1.0);
+
+// The phantom model's name, as vtkVesselPhantomSource spells it.
+std::string ModelName(int model);
+
+// Distance from `p` to the wall of `surface` (located by `locator`), and
+// whether p is inside the lumen: the wall's outward normal at the closest
+// point faces away from p. `facing` is -1 for inward-facing triangles.
+struct WallProbe
+{
+  double Distance;
+  bool Inside;
+};
+WallProbe ProbeWall(vtkStaticCellLocator* locator, vtkPolyData* surface, const double p[3], double facing = 1.0);
 
 // Records the error and warning messages an algorithm emits, instead of
 // printing them.

@@ -16,6 +16,12 @@ MODELS = {
 }
 
 
+def phantom_of(model):
+    phantom = vi.vtkVesselPhantomSource()
+    getattr(phantom, "SetModelTo" + model)()
+    return phantom
+
+
 def field(data, name):
     array = data.GetFieldData().GetArray(name)
     assert array is not None, name
@@ -30,8 +36,7 @@ def test_import_names_every_public_class():
 
 @pytest.mark.parametrize("model,openings", MODELS.items())
 def test_phantom_is_clean(model, openings):
-    phantom = vi.vtkVesselPhantomSource()
-    getattr(phantom, "SetModelTo" + model)()
+    phantom = phantom_of(model)
     integrity = vi.vtkSurfaceIntegrity()
     integrity.SetInputConnection(phantom.GetOutputPort(0))
     integrity.Update()
@@ -118,8 +123,7 @@ def test_units_scale_the_phantom():
 
 @pytest.mark.parametrize("model,openings", MODELS.items())
 def test_centerline_has_one_path_per_outlet_ending_at_the_openings(model, openings):
-    phantom = vi.vtkVesselPhantomSource()
-    getattr(phantom, "SetModelTo" + model)()
+    phantom = phantom_of(model)
     centerline = vi.vtkVesselCenterline()
     centerline.SetInputConnection(phantom.GetOutputPort(0))
     centerline.Update()

@@ -1,0 +1,21 @@
+// The VTK side of input checking, shared by every filter's RequestData:
+// PrepareSurface's verdict reported on the filter itself, so that its
+// ErrorEvent and WarningEvent observers hear it.
+#ifndef viFilterInput_h
+#define viFilterInput_h
+
+#include <vtkSmartPointer.h>
+
+class vtkAlgorithm;
+class vtkPolyData;
+
+namespace vi
+{
+
+// The input as triangles, or null after one error sentence on `filter`;
+// a warning when other polygons had to be triangulated.
+vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPolyData* input);
+
+} // namespace vi
+
+#endif
