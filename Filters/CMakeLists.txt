@@ -1,4 +1,5 @@
 set(classes
+  vtkSplitByPlane
   vtkSurfaceIntegrity
   vtkVesselCenterline
   vtkVesselPhantomSource)
@@ -9,21 +10,27 @@ set(core_sources
   viBoundaryLoops.cxx
   viCenterlineExtraction.cxx
   viCenterlineGeometry.cxx
+  viConjugateGradient.cxx
   viFilterInput.cxx
   viMeshIntegrity.cxx
   viOpenings.cxx
+  viPlaneSplit.cxx
   viSurfaceInput.cxx
   viSurfaceMesh.cxx
+  viTriangleSurface.cxx
   viVesselPhantom.cxx)
 set(core_headers
   viBoundaryLoops.h
   viCenterlineExtraction.h
   viCenterlineGeometry.h
+  viConjugateGradient.h
   viFilterInput.h
   viMeshIntegrity.h
   viOpenings.h
+  viPlaneSplit.h
   viSurfaceInput.h
   viSurfaceMesh.h
+  viTriangleSurface.h
   viVesselPhantom.h)
 
 vtk_module_add_module(VirtualIntervention::Filters

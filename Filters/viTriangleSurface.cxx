@@ -1,0 +1,192 @@
+#include "viTriangleSurface.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+namespace vi
+{
+
+TriangleSurface ToTriangleSurface(vtkPolyData* triangles)
+{
+  TriangleSurface surface;
+  const vtkIdType pointCount = triangles->GetNumberOfPoints();
+  surface.Points.resize(pointCount);
+  vtkDataArray* coordinates = triangles->GetPoints()->GetData();
+  if (auto* doubles = vtkDoubleArray::FastDownCast(coordinates))
+  {
+    const double* xyz = doubles->GetPointer(0);
+    for (vtkIdType v = 0; v < pointCount; ++v)
+    {
+      surface.Points[v] = Point3(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]);
+    }
+  }
+  else
+  {
+    for (vtkIdType v = 0; v < pointCount; ++v)
+    {
+      double p[3];
+      coordinates->GetTuple(v, p);
+      surface.Points[v] = Point3(p[0], p[1], p[2]);
+    }
+  }
+  vtkCellArray* polys = triangles->GetPolys();
+  surface.Triangles.reserve(polys->GetNumberOfCells());
+  polys->Visit([&](auto& state) {
+    for (vtkIdType c = 0; c < state.GetNumberOfCells(); ++c)
+    {
+      const auto range = state.GetCellRange(c);
+      if (range.size() == 3)
+      {
+        surface.Triangles.push_back({ static_cast<vtkIdType>(range[0]), static_cast<vtkIdType>(range[1]),
+          static_cast<vtkIdType>(range[2]) });
+      }
+    }
+  });
+  return surface;
+}
+
+vtkSmartPointer<vtkPolyData> MakeSurfacePart(vtkPolyData* input, const EditedSurface& surface,
+  const std::vector<char>& keep, std::vector<vtkIdType>* pointIdInPart)
+{
+  const vtkIdType inputPoints = input->GetNumberOfPoints();
+  const std::size_t pointCount = surface.Points.size();
+  std::vector<vtkIdType> local(pointCount, -1);
+  vtkIdType triangleCount = 0;
+  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+  {
+    if (keep[t])
+    {
+      ++triangleCount;
+      for (vtkIdType v : surface.Triangles[t])
+      {
+        local[v] = 0;
+      }
+    }
+  }
+  // Ids in the order of the input's, so that a part reads like a subset.
+  vtkIdType used = 0;
+  for (std::size_t v = 0; v < pointCount; ++v)
+  {
+    if (local[v] == 0)
+    {
+      local[v] = used++;
+    }
+  }
+
+  auto part = vtkSmartPointer<vtkPolyData>::New();
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(used);
+  double* xyz = coordinates->GetPointer(0);
+  auto fromOriginal = vtkSmartPointer<vtkIdList>::New();
+  auto toPart = vtkSmartPointer<vtkIdList>::New();
+  fromOriginal->Allocate(used);
+  toPart->Allocate(used);
+  auto originalPointIds = vtkSmartPointer<vtkIdTypeArray>::New();
+  originalPointIds->SetName("vtkOriginalPointIds");
+  originalPointIds->SetNumberOfTuples(used);
+  for (std::size_t v = 0; v < pointCount; ++v)
+  {
+    if (local[v] < 0)
+    {
+      continue;
+    }
+    const Point3& p = surface.Points[v];
+    xyz[3 * local[v]] = p.x();
+    xyz[3 * local[v] + 1] = p.y();
+    xyz[3 * local[v] + 2] = p.z();
+    const bool original = static_cast<vtkIdType>(v) < inputPoints;
+    originalPointIds->SetValue(local[v], original ? static_cast<vtkIdType>(v) : -1);
+    if (original)
+    {
+      fromOriginal->InsertNextId(static_cast<vtkIdType>(v));
+      toPart->InsertNextId(local[v]);
+    }
+  }
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+  part->SetPoints(points);
+
+  vtkPointData* pointData = part->GetPointData();
+  pointData->CopyAllocate(input->GetPointData(), used);
+  pointData->SetNumberOfTuples(used);
+  pointData->CopyData(input->GetPointData(), fromOriginal, toPart);
+  auto weights = vtkSmartPointer<vtkIdList>::New();
+  for (std::size_t k = 0; k < surface.Inserted.size(); ++k)
+  {
+    const vtkIdType id = local[inputPoints + static_cast<vtkIdType>(k)];
+    if (id < 0)
+    {
+      continue;
+    }
+    const InsertedPoint& inserted = surface.Inserted[k];
+    weights->SetNumberOfIds(3);
+    for (int j = 0; j < 3; ++j)
+    {
+      weights->SetId(j, inserted.From[j]);
+    }
+    double w[3] = { inserted.Weights[0], inserted.Weights[1], inserted.Weights[2] };
+    pointData->InterpolatePoint(input->GetPointData(), id, weights, w);
+  }
+  pointData->AddArray(originalPointIds);
+
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfTuples(triangleCount + 1);
+  connectivity->SetNumberOfTuples(3 * triangleCount);
+  auto fromCells = vtkSmartPointer<vtkIdList>::New();
+  auto toCells = vtkSmartPointer<vtkIdList>::New();
+  fromCells->SetNumberOfIds(triangleCount);
+  toCells->SetNumberOfIds(triangleCount);
+  auto originalCellIds = vtkSmartPointer<vtkIdTypeArray>::New();
+  originalCellIds->SetName("vtkOriginalCellIds");
+  originalCellIds->SetNumberOfTuples(triangleCount);
+  vtkIdType cell = 0;
+  bool everyCellHasSource = true;
+  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+  {
+    if (!keep[t])
+    {
+      continue;
+    }
+    offsets->SetValue(cell, 3 * cell);
+    for (int j = 0; j < 3; ++j)
+    {
+      connectivity->SetValue(3 * cell + j, local[surface.Triangles[t][j]]);
+    }
+    const vtkIdType source = surface.SourceTriangle[t];
+    everyCellHasSource = everyCellHasSource && source >= 0;
+    fromCells->SetId(cell, source >= 0 ? source : 0);
+    toCells->SetId(cell, cell);
+    originalCellIds->SetValue(cell, source);
+    ++cell;
+  }
+  offsets->SetValue(triangleCount, 3 * triangleCount);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, connectivity);
+  part->SetPolys(polys);
+
+  vtkCellData* cellData = part->GetCellData();
+  if (everyCellHasSource)
+  {
+    cellData->CopyAllocate(input->GetCellData(), triangleCount);
+    cellData->SetNumberOfTuples(triangleCount);
+    cellData->CopyData(input->GetCellData(), fromCells, toCells);
+  }
+  cellData->AddArray(originalCellIds);
+
+  if (pointIdInPart)
+  {
+    *pointIdInPart = std::move(local);
+  }
+  return part;
+}
+
+} // namespace vi
