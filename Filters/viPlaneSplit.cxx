@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -44,28 +45,49 @@ public:
     , SlotOf(points.size(), -1)
   {
     const double radius2 = radius * radius;
-    std::vector<char> inside(points.size(), 0);
-    for (std::size_t v = 0; v < points.size(); ++v)
-    {
-      inside[v] = (points[v] - center).squaredNorm() <= radius2;
-    }
+    auto inside = [&](vtkIdType v) { return (points[v] - center).squaredNorm() <= radius2; };
     for (std::size_t t = 0; t < triangles.size(); ++t)
     {
       const Triangle& tri = triangles[t];
-      if (inside[tri[0]] || inside[tri[1]] || inside[tri[2]])
+      if (inside(tri[0]) || inside(tri[1]) || inside(tri[2]))
       {
-        this->AddTriangle(tri, static_cast<vtkIdType>(t));
+        this->Tris.push_back(tri);
+        this->Source.push_back(static_cast<vtkIdType>(t));
       }
     }
-    for (std::size_t v = 0; v < points.size(); ++v)
+    // Stars sized before they are filled: one allocation per vertex.
+    std::vector<int> starSize;
+    for (const Triangle& tri : this->Tris)
     {
-      if (inside[v] && this->SlotOf[v] >= 0)
+      for (vtkIdType v : tri)
       {
-        this->Complete[this->SlotOf[v]] = 1;
+        if (this->SlotOf[v] < 0)
+        {
+          this->SlotOf[v] = static_cast<int>(starSize.size());
+          this->Vertices.push_back(v);
+          starSize.push_back(0);
+        }
+        ++starSize[this->SlotOf[v]];
       }
     }
-    this->Log.clear();
+    this->Stars.resize(starSize.size());
+    this->Complete.resize(starSize.size());
+    for (std::size_t slot = 0; slot < starSize.size(); ++slot)
+    {
+      this->Stars[slot].reserve(starSize[slot]);
+      this->Complete[slot] = inside(this->Vertices[slot]);
+    }
+    for (std::size_t t = 0; t < this->Tris.size(); ++t)
+    {
+      for (vtkIdType v : this->Tris[t])
+      {
+        this->Stars[this->SlotOf[v]].push_back(static_cast<int>(t));
+      }
+    }
   }
+
+  // Every vertex of a patch triangle, in the order first met.
+  const std::vector<vtkIdType>& PatchVertices() const { return this->Vertices; }
 
   bool Known(vtkIdType v) const { return v < static_cast<vtkIdType>(this->SlotOf.size()) && this->SlotOf[v] >= 0; }
   bool HasCompleteStar(vtkIdType v) const { return this->Known(v) && this->Complete[this->SlotOf[v]]; }
@@ -139,6 +161,7 @@ public:
           this->SlotOf.pop_back();
           this->Stars.pop_back();
           this->Complete.pop_back();
+          this->Vertices.pop_back();
           break;
         case Edit::MovedVertex:
           this->Points[this->Moves[edit.Index].first] = this->Moves[edit.Index].second;
@@ -217,6 +240,7 @@ private:
       this->SlotOf[v] = static_cast<int>(this->Stars.size());
       this->Stars.emplace_back();
       this->Complete.push_back(0);
+      this->Vertices.push_back(v);
     }
     return this->Stars[this->SlotOf[v]];
   }
@@ -236,6 +260,7 @@ private:
   }
 
   std::vector<int> SlotOf;
+  std::vector<vtkIdType> Vertices; // slot -> vertex id
   std::vector<std::vector<int>> Stars;
   std::vector<char> Complete;
   std::vector<Edit> Log;
@@ -580,25 +605,36 @@ constexpr double NearVertexFraction = 0.3;
 // Barycentric weight under which the closest point counts as on an edge.
 constexpr double OnEdgeWeight = 0.1;
 
-vtkIdType PlacePlanePoint(Patch& patch, const Point3& origin, std::vector<InsertedPoint>& inserted, Point3& closest)
+// The closest point is looked for around the vertex nearest to Origin, in
+// the triangles of its two rings: on a surface whose triangles are small
+// against the vessel, it lies there.
+vtkIdType PlacePlanePoint(Patch& patch, vtkIdType nearestVertex, const Point3& origin,
+  std::vector<InsertedPoint>& inserted, Point3& closest)
 {
+  std::vector<int> candidates;
+  for (int t : patch.Star(nearestVertex))
+  {
+    for (vtkIdType v : patch.Tris[t])
+    {
+      candidates.insert(candidates.end(), patch.Star(v).begin(), patch.Star(v).end());
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+
   double best = Infinity;
   int bestTriangle = -1;
   Point3 bestWeights;
-  for (std::size_t t = 0; t < patch.Tris.size(); ++t)
+  for (int t : candidates)
   {
     const Triangle& tri = patch.Tris[t];
-    if (!patch.HasCompleteStar(tri[0]) && !patch.HasCompleteStar(tri[1]) && !patch.HasCompleteStar(tri[2]))
-    {
-      continue;
-    }
     Point3 weights;
     const Point3 q = ClosestPointOnTriangle(origin, patch.Points[tri[0]], patch.Points[tri[1]], patch.Points[tri[2]], weights);
     const double distance = (q - origin).squaredNorm();
     if (distance < best)
     {
       best = distance;
-      bestTriangle = static_cast<int>(t);
+      bestTriangle = t;
       bestWeights = weights;
       closest = q;
     }
@@ -1283,9 +1319,21 @@ public:
   explicit DisjointSets(std::size_t size)
     : Parent(size)
   {
-    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
+    std::iota(this->Parent.begin(), this->Parent.end(), 0u);
   }
-  vtkIdType Find(vtkIdType v)
+  vtkIdType Find(vtkIdType v) { return this->Root(static_cast<std::uint32_t>(v)); }
+  void Join(vtkIdType a, vtkIdType b)
+  {
+    const std::uint32_t ra = this->Root(static_cast<std::uint32_t>(a));
+    const std::uint32_t rb = this->Root(static_cast<std::uint32_t>(b));
+    if (ra != rb)
+    {
+      this->Parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  }
+
+private:
+  std::uint32_t Root(std::uint32_t v)
   {
     while (this->Parent[v] != v)
     {
@@ -1294,18 +1342,9 @@ public:
     }
     return v;
   }
-  void Join(vtkIdType a, vtkIdType b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
-private:
-  std::vector<vtkIdType> Parent;
+  // 32-bit: half the memory traffic of vtkIdType on meshes of any size
+  // this runs on (the split refuses more than 2^32 points).
+  std::vector<std::uint32_t> Parent;
 };
 
 double SampledMeanEdge(const TriangleSurface& surface)
@@ -1352,6 +1391,12 @@ std::string TraceError(TraceStatus status)
 
 } // namespace
 
+// The optimizer's patch reaches this many times the farthest point of the
+// starting section from p_Pi: room for a tube's section to tilt from 20 to 43
+// degrees, or from 40 to 54. Trial planes whose section leaves the patch
+// count as infinitely large, so the search stays inside.
+constexpr double TiltRoom = 1.3;
+
 // ---------------------------------------------------------------------------
 PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitParameters& parameters)
 {
@@ -1364,6 +1409,10 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
   if (surface.Points.empty() || surface.Triangles.empty())
   {
     return Failure("The surface is empty; connect a triangle surface.");
+  }
+  if (surface.Points.size() >= std::numeric_limits<std::uint32_t>::max() / 2)
+  {
+    return Failure("The surface has more than two billion points; split it into smaller pieces first.");
   }
   if (!parameters.Origin.allFinite() || !parameters.Normal.allFinite() || !(parameters.Normal.norm() > 0.0))
   {
@@ -1398,7 +1447,8 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
   const double diagonal = (boxMax - boxMin).norm();
   progress(0.1);
 
-  double radius = std::max({ 2.5 * std::sqrt(nearest2), 3.0 * parameters.RadiusHint, 15.0 * SampledMeanEdge(surface) });
+  double radius =
+    std::max({ 3.5 * std::sqrt(nearest2), 3.0 * parameters.RadiusHint, 15.0 * SampledMeanEdge(surface) });
   for (;;)
   {
     const bool wholeSurface = radius >= 2.0 * diagonal;
@@ -1408,7 +1458,7 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
     auto grow = [&]() { radius *= 2.0; };
 
     Point3 closest;
-    const vtkIdType planePoint = PlacePlanePoint(patch, parameters.Origin, result.Inserted, closest);
+    const vtkIdType planePoint = PlacePlanePoint(patch, nearest, parameters.Origin, result.Inserted, closest);
     if (planePoint < 0)
     {
       grow();
@@ -1439,9 +1489,9 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
       extent = std::max(extent, (x - origin).norm());
     }
     centroid /= static_cast<double>(section.Edges.size());
-    if (parameters.OptimizeNormal && 2.5 * extent > radius && !wholeSurface)
+    if (parameters.OptimizeNormal && TiltRoom * extent > radius && !wholeSurface)
     {
-      radius = 2.5 * extent;
+      radius = TiltRoom * extent;
       continue;
     }
     double sectionRadius = 0.0;
@@ -1496,7 +1546,8 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
         normal = (normal + PinchTilt * attempt * tiltAxes[attempt % 2]).normalized();
       }
       const CutPlane plane = MakeCutPlane(origin, normal, std::max(extent, 1e-300));
-      for (std::size_t v = 0; v < inFront.size(); ++v)
+      inFront.resize(patch.Points.size());
+      for (vtkIdType v : patch.PatchVertices())
       {
         inFront[v] = plane.InFront(patch.Points[v]);
       }
@@ -1557,12 +1608,20 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
     DisjointSets pieces(pointCount);
     for (const Triangle& tri : result.Triangles)
     {
+      // Two edges join a triangle's vertices; the third adds nothing, unless
+      // the vertex they share is on the contour.
+      const bool on[3] = { onContour[tri[0]] != 0, onContour[tri[1]] != 0, onContour[tri[2]] != 0 };
+      if (!on[0] && !on[1] && !on[2])
+      {
+        pieces.Join(tri[0], tri[1]);
+        pieces.Join(tri[1], tri[2]);
+        continue;
+      }
       for (int k = 0; k < 3; ++k)
       {
-        const vtkIdType a = tri[k], b = tri[(k + 1) % 3];
-        if (!onContour[a] && !onContour[b])
+        if (!on[k] && !on[(k + 1) % 3])
         {
-          pieces.Join(a, b);
+          pieces.Join(tri[k], tri[(k + 1) % 3]);
         }
       }
     }

@@ -1,6 +1,7 @@
 #include "viSurfaceInput.h"
 
 #include <vtkCellArray.h>
+#include <vtkDataArrayRange.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTriangleFilter.h>
@@ -24,14 +25,11 @@ PreparedSurface PrepareSurface(vtkPolyData* input)
     return result;
   }
   vtkIdType nonFinite = 0;
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  for (const auto point : vtk::DataArrayTupleRange<3>(input->GetPoints()->GetData()))
   {
-    double p[3];
-    input->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      ++nonFinite;
-    }
+    const bool finite = std::isfinite(static_cast<double>(point[0])) && std::isfinite(static_cast<double>(point[1])) &&
+      std::isfinite(static_cast<double>(point[2]));
+    nonFinite += !finite;
   }
   if (nonFinite > 0)
   {
@@ -40,14 +38,8 @@ PreparedSurface PrepareSurface(vtkPolyData* input)
     return result;
   }
 
-  bool onlyTriangles = input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips() == 0;
-  vtkCellArray* polys = input->GetPolys();
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  for (polys->InitTraversal(); onlyTriangles && polys->GetNextCell(npts, pts);)
-  {
-    onlyTriangles = npts == 3;
-  }
+  const bool onlyTriangles = input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips() == 0 &&
+    input->GetPolys()->IsHomogeneous() == 3;
   if (onlyTriangles)
   {
     result.Triangles = input;
