@@ -6,13 +6,14 @@ import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import LoadPlugin, OpenDataFile
+from paraview.simple import LoadPlugin, OpenDataFile, OutputPort
 
 plugin_path, data_dir = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin_path, remote=False, ns=globals())
 VesselPhantomSource = globals()["VesselPhantomSource"]
 SurfaceIntegrity = globals()["SurfaceIntegrity"]
 VesselCenterline = globals()["VesselCenterline"]
+SplitByPlane = globals()["SplitByPlane"]
 
 
 def field_value(data, name):
@@ -69,4 +70,23 @@ check(lines.GetNumberOfLines() == 5, "the thoracic aorta should give 5 centerlin
 far = VesselCenterline(Input=phantom, UseInletPoint=1, InletPoint=[1000, 1000, 1000])
 check(servermanager.Fetch(far).GetNumberOfPoints() == 0, "a far inlet point should give an empty output")
 print("centerlines ok")
+
+# A split of the coarctation phantom at its lesion, with its centerline on
+# the second input; then one of a real mesh.
+phantom = VesselPhantomSource(Model="Coarctation")
+phantom.UpdatePipeline()
+lesion = servermanager.Fetch(phantom).GetFieldData().GetArray("LesionPoint").GetTuple3(0)
+split = SplitByPlane(Input=phantom, Centerline=OutputPort(phantom, 1), Origin=list(lesion))
+split.UpdatePipeline()
+behind, front, contour = (servermanager.Fetch(split, idx=i) for i in range(3))
+check(behind.GetNumberOfCells() > 1000 and front.GetNumberOfCells() > 1000, "both parts should be non-empty")
+check(contour.GetNumberOfLines() == 1, "the contour should be one polyline")
+check(front.GetPointData().GetArray("CutContour") is not None, "CutContour missing")
+split.UpdatePropertyInformation()
+check(split.CrossSectionArea > 0.0, "the cross-section area should be reported")
+normal = split.NormalUsed
+check(abs(sum(n * n for n in normal) - 1.0) < 1e-9, "the normal used should be a unit vector")
+bad = SplitByPlane(Input=phantom, Normal=[0, 0, 0])
+check(servermanager.Fetch(bad).GetNumberOfPoints() == 0, "a zero normal should give empty outputs")
+print("split ok")
 print("1 passed, 0 failed")

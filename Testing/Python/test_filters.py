@@ -29,7 +29,7 @@ def field(data, name):
 
 
 def test_import_names_every_public_class():
-    for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline"):
+    for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
 
@@ -148,3 +148,53 @@ def test_centerline_rejects_an_inlet_point_far_from_the_openings(messages):
     centerline.Update()
     assert len(messages.errors) == 1
     assert centerline.GetOutput().GetNumberOfPoints() == 0
+
+
+def landmark(data, name):
+    return data.GetFieldData().GetArray(name).GetTuple3(0)
+
+
+def test_split_by_plane_cuts_the_vessel_in_two_along_one_contour():
+    phantom = vi.vtkVesselPhantomSource()
+    phantom.SetModelToThoracicAneurysm()
+    phantom.Update()
+    split = vi.vtkSplitByPlane()
+    split.SetInputConnection(phantom.GetOutputPort(0))
+    split.SetCenterlineConnection(phantom.GetOutputPort(1))
+    split.SetOrigin(landmark(phantom.GetOutput(0), "ProximalPoint"))
+    split.Update()
+    behind, front, contour = (split.GetOutput(i) for i in range(3))
+    surface = phantom.GetOutput(0)
+    assert behind.GetNumberOfCells() + front.GetNumberOfCells() >= surface.GetNumberOfCells()
+    assert contour.GetNumberOfLines() == 1
+    for part in (behind, front):
+        assert part.GetPointData().GetArray("vtkOriginalPointIds") is not None
+        assert part.GetCellData().GetArray("vtkOriginalCellIds") is not None
+        marks = part.GetPointData().GetArray("CutContour")
+        on_contour = sum(marks.GetValue(i) for i in range(part.GetNumberOfPoints()))
+        assert on_contour == contour.GetNumberOfPoints()
+        integrity = vi.vtkSurfaceIntegrity()
+        integrity.SetInputData(part)
+        integrity.Update()
+        assert integrity.GetNumberOfNonManifoldEdges() == 0
+        assert integrity.GetNumberOfSelfIntersections() == 0
+    # Behind is upstream: the inlet (the centerline's first point) is behind.
+    normal = split.GetNormalUsed()
+    inlet = phantom.GetOutput(1).GetPoint(0)
+    origin = split.GetPlanePoint()
+    assert sum(n * (a - b) for n, a, b in zip(normal, inlet, origin)) < 0.0
+    assert 0.0 < split.GetCrossSectionArea() <= split.GetInitialCrossSectionArea()
+
+
+def test_split_by_plane_rejects_a_zero_normal_and_a_plane_that_misses(messages):
+    phantom = vi.vtkVesselPhantomSource()
+    split = messages.watch(vi.vtkSplitByPlane())
+    split.SetInputConnection(phantom.GetOutputPort(0))
+    split.SetNormal(0.0, 0.0, 0.0)
+    split.Update()
+    assert len(messages.errors) == 1
+    split.SetNormal(0.0, 0.0, 1.0)
+    split.SetOrigin(0.0, 0.0, 1.0e6)
+    split.Update()
+    assert len(messages.errors) == 2
+    assert all(split.GetOutput(i).GetNumberOfPoints() == 0 for i in range(3))

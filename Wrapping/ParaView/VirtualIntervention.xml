@@ -92,5 +92,66 @@
         <ShowInMenu category="Virtual Intervention"/>
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="SplitByPlane" class="vtkSplitByPlane" label="Split By Plane">
+      <Documentation short_help="Cut a vessel in two along one plane section, with exact predicates.">
+        Cuts the vessel through Origin along the plane section there, and only there. Contour
+        vertices are moved onto the plane (no new points, except where a move would fold a
+        triangle); every other vertex stays as it was. With OptimizeNormal the plane is first
+        tilted to the least section area. Outputs: the part behind the plane, the part in front,
+        and the contour; the parts carry vtkOriginalPointIds, vtkOriginalCellIds and CutContour.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The vessel surface.</Documentation>
+      </InputProperty>
+      <InputProperty name="Centerline" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional centerline: its tangent at Origin starts the normal search.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Origin" command="SetOrigin" number_of_elements="3" default_values="0 0 0">
+        <Documentation>A point on or inside the vessel where the cut goes.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Normal" command="SetNormal" number_of_elements="3" default_values="0 0 1">
+        <Documentation>The plane's normal, or where the search for the least-area normal starts.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Plane" panel_widget="InteractivePlane">
+        <Property function="Origin" name="Origin"/>
+        <Property function="Normal" name="Normal"/>
+      </PropertyGroup>
+      <IntVectorProperty name="OptimizeNormal" command="SetOptimizeNormal" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Tilt the normal to the plane of least section area.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NormalUsed" command="GetNormalUsed" information_only="1" number_of_elements="3"
+                            default_values="0 0 0">
+        <SimpleDoubleInformationHelper/>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CrossSectionArea" command="GetCrossSectionArea" information_only="1"
+                            number_of_elements="1" default_values="0">
+        <SimpleDoubleInformationHelper/>
+      </DoubleVectorProperty>
+      <OutputPort name="Behind" index="0"/>
+      <OutputPort name="Front" index="1"/>
+      <OutputPort name="Contour" index="2"/>
+      <Hints>
+        <ShowInMenu category="Virtual Intervention"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
