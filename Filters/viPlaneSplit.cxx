@@ -766,9 +766,11 @@ CutPlane MakeCutPlane(const Point3& origin, const Point3& normal, double size)
   return plane;
 }
 
-// A vertex chosen twice is replaced by its edge's other end when that end
-// moves at most this fraction of the edge (so that it does not land on the
-// first); otherwise the edge is split.
+// Where the nearer end of a cut edge cannot be moved for a reason other than
+// a fold (the path would visit it twice, or it leaves a flat triangle no flip
+// repairs), the other end is moved instead if it moves at most this fraction
+// of the edge (so that it does not land on the first); otherwise the edge is
+// split.
 constexpr double MaximumFarMove = 0.9;
 
 // Retries of a cut whose section pinches at a vertex, each tilting the
@@ -779,6 +781,16 @@ constexpr double PinchTilt = 1e-7;
 struct CutCounters
 {
   std::size_t Moved = 0, Split = 0, Flipped = 0;
+  std::size_t SplitForFolds = 0; // of Split: where a move would fold or flatten a triangle
+};
+
+// Why an edge ended up split instead of having a vertex moved.
+enum class SplitCause : unsigned char
+{
+  None,
+  Fold,    // a move would turn a neighbouring triangle over, or flatten it
+  Revisit, // both ends of the edge were already on the path elsewhere
+  Other    // a flat triangle no flip repairs, or a contour edge with one side
 };
 
 class SectionCutter
@@ -806,6 +818,7 @@ public:
     this->T.resize(count);
     this->Decisions.resize(count);
     this->Switched.assign(count, 0);
+    this->Causes.assign(count, SplitCause::None);
     for (std::size_t i = 0; i < count; ++i)
     {
       this->T[i] = CutParameter(this->ThePatch.Points, this->Edges[i], this->Plane.Origin, this->Plane.Normal);
@@ -833,6 +846,10 @@ public:
       std::vector<vtkIdType> contour = this->Apply(blamed, counters);
       if (blamed.empty() && !contour.empty())
       {
+        for (std::size_t i = 0; i < count; ++i)
+        {
+          counters.SplitForFolds += this->Decisions[i] == Decision::Split && this->Causes[i] == SplitCause::Fold;
+        }
         return contour;
       }
       if (this->NeedsLargerPatch)
@@ -846,9 +863,20 @@ public:
       for (std::size_t i = 0; i < count; ++i)
       {
         const vtkIdType chosen = this->Chosen(i);
-        if (chosen >= 0 && this->CanSplit(i) && std::find(blamed.begin(), blamed.end(), chosen) != blamed.end())
+        if (chosen < 0 || std::find(blamed.begin(), blamed.end(), chosen) == blamed.end())
+        {
+          continue;
+        }
+        // A fold is what the split is for; anything else first tries the
+        // edge's other end, which is still a move.
+        if (this->BlameCause != SplitCause::Fold && this->TrySwitch(i))
+        {
+          changed = true;
+        }
+        else if (this->CanSplit(i))
         {
           this->Decisions[i] = Decision::Split;
+          this->Causes[i] = this->BlameCause;
           changed = true;
         }
       }
@@ -863,6 +891,31 @@ public:
   }
 
 private:
+  // Moves the edge's other end instead, once, unless it would land almost
+  // on the near one.
+  bool TrySwitch(std::size_t i)
+  {
+    if (this->Switched[i] || this->Decisions[i] == Decision::Split)
+    {
+      return false;
+    }
+    const bool behind = this->Decisions[i] == Decision::MoveBehind;
+    const CutEdge& edge = this->Edges[i];
+    if ((behind ? edge.Front : edge.Behind) == this->PlanePoint || edge.Behind == this->PlanePoint ||
+      edge.Front == this->PlanePoint)
+    {
+      return false; // p_Pi stays on the contour
+    }
+    const double farMove = behind ? 1.0 - this->T[i] : this->T[i];
+    if (farMove > MaximumFarMove)
+    {
+      return false;
+    }
+    this->Switched[i] = 1;
+    this->Decisions[i] = behind ? Decision::MoveFront : Decision::MoveBehind;
+    return true;
+  }
+
   // A split point must differ from both ends of its edge.
   bool CanSplit(std::size_t i) const
   {
@@ -917,18 +970,14 @@ private:
       previous = chosen;
       if (runs[chosen] > 1 && chosen != this->PlanePoint)
       {
-        // The far end, unless it would land almost on the near one.
-        const bool behind = this->Decisions[i] == Decision::MoveBehind;
-        const double farMove = behind ? 1.0 - this->T[i] : this->T[i];
-        if (!this->Switched[i] && farMove <= MaximumFarMove)
+        if (this->TrySwitch(i))
         {
-          this->Switched[i] = 1;
-          this->Decisions[i] = behind ? Decision::MoveFront : Decision::MoveBehind;
           changed = true;
         }
         else if (this->CanSplit(i))
         {
           this->Decisions[i] = Decision::Split;
+          this->Causes[i] = SplitCause::Revisit;
           changed = true;
         }
       }
@@ -1068,6 +1117,7 @@ private:
       if (!position.emplace(contour[k], k).second)
       {
         blamed.push_back(contour[k]);
+        this->BlameCause = SplitCause::Revisit;
       }
     }
     if (!blamed.empty())
@@ -1108,6 +1158,7 @@ private:
       }
       if (!this->FlipFlatTriangle(t, position, contour.size(), referenceNormal))
       {
+        this->BlameCause = SplitCause::Other;
         const std::size_t before = blamed.size();
         blameMovedOf(tri);
         if (blamed.size() == before)
@@ -1136,6 +1187,7 @@ private:
       const Point3& reference = referenceNormal.at(patch.Source[t]);
       if (!(normal.dot(reference) > 0.0) || !(normal.norm() > 1e-12 * longest2))
       {
+        this->BlameCause = SplitCause::Fold;
         const std::size_t before = blamed.size();
         blameMovedOf(tri);
         if (blamed.size() == before)
@@ -1173,6 +1225,7 @@ private:
       }
       if (triangles != 2 || sides[0] != 1 || sides[1] != 1)
       {
+        this->BlameCause = SplitCause::Other;
         blameMovedOf({ a, b, b });
         if (blamed.empty())
         {
@@ -1308,6 +1361,8 @@ private:
   std::vector<double> T;
   std::vector<Decision> Decisions;
   std::vector<char> Switched;
+  std::vector<SplitCause> Causes;
+  SplitCause BlameCause = SplitCause::Other; // of the last failed check
 };
 
 // ---------------------------------------------------------------------------
@@ -1676,6 +1731,7 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
     result.Normal = normal;
     result.MovedVertices = counters.Moved;
     result.SplitEdges = counters.Split;
+    result.SplitEdgesForFolds = counters.SplitForFolds;
     result.FlippedEdges = counters.Flipped;
     progress(0.9);
     return result;

@@ -51,7 +51,8 @@ struct PlaneSplitResult : EditedSurface
 
   // How the cut was made, for benchmarks and the curious.
   std::size_t MovedVertices = 0;
-  std::size_t SplitEdges = 0;   // cut edges split because a move would fold a triangle
+  std::size_t SplitEdges = 0;         // cut edges split instead of moving a vertex
+  std::size_t SplitEdgesForFolds = 0; // of those, where a move would fold or flatten a triangle
   std::size_t FlippedEdges = 0; // the edge flips of the paper's Fig. 3(b) and 3(c)
   int OptimizerIterations = 0;
 };

@@ -123,7 +123,8 @@ int vtkSplitByPlane::RequestData(
   front->Initialize();
   contour->Initialize();
   this->CrossSectionArea = this->InitialCrossSectionArea = 0.0;
-  this->NumberOfMovedVertices = this->NumberOfSplitEdges = this->NumberOfFlippedEdges = 0;
+  this->NumberOfMovedVertices = this->NumberOfSplitEdges = this->NumberOfSplitEdgesForFolds = 0;
+  this->NumberOfFlippedEdges = 0;
 
   vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
   if (!triangles)
@@ -179,6 +180,7 @@ int vtkSplitByPlane::RequestData(
   this->InitialCrossSectionArea = split.InitialArea;
   this->NumberOfMovedVertices = static_cast<vtkIdType>(split.MovedVertices);
   this->NumberOfSplitEdges = static_cast<vtkIdType>(split.SplitEdges);
+  this->NumberOfSplitEdgesForFolds = static_cast<vtkIdType>(split.SplitEdgesForFolds);
   this->NumberOfFlippedEdges = static_cast<vtkIdType>(split.FlippedEdges);
   this->UpdateProgress(1.0);
   return 1;

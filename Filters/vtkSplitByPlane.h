@@ -83,8 +83,9 @@ public:
   /**
    * After an update: the unit normal and point p_Pi of the plane used, the
    * section's area with it and with the starting normal, and how the cut
-   * was made (vertices moved onto the plane, edges split where a move would
-   * have folded a triangle, edges flipped).
+   * was made: vertices moved onto the plane; edges split instead, in all
+   * and where a move would have folded or flattened a triangle (the others
+   * are edges whose both ends the contour already passed); edges flipped.
    */
   vtkGetVector3Macro(NormalUsed, double);
   vtkGetVector3Macro(PlanePoint, double);
@@ -92,6 +93,7 @@ public:
   vtkGetMacro(InitialCrossSectionArea, double);
   vtkGetMacro(NumberOfMovedVertices, vtkIdType);
   vtkGetMacro(NumberOfSplitEdges, vtkIdType);
+  vtkGetMacro(NumberOfSplitEdgesForFolds, vtkIdType);
   vtkGetMacro(NumberOfFlippedEdges, vtkIdType);
   ///@}
 
@@ -112,6 +114,7 @@ protected:
   double InitialCrossSectionArea = 0.0;
   vtkIdType NumberOfMovedVertices = 0;
   vtkIdType NumberOfSplitEdges = 0;
+  vtkIdType NumberOfSplitEdgesForFolds = 0;
   vtkIdType NumberOfFlippedEdges = 0;
 
 private:

@@ -106,6 +106,7 @@ void SplitBenchmark(benchmark::State& state, bool optimize)
   state.counters["triangles"] = static_cast<double>(c.Surface->GetNumberOfCells());
   state.counters["moved"] = static_cast<double>(split->GetNumberOfMovedVertices());
   state.counters["split"] = static_cast<double>(split->GetNumberOfSplitEdges());
+  state.counters["splitForFolds"] = static_cast<double>(split->GetNumberOfSplitEdgesForFolds());
   state.counters["flipped"] = static_cast<double>(split->GetNumberOfFlippedEdges());
   state.counters["areaRatio"] = split->GetCrossSectionArea() / split->GetInitialCrossSectionArea();
 }

@@ -276,9 +276,10 @@ TEST(SplitByPlane, ThreeHundredRandomCutsKeepEveryPromise)
 {
   std::mt19937 random(2026);
   int cuts = 0;
-  vtkIdType moved = 0, splitEdges = 0, flips = 0;
+  vtkIdType moved = 0, splitEdges = 0, splitForFolds = 0, flips = 0;
   for (const Subject& subject : Subjects())
   {
+    const vtkIdType splitBefore = splitEdges, foldsBefore = splitForFolds;
     for (int k = 0; k < 25; ++k)
     {
       const Cut cut = RandomCut(subject, random);
@@ -294,15 +295,18 @@ TEST(SplitByPlane, ThreeHundredRandomCutsKeepEveryPromise)
       CheckCut(subject, split);
       moved += split->GetNumberOfMovedVertices();
       splitEdges += split->GetNumberOfSplitEdges();
+      splitForFolds += split->GetNumberOfSplitEdgesForFolds();
       flips += split->GetNumberOfFlippedEdges();
       ++cuts;
     }
+    std::cout << subject.Name << ": " << splitEdges - splitBefore << " edges split, "
+              << splitForFolds - foldsBefore << " of them where a move would fold a triangle\n";
   }
   EXPECT_GE(cuts, 300);
   // Splits are the exception, for slivers only.
   EXPECT_LT(splitEdges, moved / 10);
-  std::cout << cuts << " cuts: " << moved << " vertices moved, " << splitEdges << " edges split, " << flips
-            << " edges flipped\n";
+  std::cout << cuts << " cuts: " << moved << " vertices moved, " << splitEdges << " edges split (" << splitForFolds
+            << " for folds), " << flips << " edges flipped\n";
 }
 
 TEST(SplitByPlane, OptimizedNormalFindsTheTubeAxisFromThirtyDegrees)
