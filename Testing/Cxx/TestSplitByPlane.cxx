@@ -18,6 +18,7 @@
 #include <vtkCellData.h>
 #include <vtkCleanPolyData.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkParametricFunctionSource.h>
@@ -375,6 +376,55 @@ TEST(SplitByPlane, CenterlineOnPortOneGivesTheStartingNormal)
   EXPECT_GT(vi::Point3(split->GetNormalUsed()).dot(tangent.normalized()), std::cos(5.0 * Pi / 180.0));
   // Behind is upstream: the inlet (the path's first point) is in part 0.
   EXPECT_LT(vi::Point3(split->GetNormalUsed()).dot(truth[0].Points.front() - point), 0.0);
+}
+
+TEST(SplitByPlane, PartsCarryTheInputsPointAndCellData)
+{
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::THORACIC_ANEURYSM);
+  vtkNew<vtkPolyData> surface;
+  surface->DeepCopy(phantom.Surface);
+  vtkNew<vtkDoubleArray> pointValues;
+  pointValues->SetName("PointValue");
+  for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+  {
+    pointValues->InsertNextValue(0.5 * static_cast<double>(v));
+  }
+  surface->GetPointData()->AddArray(pointValues);
+  vtkNew<vtkIdTypeArray> cellValues;
+  cellValues->SetName("CellValue");
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    cellValues->InsertNextValue(7 * c);
+  }
+  surface->GetCellData()->AddArray(cellValues);
+
+  const std::vector<vi::CenterlinePath> truth = vi::ReadCenterlinePaths(phantom.Centerlines);
+  const vi::Point3 point = truth[0].Points[truth[0].Points.size() / 4];
+  vtkNew<vtkSplitByPlane> split;
+  split->SetInputData(surface);
+  split->SetCenterlineData(phantom.Centerlines);
+  split->SetOrigin(point.data());
+  split->Update();
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkPolyData* part = split->GetOutput(port);
+    vtkDataArray* values = part->GetPointData()->GetArray("PointValue");
+    vtkDataArray* cells = part->GetCellData()->GetArray("CellValue");
+    auto* pointIds = vtkIdTypeArray::SafeDownCast(part->GetPointData()->GetArray("vtkOriginalPointIds"));
+    auto* cellIds = vtkIdTypeArray::SafeDownCast(part->GetCellData()->GetArray("vtkOriginalCellIds"));
+    ASSERT_TRUE(values && cells && pointIds && cellIds);
+    for (vtkIdType v = 0; v < part->GetNumberOfPoints(); ++v)
+    {
+      if (pointIds->GetValue(v) >= 0)
+      {
+        EXPECT_EQ(values->GetTuple1(v), 0.5 * static_cast<double>(pointIds->GetValue(v)));
+      }
+    }
+    for (vtkIdType c = 0; c < part->GetNumberOfCells(); ++c)
+    {
+      EXPECT_EQ(cells->GetTuple1(c), 7.0 * static_cast<double>(cellIds->GetValue(c)));
+    }
+  }
 }
 
 TEST(HagerZhang, MinimizesTheRosenbrockFunction)
