@@ -684,8 +684,8 @@ vtkIdType PlacePlanePoint(Patch& patch, vtkIdType nearestVertex, const Point3& o
     const Point3 onEdge = (w0 * patch.Points[e0] + w1 * patch.Points[e1]) / (w0 + w1);
     patch.Points[point] = onEdge;
     closest = onEdge;
-    origins.From = { e0, e1, e1 };
-    origins.Weights = { w0 / (w0 + w1), w1 / (w0 + w1), 0.0 };
+    origins.From = { e0, e1 };
+    origins.Weights = { w0 / (w0 + w1), w1 / (w0 + w1) };
     std::vector<int> sharing;
     for (int s : patch.Star(e0))
     {
@@ -717,7 +717,7 @@ vtkIdType PlacePlanePoint(Patch& patch, vtkIdType nearestVertex, const Point3& o
   else
   {
     patch.Points[point] = closest;
-    origins.From = tri;
+    origins.From = { tri[0], tri[1], tri[2] };
     origins.Weights = { bestWeights[0], bestWeights[1], bestWeights[2] };
     const vtkIdType source = patch.Source[bestTriangle];
     patch.ReplaceTriangle(bestTriangle, { tri[0], tri[1], point });
@@ -1065,8 +1065,8 @@ private:
         const CutEdge& edge = this->Edges[i];
         contourPoint[i] = patch.AddVertex(CutPoint(patch.Points, edge, this->T[i]));
         InsertedPoint origins;
-        origins.From = { edge.Behind, edge.Front, edge.Front };
-        origins.Weights = { 1.0 - this->T[i], this->T[i], 0.0 };
+        origins.From = { edge.Behind, edge.Front };
+        origins.Weights = { 1.0 - this->T[i], this->T[i] };
         this->Inserted.push_back(origins);
         ++counters.Split;
       }
@@ -1479,9 +1479,20 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
   // surface, and the nearest vertex seeds the search.
   double lowest = Infinity, highest = -Infinity, nearest2 = Infinity;
   vtkIdType nearest = 0;
-  Point3 boxMin = surface.Points[0], boxMax = surface.Points[0];
+  // Points no triangle uses (left by an earlier edit of the same index
+  // space) take no part.
+  std::vector<char> used(surface.Points.size(), 0);
+  for (const Triangle& tri : surface.Triangles)
+  {
+    used[tri[0]] = used[tri[1]] = used[tri[2]] = 1;
+  }
+  Point3 boxMin = Point3::Constant(Infinity), boxMax = Point3::Constant(-Infinity);
   for (std::size_t v = 0; v < surface.Points.size(); ++v)
   {
+    if (!used[v])
+    {
+      continue;
+    }
     const Point3& p = surface.Points[v];
     const double side = startNormal.dot(p - parameters.Origin);
     lowest = std::min(lowest, side);

@@ -118,22 +118,45 @@ vtkSmartPointer<vtkPolyData> MakeSurfacePart(vtkPolyData* input, const EditedSur
   pointData->CopyAllocate(input->GetPointData(), used);
   pointData->SetNumberOfTuples(used);
   pointData->CopyData(input->GetPointData(), fromOriginal, toPart);
-  auto weights = vtkSmartPointer<vtkIdList>::New();
+  // Inserted points may derive from points inserted before them: expand to
+  // input points, in order, so that each expansion reads finished ones.
+  std::vector<std::vector<std::pair<vtkIdType, double>>> fromInput(surface.Inserted.size());
+  for (std::size_t k = 0; k < surface.Inserted.size(); ++k)
+  {
+    const InsertedPoint& inserted = surface.Inserted[k];
+    for (std::size_t j = 0; j < inserted.From.size(); ++j)
+    {
+      const vtkIdType from = inserted.From[j];
+      if (from < inputPoints)
+      {
+        fromInput[k].emplace_back(from, inserted.Weights[j]);
+      }
+      else
+      {
+        for (const auto& term : fromInput[from - inputPoints])
+        {
+          fromInput[k].emplace_back(term.first, term.second * inserted.Weights[j]);
+        }
+      }
+    }
+  }
+  auto ids = vtkSmartPointer<vtkIdList>::New();
+  std::vector<double> weights;
   for (std::size_t k = 0; k < surface.Inserted.size(); ++k)
   {
     const vtkIdType id = local[inputPoints + static_cast<vtkIdType>(k)];
-    if (id < 0)
+    if (id < 0 || fromInput[k].empty())
     {
       continue;
     }
-    const InsertedPoint& inserted = surface.Inserted[k];
-    weights->SetNumberOfIds(3);
-    for (int j = 0; j < 3; ++j)
+    ids->SetNumberOfIds(static_cast<vtkIdType>(fromInput[k].size()));
+    weights.resize(fromInput[k].size());
+    for (std::size_t j = 0; j < fromInput[k].size(); ++j)
     {
-      weights->SetId(j, inserted.From[j]);
+      ids->SetId(static_cast<vtkIdType>(j), fromInput[k][j].first);
+      weights[j] = fromInput[k][j].second;
     }
-    double w[3] = { inserted.Weights[0], inserted.Weights[1], inserted.Weights[2] };
-    pointData->InterpolatePoint(input->GetPointData(), id, weights, w);
+    pointData->InterpolatePoint(input->GetPointData(), id, ids, weights.data());
   }
   pointData->AddArray(originalPointIds);
 
@@ -162,8 +185,9 @@ vtkSmartPointer<vtkPolyData> MakeSurfacePart(vtkPolyData* input, const EditedSur
       connectivity->SetValue(3 * cell + j, local[surface.Triangles[t][j]]);
     }
     const vtkIdType source = surface.SourceTriangle[t];
-    everyCellHasSource = everyCellHasSource && source >= 0;
-    fromCells->SetId(cell, source >= 0 ? source : 0);
+    const vtkIdType dataFrom = surface.CellDataFrom.empty() ? source : surface.CellDataFrom[t];
+    everyCellHasSource = everyCellHasSource && dataFrom >= 0;
+    fromCells->SetId(cell, dataFrom >= 0 ? dataFrom : 0);
     toCells->SetId(cell, cell);
     originalCellIds->SetValue(cell, source);
     ++cell;

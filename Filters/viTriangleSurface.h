@@ -31,21 +31,25 @@ struct TriangleSurface
 // PrepareSurface); other cells are ignored.
 VIRTUALINTERVENTIONFILTERS_EXPORT TriangleSurface ToTriangleSurface(vtkPolyData* triangles);
 
-// A point an edit inserted: a weighted mean of up to three input points.
+// A point an edit inserted: a weighted mean of earlier points (input points,
+// or points an earlier stage inserted), whose data it interpolates.
 struct InsertedPoint
 {
-  std::array<vtkIdType, 3> From{ { 0, 0, 0 } };
-  std::array<double, 3> Weights{ { 0.0, 0.0, 0.0 } };
+  std::vector<vtkIdType> From;
+  std::vector<double> Weights;
 };
 
-// An edited surface: the input's points (some moved), then the inserted
-// ones; every triangle with the input triangle it lies in (-1: new).
+// An edited surface, in one index space through every stage of an edit: the
+// input's points (some moved), then the inserted ones; every triangle with
+// the input triangle it lies in (-1: new), and optionally the input
+// triangle whose cell data a new one takes (empty: SourceTriangle).
 struct EditedSurface
 {
   std::vector<Point3> Points;
   std::vector<InsertedPoint> Inserted; // Points[input point count + k] is Inserted[k]
   std::vector<Triangle> Triangles;
   std::vector<vtkIdType> SourceTriangle;
+  std::vector<vtkIdType> CellDataFrom;
 };
 
 // The triangles for which keep[t] is true, with only the points they use
