@@ -2,12 +2,14 @@ set(classes
   vtkSplitByPlane
   vtkSurfaceIntegrity
   vtkVesselCenterline
-  vtkVesselPhantomSource)
+  vtkVesselPhantomSource
+  vtkVirtualStent)
 
 # Geometry cores: free functions that know nothing of the pipeline, tested
 # on their own (Testing/Cxx). Not wrapped, not installed.
 set(core_sources
   viBoundaryLoops.cxx
+  viBridgeTube.cxx
   viCenterlineExtraction.cxx
   viCenterlineGeometry.cxx
   viConjugateGradient.cxx
@@ -15,12 +17,16 @@ set(core_sources
   viMeshIntegrity.cxx
   viOpenings.cxx
   viPlaneSplit.cxx
+  viRingStitch.cxx
   viSurfaceInput.cxx
   viSurfaceMesh.cxx
+  viTransitionMorph.cxx
   viTriangleSurface.cxx
+  viTubularStent.cxx
   viVesselPhantom.cxx)
 set(core_headers
   viBoundaryLoops.h
+  viBridgeTube.h
   viCenterlineExtraction.h
   viCenterlineGeometry.h
   viConjugateGradient.h
@@ -28,9 +34,12 @@ set(core_headers
   viMeshIntegrity.h
   viOpenings.h
   viPlaneSplit.h
+  viRingStitch.h
   viSurfaceInput.h
   viSurfaceMesh.h
+  viTransitionMorph.h
   viTriangleSurface.h
+  viTubularStent.h
   viVesselPhantom.h)
 
 vtk_module_add_module(VirtualIntervention::Filters

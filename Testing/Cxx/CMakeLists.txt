@@ -7,6 +7,7 @@ add_executable(viTests
   TestSurfaceIntegrity.cxx
   TestSplitByPlane.cxx
   TestSurfaceMesh.cxx
+  TestVirtualStent.cxx
   TestVesselCenterline.cxx
   TestVesselPhantomSource.cxx
   viTestUtilities.cxx)
@@ -15,6 +16,6 @@ target_include_directories(viTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
 target_compile_definitions(viTests PRIVATE VI_TEST_DATA_DIR="${VI_TEST_DATA_DIR}")
 target_link_libraries(viTests PRIVATE
   VirtualIntervention::Filters GTest::gtest GTest::gtest_main CGAL::CGAL Eigen3::Eigen
-  VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonComputationalGeometry VTK::IOGeometry VTK::IOXML)
+  VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonComputationalGeometry VTK::IOGeometry VTK::IOPLY VTK::IOXML)
 vi_target_warnings(viTests)
 gtest_discover_tests(viTests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 LABELS cxx)

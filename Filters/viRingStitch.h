@@ -1,0 +1,33 @@
+// Stitching two rings of vertices around a tube into a band of triangles by
+// the angular-distance rule of section 5.3: walking both rings in the same
+// rotational sense, the next triangle advances on the ring whose next
+// vertex has the smaller angle. Shared by every tube the interventions build
+// (the bridge, the bisected device, branch extensions, grafts).
+#ifndef viRingStitch_h
+#define viRingStitch_h
+
+#include "VirtualInterventionFiltersModule.h"
+#include "viTriangleSurface.h"
+
+#include <vector>
+
+namespace vi
+{
+
+// A closed ring: vertex ids and their angles about the tube's axis, in
+// radians, increasing (the first may be negative; the span is 2 pi).
+struct Ring
+{
+  std::vector<vtkIdType> Ids;
+  std::vector<double> Angles;
+};
+
+// Triangles joining `from` to `to`, oriented so that the band's edges along
+// `from` run against the ring's order (from[k+1] -> from[k]) and along `to`
+// with it: a band that continues a surface whose triangles use the
+// directed edges from[k] -> from[k+1].
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Triangle> StitchRings(const Ring& from, const Ring& to);
+
+} // namespace vi
+
+#endif

@@ -1,0 +1,262 @@
+#include "viTransitionMorph.h"
+
+#include "viPlaneSplit.h"
+
+#include <algorithm>
+#include <iostream>
+#include <cmath>
+#include <sstream>
+
+namespace vi
+{
+namespace
+{
+
+// Vertex stars as compressed rows, over the triangles of one part.
+struct Stars
+{
+  std::vector<std::size_t> Offsets;
+  std::vector<int> Triangles;
+
+  Stars(std::size_t pointCount, const std::vector<Triangle>& triangles)
+    : Offsets(pointCount + 1, 0)
+  {
+    for (const Triangle& tri : triangles)
+    {
+      for (vtkIdType v : tri)
+      {
+        ++this->Offsets[v + 1];
+      }
+    }
+    for (std::size_t v = 0; v < pointCount; ++v)
+    {
+      this->Offsets[v + 1] += this->Offsets[v];
+    }
+    this->Triangles.resize(this->Offsets[pointCount]);
+    std::vector<std::size_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      for (vtkIdType v : triangles[t])
+      {
+        this->Triangles[fill[v]++] = static_cast<int>(t);
+      }
+    }
+  }
+};
+
+// On the boundary: some edge at v belongs to one triangle only.
+bool OnBoundary(vtkIdType v, const Stars& stars, const std::vector<Triangle>& triangles)
+{
+  std::vector<vtkIdType> neighbours;
+  for (std::size_t k = stars.Offsets[v]; k < stars.Offsets[v + 1]; ++k)
+  {
+    for (vtkIdType w : triangles[stars.Triangles[k]])
+    {
+      if (w != v)
+      {
+        neighbours.push_back(w);
+      }
+    }
+  }
+  std::sort(neighbours.begin(), neighbours.end());
+  for (std::size_t k = 0; k < neighbours.size();)
+  {
+    std::size_t same = k;
+    while (same < neighbours.size() && neighbours[same] == neighbours[k])
+    {
+      ++same;
+    }
+    if (same - k == 1)
+    {
+      return true;
+    }
+    k = same;
+  }
+  return false;
+}
+
+TransitionResult Failure(const std::string& error)
+{
+  TransitionResult result;
+  result.Error = error;
+  return result;
+}
+
+} // namespace
+
+TransitionResult MorphTransition(
+  std::vector<Point3>& points, const std::vector<Triangle>& triangles, const TransitionParameters& parameters)
+{
+  const std::vector<vtkIdType>& contour = parameters.Contour;
+  if (contour.size() < 3)
+  {
+    return Failure("The cut contour has fewer than three vertices; split the surface first (vtkSplitByPlane).");
+  }
+  if (parameters.Centerline.size() < 2)
+  {
+    return Failure("The centerline into the part has fewer than two points; connect a centerline.");
+  }
+  if (!std::isfinite(parameters.TransitionLength) || !(parameters.TransitionLength > 0.0))
+  {
+    return Failure("TransitionLength must be positive; set it to the length over which the device blends back into "
+                   "the vessel, for example one vessel diameter.");
+  }
+  TransitionResult result;
+  Point3 center = Point3::Zero();
+  for (vtkIdType v : contour)
+  {
+    center += points[v];
+  }
+  center /= static_cast<double>(contour.size());
+  Point3 newell = Point3::Zero();
+  for (std::size_t k = 0; k < contour.size(); ++k)
+  {
+    newell += (points[contour[k]] - center).cross(points[contour[(k + 1) % contour.size()]] - center);
+  }
+  Point3 normal = newell.normalized();
+
+  // c2, TransitionLength along the centerline from c1.
+  const std::vector<Point3>& line = parameters.Centerline;
+  const std::vector<double> arc = ArcLengths(line);
+  const PolylineLocation atCut = ClosestPointOnPolyline(line, center);
+  const double end = atCut.Abscissa + parameters.TransitionLength;
+  if (end >= arc.back())
+  {
+    std::ostringstream message;
+    message << "The transition of length " << parameters.TransitionLength
+            << " reaches an opening of the vessel from this cut (only " << arc.back() - atCut.Abscissa
+            << " of centerline is left); shorten TransitionLength or move the cut.";
+    return Failure(message.str());
+  }
+  const PolylineLocation atSecond = LocateAbscissa(line, arc, end);
+  if (normal.dot(atSecond.Point - center) < 0.0)
+  {
+    normal = -normal;
+  }
+  double radius = parameters.Radius;
+  if (!(radius > 0.0))
+  {
+    radius = 0.0;
+    for (vtkIdType v : contour)
+    {
+      radius += (points[v] - center).norm();
+    }
+    radius /= static_cast<double>(contour.size());
+  }
+
+  // Plane 2: least section area through the wall vertex nearest to c2,
+  // starting square to the centerline there.
+  const Stars stars(points.size(), triangles);
+  vtkIdType nearest = -1;
+  double nearest2 = 1e300;
+  for (std::size_t v = 0; v < points.size(); ++v)
+  {
+    if (stars.Offsets[v + 1] > stars.Offsets[v])
+    {
+      const double d2 = (points[v] - atSecond.Point).squaredNorm();
+      if (d2 < nearest2)
+      {
+        nearest2 = d2;
+        nearest = static_cast<vtkIdType>(v);
+      }
+    }
+  }
+  const std::size_t segment = std::min(atSecond.Segment, line.size() - 2);
+  const Point3 tangent = (line[segment + 1] - line[segment]).normalized();
+  TriangleSurface part;
+  part.Points = points;
+  part.Triangles = triangles;
+  const SectionNormal second = MinimizeSectionArea(part, nearest, tangent);
+  if (!std::isfinite(second.Area))
+  {
+    return Failure("No plane across the vessel was found where the transition ends; change TransitionLength.");
+  }
+  Point3 secondNormal = second.Normal;
+  if (secondNormal.dot(tangent) < 0.0)
+  {
+    secondNormal = -secondNormal;
+  }
+  const Point3 secondPoint = points[nearest];
+  std::cerr << "c2 " << atSecond.Point.transpose() << " q2 " << secondPoint.transpose() << " n2 " << secondNormal.transpose() << " tangent " << tangent.transpose() << " dist " << (secondPoint - atSecond.Point).norm() << " area " << second.Area << " init " << second.InitialArea << "\n";
+
+  // The transition: every vertex reached from the contour before plane 2.
+  std::vector<char> state(points.size(), 0); // 1 contour, 2 transition
+  std::vector<vtkIdType> front;
+  for (vtkIdType v : contour)
+  {
+    state[v] = 1;
+    front.push_back(v);
+  }
+  std::vector<vtkIdType> transition;
+  while (!front.empty())
+  {
+    const vtkIdType v = front.back();
+    front.pop_back();
+    for (std::size_t k = stars.Offsets[v]; k < stars.Offsets[v + 1]; ++k)
+    {
+      for (vtkIdType w : triangles[stars.Triangles[k]])
+      {
+        if (state[w] == 0 && secondNormal.dot(points[w] - secondPoint) < 0.0)
+        {
+          if (OnBoundary(w, stars, triangles))
+          {
+            return Failure("The transition reaches an opening of the surface (or a side branch's end) before its "
+                           "second plane; shorten TransitionLength or move the cut.");
+          }
+          state[w] = 2;
+          transition.push_back(w);
+          front.push_back(w);
+        }
+      }
+    }
+  }
+
+  // The contour onto its circle, exactly in plane 1.
+  for (vtkIdType v : contour)
+  {
+    Point3 d = points[v] - center;
+    d -= normal * normal.dot(d);
+    points[v] = center + radius * d.normalized();
+  }
+  // Blend: w = 0 on plane 1 (the tube), 1 on plane 2 (the patient), linear
+  // in the distances to the two planes so that both ends hold exactly.
+  const double lo = std::max(0.0, atCut.Abscissa - 2.0 * radius), hi = end + 2.0 * radius;
+  std::vector<Point3> nearby;
+  for (std::size_t k = 0; k < line.size(); ++k)
+  {
+    if (arc[k] >= lo && arc[k] <= hi)
+    {
+      nearby.push_back(line[k]);
+    }
+  }
+  if (nearby.size() < 2)
+  {
+    nearby = line;
+  }
+  std::vector<Point3> blended(transition.size());
+  for (std::size_t k = 0; k < transition.size(); ++k)
+  {
+    const Point3& p = points[transition[k]];
+    const double d1 = std::max(0.0, normal.dot(p - center));
+    const double d2 = std::max(0.0, -secondNormal.dot(p - secondPoint));
+    const double w = d1 + d2 > 0.0 ? d1 / (d1 + d2) : 1.0;
+    const Point3 onAxis = ClosestPointOnPolyline(nearby, p).Point;
+    const Point3 out = p - onAxis;
+    blended[k] = out.norm() > 0.0 ? Point3(w * p + (1.0 - w) * (onAxis + radius * out.normalized())) : p;
+  }
+  for (std::size_t k = 0; k < transition.size(); ++k)
+  {
+    points[transition[k]] = blended[k];
+  }
+
+  result.FirstCenter = center;
+  result.FirstNormal = normal;
+  result.Radius = radius;
+  result.SecondPoint = secondPoint;
+  result.SecondNormal = secondNormal;
+  result.Moved = contour;
+  result.Moved.insert(result.Moved.end(), transition.begin(), transition.end());
+  return result;
+}
+
+} // namespace vi

@@ -1,0 +1,44 @@
+// The transition of section 5.2: a cut contour made circular, and the wall
+// beyond it blended from that circle back to the patient's shape over a
+// transition length, ending at a second plane of least section area.
+#ifndef viTransitionMorph_h
+#define viTransitionMorph_h
+
+#include "VirtualInterventionFiltersModule.h"
+#include "viTriangleSurface.h"
+
+#include <string>
+#include <vector>
+
+namespace vi
+{
+
+struct TransitionParameters
+{
+  std::vector<vtkIdType> Contour; // the cut contour, a closed loop of vertex ids on one plane
+  // The centerline from the cut into the part being morphed (its first
+  // point near the contour's centroid).
+  std::vector<Point3> Centerline;
+  double Radius = 0.0;           // <= 0: the contour's mean distance from its centroid
+  double TransitionLength = 0.0; // along the centerline; > 0
+};
+
+struct TransitionResult
+{
+  std::string Error;
+  Point3 FirstCenter = Point3::Zero(); // c1, the circle's centre on plane 1
+  Point3 FirstNormal = Point3::UnitZ(); // into the part
+  double Radius = 0.0;
+  Point3 SecondPoint = Point3::Zero(); // a vertex on plane 2
+  Point3 SecondNormal = Point3::UnitZ(); // into the part
+  std::vector<vtkIdType> Moved;        // the contour's vertices and every vertex blended
+};
+
+// Moves the vertices of `points` that `triangles` (the part) reaches from
+// the contour before plane 2; no other vertex changes.
+VIRTUALINTERVENTIONFILTERS_EXPORT TransitionResult MorphTransition(
+  std::vector<Point3>& points, const std::vector<Triangle>& triangles, const TransitionParameters& parameters);
+
+} // namespace vi
+
+#endif

@@ -1,0 +1,374 @@
+#include "viTubularStent.h"
+
+#include "viBridgeTube.h"
+#include "viPlaneSplit.h"
+#include "viTransitionMorph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace vi
+{
+namespace
+{
+
+TubularStentResult Failure(const std::string& error)
+{
+  TubularStentResult result;
+  result.Error = error;
+  return result;
+}
+
+// The path that holds both points (each within two local radii of it),
+// nearest overall; -1 with an error otherwise.
+int ChoosePath(const std::vector<CenterlinePath>& paths, const Point3& a, const Point3& b, std::string& error)
+{
+  int best = -1;
+  double bestDistance = 1e300;
+  bool aNear = false, bNear = false;
+  for (std::size_t p = 0; p < paths.size(); ++p)
+  {
+    if (paths[p].Points.size() < 2)
+    {
+      continue;
+    }
+    const PolylineLocation la = ClosestPointOnPolyline(paths[p].Points, a);
+    const PolylineLocation lb = ClosestPointOnPolyline(paths[p].Points, b);
+    const bool nearA = la.Distance <= 2.0 * InterpolateAt(paths[p].Radii, la);
+    const bool nearB = lb.Distance <= 2.0 * InterpolateAt(paths[p].Radii, lb);
+    aNear = aNear || nearA;
+    bNear = bNear || nearB;
+    if (nearA && nearB && la.Distance + lb.Distance < bestDistance)
+    {
+      bestDistance = la.Distance + lb.Distance;
+      best = static_cast<int>(p);
+    }
+  }
+  if (best < 0)
+  {
+    if (!aNear || !bNear)
+    {
+      error = std::string(!aNear ? "ProximalPoint" : "DistalPoint") +
+        " is more than two vessel radii from every centerline path; place it in the vessel to be stented.";
+    }
+    else
+    {
+      error = "ProximalPoint and DistalPoint lie on different vessel paths (no path from the inlet to an outlet "
+              "passes both); place both on one vessel.";
+    }
+  }
+  return best;
+}
+
+// The triangles of one side of a split, to edit further in the same index
+// space, with the input triangle each came from.
+TriangleSurface SideOf(const PlaneSplitResult& split, unsigned char side, const std::vector<vtkIdType>& sourceOfInput,
+  std::vector<vtkIdType>& source)
+{
+  TriangleSurface part;
+  part.Points = split.Points;
+  source.clear();
+  for (std::size_t t = 0; t < split.Triangles.size(); ++t)
+  {
+    if (split.Side[t] == side)
+    {
+      part.Triangles.push_back(split.Triangles[t]);
+      source.push_back(sourceOfInput.empty() ? split.SourceTriangle[t] : sourceOfInput[split.SourceTriangle[t]]);
+    }
+  }
+  return part;
+}
+
+// The contour ordered as the part's triangles run along it: the part uses
+// the directed edges loop[k] -> loop[k + 1], as at an opening.
+std::vector<vtkIdType> OrientedLike(const std::vector<vtkIdType>& loop, const std::vector<Triangle>& part)
+{
+  const vtkIdType a = loop[0], b = loop[1];
+  for (const Triangle& tri : part)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (tri[k] == b && tri[(k + 1) % 3] == a)
+      {
+        return std::vector<vtkIdType>(loop.rbegin(), loop.rend());
+      }
+      if (tri[k] == a && tri[(k + 1) % 3] == b)
+      {
+        return loop;
+      }
+    }
+  }
+  return loop;
+}
+
+double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+{
+  Point3 center = Point3::Zero();
+  for (vtkIdType v : loop)
+  {
+    center += points[v];
+  }
+  center /= static_cast<double>(loop.size());
+  double radius = 0.0;
+  for (vtkIdType v : loop)
+  {
+    radius += (points[v] - center).norm();
+  }
+  return radius / static_cast<double>(loop.size());
+}
+
+// Boundary edges of a set of triangles.
+std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+  for (const Triangle& tri : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = tri[k], b = tri[(k + 1) % 3];
+      ++edges[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  std::size_t boundary = 0;
+  for (const auto& edge : edges)
+  {
+    boundary += edge.second == 1;
+  }
+  return boundary;
+}
+
+} // namespace
+
+TubularStentResult PlaceTubularStent(
+  const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters)
+{
+  auto progress = [&](double value) {
+    if (parameters.Progress)
+    {
+      parameters.Progress(value);
+    }
+  };
+  if (!parameters.ProximalPoint.allFinite() || !parameters.DistalPoint.allFinite() ||
+    !std::isfinite(parameters.StentRadius) || !std::isfinite(parameters.TransitionLength))
+  {
+    return Failure("ProximalPoint, DistalPoint, StentRadius and TransitionLength must be finite.");
+  }
+  std::string error;
+  const int pathIndex = ChoosePath(centerlines, parameters.ProximalPoint, parameters.DistalPoint, error);
+  if (pathIndex < 0)
+  {
+    return Failure(error);
+  }
+  const CenterlinePath& path = centerlines[pathIndex];
+  const std::vector<double> arc = ArcLengths(path.Points);
+  PolylineLocation proximal = ClosestPointOnPolyline(path.Points, parameters.ProximalPoint);
+  PolylineLocation distal = ClosestPointOnPolyline(path.Points, parameters.DistalPoint);
+  if (proximal.Abscissa > distal.Abscissa)
+  {
+    std::swap(proximal, distal); // the centerline's direction decides which end is upstream
+  }
+  const double radiusAtProximal = InterpolateAt(path.Radii, proximal);
+  const double radiusAtDistal = InterpolateAt(path.Radii, distal);
+  if (distal.Abscissa - proximal.Abscissa < radiusAtProximal + radiusAtDistal)
+  {
+    std::ostringstream message;
+    message << "ProximalPoint and DistalPoint are only " << distal.Abscissa - proximal.Abscissa
+            << " apart along the centerline; their cuts and transitions would overlap: place them at least "
+            << radiusAtProximal + radiusAtDistal << " apart.";
+    return Failure(message.str());
+  }
+  const std::vector<Point3> tangents = Tangents(path.Points);
+  auto tangentAt = [&](const PolylineLocation& at) {
+    const std::size_t next = std::min(at.Segment + 1, path.Points.size() - 1);
+    return Point3(((1.0 - at.T) * tangents[at.Segment] + at.T * tangents[next]).normalized());
+  };
+
+  // Two cuts: upstream part | diseased segment | downstream part.
+  PlaneSplitParameters cut;
+  cut.Origin = proximal.Point;
+  cut.Normal = tangentAt(proximal);
+  cut.RadiusHint = radiusAtProximal;
+  const PlaneSplitResult first = SplitByPlane(surface, cut);
+  if (!first.Error.empty())
+  {
+    return Failure("At ProximalPoint: " + first.Error);
+  }
+  progress(0.2);
+  std::vector<vtkIdType> upstreamSource, restSource, diseasedSource, downstreamSource;
+  const TriangleSurface upstream = SideOf(first, 0, {}, upstreamSource);
+  const TriangleSurface rest = SideOf(first, 1, {}, restSource);
+  cut.Origin = distal.Point;
+  cut.Normal = tangentAt(distal);
+  cut.RadiusHint = radiusAtDistal;
+  const PlaneSplitResult second = SplitByPlane(rest, cut);
+  if (!second.Error.empty())
+  {
+    return Failure("At DistalPoint: " + second.Error);
+  }
+  progress(0.4);
+  const TriangleSurface diseased = SideOf(second, 0, restSource, diseasedSource);
+  TriangleSurface downstream = SideOf(second, 1, restSource, downstreamSource);
+  if (CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size())
+  {
+    return Failure("The segment between ProximalPoint and DistalPoint has another opening (a side branch, or an end "
+                   "of the vessel); a tubular stent would close it: move the points, or use a side-branch stent.");
+  }
+  // The second cut must lie wholly beyond the first.
+  for (vtkIdType v : second.Contour)
+  {
+    if (first.Normal.dot(second.Points[v] - first.PlanePoint) <= 0.0)
+    {
+      return Failure("The cuts at ProximalPoint and DistalPoint cross each other; move the points further apart.");
+    }
+  }
+
+  TubularStentResult result;
+  static_cast<EditedSurface&>(result).Points = second.Points;
+  result.Inserted = first.Inserted;
+  result.Inserted.insert(result.Inserted.end(), second.Inserted.begin(), second.Inserted.end());
+  std::vector<Point3>& points = result.Points;
+
+  const double proximalContourRadius = MeanRadius(points, first.Contour);
+  const double distalContourRadius = MeanRadius(points, second.Contour);
+  if (parameters.StentRadius > 0.0 &&
+    (parameters.StentRadius > 2.5 * std::max(proximalContourRadius, distalContourRadius) ||
+      parameters.StentRadius < 0.25 * std::min(proximalContourRadius, distalContourRadius)))
+  {
+    std::ostringstream message;
+    message << "StentRadius " << parameters.StentRadius << " is far from the vessel's radii at the cuts ("
+            << proximalContourRadius << " and " << distalContourRadius
+            << "); the device would leave the lumen's neighbourhood: give a radius near theirs, or 0 to keep them.";
+    return Failure(message.str());
+  }
+
+  // Morph both sides, each into its own part, away from the gap.
+  auto centerlineFrom = [&](double abscissa, bool forward) {
+    std::vector<Point3> line{ LocateAbscissa(path.Points, arc, abscissa).Point };
+    if (forward)
+    {
+      for (std::size_t k = 0; k < path.Points.size(); ++k)
+      {
+        if (arc[k] > abscissa)
+        {
+          line.push_back(path.Points[k]);
+        }
+      }
+    }
+    else
+    {
+      for (std::size_t k = path.Points.size(); k-- > 0;)
+      {
+        if (arc[k] < abscissa)
+        {
+          line.push_back(path.Points[k]);
+        }
+      }
+    }
+    return line;
+  };
+  TransitionParameters morph;
+  morph.Radius = parameters.StentRadius;
+  morph.Contour = first.Contour;
+  morph.Centerline = centerlineFrom(proximal.Abscissa, false);
+  morph.TransitionLength = parameters.TransitionLength > 0.0 ? parameters.TransitionLength : 2.0 * proximalContourRadius;
+  const TransitionResult upstreamMorph = MorphTransition(points, upstream.Triangles, morph);
+  if (!upstreamMorph.Error.empty())
+  {
+    return Failure("Upstream of the stent: " + upstreamMorph.Error);
+  }
+  morph.Contour = second.Contour;
+  morph.Centerline = centerlineFrom(distal.Abscissa, true);
+  morph.TransitionLength = parameters.TransitionLength > 0.0 ? parameters.TransitionLength : 2.0 * distalContourRadius;
+  const TransitionResult downstreamMorph = MorphTransition(points, downstream.Triangles, morph);
+  if (!downstreamMorph.Error.empty())
+  {
+    return Failure("Downstream of the stent: " + downstreamMorph.Error);
+  }
+  progress(0.6);
+
+  // The device along the centerline of the removed segment.
+  BridgeParameters bridge;
+  bridge.First = OrientedLike(first.Contour, upstream.Triangles);
+  bridge.Second = OrientedLike(second.Contour, downstream.Triangles);
+  for (std::size_t k = 0; k < path.Points.size(); ++k)
+  {
+    if (arc[k] > proximal.Abscissa && arc[k] < distal.Abscissa)
+    {
+      bridge.Axis.push_back(path.Points[k]);
+    }
+  }
+  bridge.Axis.insert(bridge.Axis.begin(), upstreamMorph.FirstCenter);
+  bridge.Axis.push_back(downstreamMorph.FirstCenter);
+  bridge.FirstRadius = upstreamMorph.Radius;
+  bridge.SecondRadius = downstreamMorph.Radius;
+  bridge.FirstCenter = upstreamMorph.FirstCenter;
+  bridge.FirstNormal = upstreamMorph.FirstNormal;
+  bridge.SecondCenter = downstreamMorph.FirstCenter;
+  bridge.SecondNormal = downstreamMorph.FirstNormal;
+  const BridgeResult tube = BuildBridgeTube(result, bridge);
+  if (!tube.Error.empty())
+  {
+    return Failure(tube.Error);
+  }
+  progress(0.8);
+
+  // One surface: both parts, then the tube.
+  std::vector<char> moved(points.size(), 0);
+  for (const TransitionResult* side : { &upstreamMorph, &downstreamMorph })
+  {
+    for (vtkIdType v : side->Moved)
+    {
+      moved[v] = 1;
+    }
+  }
+  result.ProximalTransitionPoints = upstreamMorph.Moved;
+  result.DistalTransitionPoints = downstreamMorph.Moved;
+  const vtkIdType deviceCellData = upstreamSource.empty() ? -1 : upstreamSource[0];
+  auto addPart = [&](const TriangleSurface& part, const std::vector<vtkIdType>& source) {
+    for (std::size_t t = 0; t < part.Triangles.size(); ++t)
+    {
+      const Triangle& tri = part.Triangles[t];
+      result.Triangles.push_back(tri);
+      result.SourceTriangle.push_back(source[t]);
+      result.CellDataFrom.push_back(source[t]);
+      result.Region.push_back(moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? 1 : 0);
+    }
+  };
+  addPart(upstream, upstreamSource);
+  addPart(downstream, downstreamSource);
+  // A tube triangle takes the cell data of a wall triangle at the upstream cut.
+  vtkIdType wallAtCut = deviceCellData;
+  for (std::size_t t = 0; t < upstream.Triangles.size(); ++t)
+  {
+    const Triangle& tri = upstream.Triangles[t];
+    if (moved[tri[0]] || moved[tri[1]] || moved[tri[2]])
+    {
+      wallAtCut = upstreamSource[t];
+      break;
+    }
+  }
+  for (const Triangle& tri : tube.Triangles)
+  {
+    result.Triangles.push_back(tri);
+    result.SourceTriangle.push_back(-1);
+    result.CellDataFrom.push_back(wallAtCut);
+    result.Region.push_back(2);
+  }
+  result.DeviceAxis = tube.Axis;
+  result.DeviceRadii = tube.Radii;
+  result.DevicePoints = tube.NewPoints;
+  result.ProximalContour = bridge.First;
+  result.DistalContour = bridge.Second;
+  result.ProximalEndPoint = upstreamMorph.SecondPoint;
+  result.ProximalEndNormal = upstreamMorph.SecondNormal;
+  result.DistalEndPoint = downstreamMorph.SecondPoint;
+  result.DistalEndNormal = downstreamMorph.SecondNormal;
+  result.ProximalRadius = upstreamMorph.Radius;
+  result.DistalRadius = downstreamMorph.Radius;
+  progress(1.0);
+  return result;
+}
+
+} // namespace vi

@@ -1,0 +1,97 @@
+#include "vtkVirtualStent.h"
+
+#include "viFilterInput.h"
+#include "viTubularStent.h"
+
+#include <vtkCellData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+vtkStandardNewMacro(vtkVirtualStent);
+
+vtkVirtualStent::vtkVirtualStent()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(1);
+}
+
+void vtkVirtualStent::SetCenterlineConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkVirtualStent::SetCenterlineData(vtkPolyData* centerline)
+{
+  this->SetInputData(1, centerline);
+}
+
+int vtkVirtualStent::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkVirtualStent::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+
+  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
+  if (!triangles)
+  {
+    return 1;
+  }
+  const std::vector<vi::CenterlinePath> paths = vi::CenterlinePathsOrError(this, triangles, centerline);
+  if (paths.empty())
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.2);
+  vi::TubularStentParameters parameters;
+  parameters.ProximalPoint = vi::Point3(this->ProximalPoint[0], this->ProximalPoint[1], this->ProximalPoint[2]);
+  parameters.DistalPoint = vi::Point3(this->DistalPoint[0], this->DistalPoint[1], this->DistalPoint[2]);
+  parameters.StentRadius = this->StentRadius;
+  parameters.TransitionLength = this->TransitionLength;
+  parameters.Progress = [this](double progress) { this->UpdateProgress(0.2 + 0.7 * progress); };
+  const vi::TubularStentResult stent = vi::PlaceTubularStent(vi::ToTriangleSurface(triangles), paths, parameters);
+  if (!stent.Error.empty())
+  {
+    vtkErrorMacro(<< stent.Error);
+    return 1;
+  }
+
+  vtkSmartPointer<vtkPolyData> surface =
+    vi::MakeSurfacePart(triangles, stent, std::vector<char>(stent.Triangles.size(), 1));
+  auto regions = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  regions->SetName("InterventionRegion");
+  regions->SetNumberOfTuples(static_cast<vtkIdType>(stent.Region.size()));
+  for (std::size_t t = 0; t < stent.Region.size(); ++t)
+  {
+    regions->SetValue(static_cast<vtkIdType>(t), stent.Region[t]);
+  }
+  surface->GetCellData()->AddArray(regions);
+  output->ShallowCopy(surface);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkVirtualStent::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ProximalPoint: " << this->ProximalPoint[0] << ", " << this->ProximalPoint[1] << ", "
+     << this->ProximalPoint[2] << "\n";
+  os << indent << "DistalPoint: " << this->DistalPoint[0] << ", " << this->DistalPoint[1] << ", "
+     << this->DistalPoint[2] << "\n";
+  os << indent << "StentRadius: " << this->StentRadius << "\n";
+  os << indent << "TransitionLength: " << this->TransitionLength << "\n";
+}

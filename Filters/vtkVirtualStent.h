@@ -1,0 +1,98 @@
+/**
+ * @class   vtkVirtualStent
+ * @brief   a tubular stent or stent graft put into a vessel surface
+ *
+ * vtkVirtualStent does case 1 of the paper (section 5.4) in one filter: it
+ * splits the vessel at ProximalPoint and DistalPoint (vtkSplitByPlane's
+ * core, planes of least section area), removes the diseased segment between
+ * them, makes both cut contours circular and blends them back into the
+ * vessel over TransitionLength (vtkMorphTransition's core), and bridges the
+ * gap with the device tube along the centerline of the removed segment
+ * (vtkBridgeTube's core). Everything outside the two transitions keeps its
+ * coordinates bit for bit.
+ *
+ * Port 1 takes a centerline (VMTK's or vtkVesselCenterline's); without one,
+ * vtkVesselCenterline computes it. The two points are projected onto one
+ * centerline path, and the path's direction decides which is upstream, so
+ * they can be given in either order.
+ *
+ * StentRadius <= 0 keeps each contour's radius, varying linearly along the
+ * device; > 0 is the device radius (for example to open a coarctation).
+ * TransitionLength <= 0 takes one vessel diameter at each end.
+ *
+ * The output carries the input's point and cell data (interpolated on new
+ * points), vtkOriginalPointIds and vtkOriginalCellIds (-1 on new ones), and
+ * the cell array InterventionRegion: 0 untouched wall, 1 transition, 2
+ * device.
+ *
+ * Bad input gets one error and an empty output: points on different vessel
+ * paths or far from every vessel, points so close that the cuts overlap, a
+ * transition that reaches an opening, a segment with a side branch, a
+ * device radius far from the vessel's, a radius that makes the tube cut
+ * into itself.
+ */
+#ifndef vtkVirtualStent_h
+#define vtkVirtualStent_h
+
+#include "VirtualInterventionFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class VIRTUALINTERVENTIONFILTERS_EXPORT vtkVirtualStent : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkVirtualStent* New();
+  vtkTypeMacro(vtkVirtualStent, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The ends of the diseased segment, on or in the vessel (default 0, 0, 0).
+   */
+  vtkSetVector3Macro(ProximalPoint, double);
+  vtkGetVector3Macro(ProximalPoint, double);
+  vtkSetVector3Macro(DistalPoint, double);
+  vtkGetVector3Macro(DistalPoint, double);
+  ///@}
+
+  ///@{
+  /**
+   * Device radius (default 0: each end keeps its contour's radius).
+   */
+  vtkSetMacro(StentRadius, double);
+  vtkGetMacro(StentRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Length of each transition along the centerline (default 0: one vessel
+   * diameter).
+   */
+  vtkSetMacro(TransitionLength, double);
+  vtkGetMacro(TransitionLength, double);
+  ///@}
+
+  /**
+   * An optional centerline on port 1.
+   */
+  void SetCenterlineConnection(vtkAlgorithmOutput* output);
+  void SetCenterlineData(vtkPolyData* centerline);
+
+protected:
+  vtkVirtualStent();
+  ~vtkVirtualStent() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double ProximalPoint[3] = { 0.0, 0.0, 0.0 };
+  double DistalPoint[3] = { 0.0, 0.0, 0.0 };
+  double StentRadius = 0.0;
+  double TransitionLength = 0.0;
+
+private:
+  vtkVirtualStent(const vtkVirtualStent&) = delete;
+  void operator=(const vtkVirtualStent&) = delete;
+};
+
+#endif

@@ -1,0 +1,342 @@
+// vtkVirtualStent and its cores (morph, bridge) on the ThoracicAneurysm,
+// Coarctation and CoronaryStenosis phantoms and on both real meshes: one
+// watertight manifold without self-intersections, openings and every vertex
+// outside the transitions bit for bit, circles on the cut planes, a round
+// device of good triangles, a TetGen volume mesh; the coarctation opened to
+// the device's area; bad input.
+#include "viBoundaryLoops.h"
+#include "viCenterlineGeometry.h"
+#include "viMeshIntegrity.h"
+#include "viOpenings.h"
+#include "viPlaneSplit.h"
+#include "viTestUtilities.h"
+#include "viTriangleSurface.h"
+#include "viTubularStent.h"
+
+#include <vtkVesselCenterline.h>
+#include <vtkVesselPhantomSource.h>
+#include <vtkVirtualStent.h>
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPLYWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+struct StentCase
+{
+  std::string Name;
+  vtkSmartPointer<vtkPolyData> Surface;
+  vtkSmartPointer<vtkPolyData> Centerlines;
+  vi::Point3 Proximal, Distal;
+  double StentRadius = 0.0;
+  double TransitionLength = 0.0;
+};
+
+vi::Point3 Landmark(vtkPolyData* surface, const char* name)
+{
+  double p[3];
+  surface->GetFieldData()->GetArray(name)->GetTuple(0, p);
+  return vi::Point3(p[0], p[1], p[2]);
+}
+
+StentCase PhantomCase(int model, double stentRadius = 0.0)
+{
+  const vitest::Phantom phantom = vitest::MakePhantom(model);
+  StentCase c;
+  c.Name = vitest::ModelName(model);
+  c.Surface = phantom.Surface;
+  c.Centerlines = phantom.Centerlines;
+  c.Proximal = Landmark(phantom.Surface, "ProximalPoint");
+  c.Distal = Landmark(phantom.Surface, "DistalPoint");
+  c.StentRadius = stentRadius;
+  return c;
+}
+
+// Where the first two paths part: the first point of path 0 more than a
+// radius from path 1.
+double PartingAbscissa(const std::vector<vi::CenterlinePath>& paths)
+{
+  const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
+  for (std::size_t k = 0; k < paths[0].Points.size(); ++k)
+  {
+    if (vi::ClosestPointOnPolyline(paths[1].Points, paths[0].Points[k]).Distance > paths[0].Radii[k])
+    {
+      return arc[k];
+    }
+  }
+  return arc.back();
+}
+
+StentCase RealCase(const std::string& name)
+{
+  StentCase c;
+  c.Name = name;
+  if (name == "thoracic")
+  {
+    // The descending aorta: from the inlet at its upper end to where the
+    // paths part, a stent in the middle third.
+    c.Surface = vitest::ReadTestSurface("thoracic_aorta_arch.vtp");
+    c.Centerlines = vitest::ReadTestSurface("thoracic_aorta_arch_centerlines.vtp");
+  }
+  else
+  {
+    // The infrarenal aorta, above the iliac bifurcation.
+    c.Surface = vitest::ReadTestSurface("abdominal_aorta_open_ends.stl");
+    vtkNew<vtkVesselCenterline> centerline;
+    centerline->SetInputData(c.Surface);
+    centerline->Update();
+    c.Centerlines = centerline->GetOutput();
+  }
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(c.Centerlines);
+  const double parting = PartingAbscissa(paths);
+  const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
+  c.Proximal = vi::LocateAbscissa(paths[0].Points, arc, 0.35 * parting).Point;
+  c.Distal = vi::LocateAbscissa(paths[0].Points, arc, 0.6 * parting).Point;
+  std::cout << name << ": paths part at " << parting << " of " << arc.back() << "\n";
+  return c;
+}
+
+vi::Point3 PointOf(vtkPolyData* data, vtkIdType id)
+{
+  double p[3];
+  data->GetPoint(id, p);
+  return vi::Point3(p[0], p[1], p[2]);
+}
+
+bool SameBits(const vi::Point3& a, const vi::Point3& b)
+{
+  return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
+}
+
+double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& c)
+{
+  auto angle = [](const vi::Point3& p, const vi::Point3& q, const vi::Point3& r) {
+    return std::acos(std::clamp((q - p).normalized().dot((r - p).normalized()), -1.0, 1.0)) * 180.0 / Pi;
+  };
+  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
+}
+
+// TetGen meshes the closed surface without complaint.
+bool TetGenMeshes(vtkPolyData* surface, const std::string& name)
+{
+  const vi::OpeningsResult openings = vi::FindOpenings(surface);
+  vtkSmartPointer<vtkPolyData> closed = vi::CloseOpenings(surface, openings);
+  const std::filesystem::path directory = std::filesystem::temp_directory_path() / ("vi_tetgen_" + name);
+  std::filesystem::create_directories(directory);
+  // Debian's TetGen reads ASCII PLY (its binary STL reader aborts).
+  const std::string file = (directory / "surface.ply").string();
+  vtkNew<vtkPLYWriter> writer;
+  writer->SetInputData(closed);
+  writer->SetFileName(file.c_str());
+  writer->SetFileTypeToASCII();
+  writer->Write();
+  const std::string command = "tetgen -pq1.414 -Q " + file + " > " + (directory / "log.txt").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return status == 0 && std::filesystem::exists(directory / "surface.1.ele");
+}
+
+struct Checked
+{
+  vi::TubularStentResult Stent;
+  vtkSmartPointer<vtkPolyData> Output;
+};
+
+Checked RunAndCheck(const StentCase& c)
+{
+  SCOPED_TRACE(c.Name);
+  Checked checked;
+  const vi::TriangleSurface input = vi::ToTriangleSurface(c.Surface);
+  vi::TubularStentParameters parameters;
+  parameters.ProximalPoint = c.Proximal;
+  parameters.DistalPoint = c.Distal;
+  parameters.StentRadius = c.StentRadius;
+  parameters.TransitionLength = c.TransitionLength;
+  checked.Stent = vi::PlaceTubularStent(input, vi::ReadCenterlinePaths(c.Centerlines), parameters);
+  const vi::TubularStentResult& stent = checked.Stent;
+  EXPECT_TRUE(stent.Error.empty()) << stent.Error;
+  if (!stent.Error.empty())
+  {
+    return checked;
+  }
+  vtkSmartPointer<vtkPolyData> output = vi::MakeSurfacePart(c.Surface, stent, std::vector<char>(stent.Triangles.size(), 1));
+  checked.Output = output;
+
+  // One connected, watertight-where-the-input-was manifold.
+  const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(output);
+  EXPECT_EQ(report.NumberOfNonManifoldEdges, 0);
+  EXPECT_EQ(report.NumberOfSelfIntersections, 0);
+  EXPECT_EQ(report.NumberOfDegenerateTriangles, 0);
+  EXPECT_EQ(report.NumberOfConnectedComponents, 1);
+  EXPECT_TRUE(report.IsConsistentlyOriented());
+  const std::vector<vi::BoundaryLoop> inputLoops = vi::ExtractBoundaryLoops(c.Surface);
+  const std::vector<vi::BoundaryLoop> outputLoops = vi::ExtractBoundaryLoops(output);
+  EXPECT_EQ(outputLoops.size(), inputLoops.size());
+  auto* originalIds = vtkIdTypeArray::SafeDownCast(output->GetPointData()->GetArray("vtkOriginalPointIds"));
+  std::set<std::set<vtkIdType>> inputLoopSets;
+  for (const vi::BoundaryLoop& loop : inputLoops)
+  {
+    inputLoopSets.insert(std::set<vtkIdType>(loop.PointIds.begin(), loop.PointIds.end()));
+  }
+  for (const vi::BoundaryLoop& loop : outputLoops)
+  {
+    std::set<vtkIdType> originals;
+    for (vtkIdType v : loop.PointIds)
+    {
+      const vtkIdType original = originalIds->GetValue(v);
+      originals.insert(original);
+      EXPECT_GE(original, 0);
+      if (original >= 0)
+      {
+        EXPECT_TRUE(SameBits(PointOf(output, v), PointOf(c.Surface, original)));
+      }
+    }
+    EXPECT_TRUE(inputLoopSets.count(originals)) << "an opening changed";
+  }
+
+  // Outside the transitions and the device, every vertex bit for bit; no
+  // transition vertex was on or beyond its plane 2.
+  std::set<vtkIdType> edited(stent.ProximalTransitionPoints.begin(), stent.ProximalTransitionPoints.end());
+  edited.insert(stent.DistalTransitionPoints.begin(), stent.DistalTransitionPoints.end());
+  const vtkIdType inputCount = c.Surface->GetNumberOfPoints();
+  for (vtkIdType v = 0; v < output->GetNumberOfPoints(); ++v)
+  {
+    const vtkIdType original = originalIds->GetValue(v);
+    if (original >= 0 && !edited.count(original))
+    {
+      EXPECT_TRUE(SameBits(PointOf(output, v), PointOf(c.Surface, original))) << "vertex " << original << " moved";
+    }
+  }
+  auto beforeEnd = [&](const std::vector<vtkIdType>& moved, const vi::Point3& point, const vi::Point3& normal) {
+    for (vtkIdType v : moved)
+    {
+      if (v < inputCount)
+      {
+        EXPECT_LT(normal.dot(PointOf(c.Surface, v) - point), 0.0) << "a vertex at or beyond plane 2 moved";
+      }
+    }
+  };
+  beforeEnd(stent.ProximalTransitionPoints, stent.ProximalEndPoint, stent.ProximalEndNormal);
+  beforeEnd(stent.DistalTransitionPoints, stent.DistalEndPoint, stent.DistalEndNormal);
+
+  // Circles on the cut planes, centred on the device's axis ends.
+  for (vtkIdType v : stent.ProximalContour)
+  {
+    EXPECT_NEAR((stent.Points[v] - stent.DeviceAxis.front()).norm(), stent.ProximalRadius, 1e-9 * stent.ProximalRadius);
+  }
+  for (vtkIdType v : stent.DistalContour)
+  {
+    EXPECT_NEAR((stent.Points[v] - stent.DeviceAxis.back()).norm(), stent.DistalRadius, 1e-9 * stent.DistalRadius);
+  }
+
+  // A round device: its vertices at the prescribed radius from its axis.
+  for (vtkIdType v : stent.DevicePoints)
+  {
+    const vi::PolylineLocation at = vi::ClosestPointOnPolyline(stent.DeviceAxis, stent.Points[v]);
+    const double radius = vi::InterpolateAt(stent.DeviceRadii, at);
+    EXPECT_NEAR(at.Distance, radius, 0.01 * radius);
+  }
+  if (c.StentRadius > 0.0)
+  {
+    for (double radius : stent.DeviceRadii)
+    {
+      EXPECT_NEAR(radius, c.StentRadius, 1e-12 * c.StentRadius);
+    }
+  }
+
+  // New triangles: well shaped, sized like the wall next to them.
+  double wallEdge = 0.0;
+  int wallEdges = 0;
+  std::set<vtkIdType> contour(stent.ProximalContour.begin(), stent.ProximalContour.end());
+  contour.insert(stent.DistalContour.begin(), stent.DistalContour.end());
+  for (std::size_t t = 0; t < stent.Triangles.size(); ++t)
+  {
+    const vi::Triangle& tri = stent.Triangles[t];
+    if (stent.Region[t] != 2 && (contour.count(tri[0]) || contour.count(tri[1]) || contour.count(tri[2])))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        wallEdge += (stent.Points[tri[k]] - stent.Points[tri[(k + 1) % 3]]).norm();
+        ++wallEdges;
+      }
+    }
+  }
+  wallEdge /= std::max(1, wallEdges);
+  double worstAngle = 180.0, shortest = 1e300, longest = 0.0;
+  for (std::size_t t = 0; t < stent.Triangles.size(); ++t)
+  {
+    if (stent.Region[t] != 2)
+    {
+      continue;
+    }
+    const vi::Triangle& tri = stent.Triangles[t];
+    const vi::Point3 &a = stent.Points[tri[0]], &b = stent.Points[tri[1]], &d = stent.Points[tri[2]];
+    worstAngle = std::min(worstAngle, MinimumAngle(a, b, d));
+    for (const auto& edge : { b - a, d - b, a - d })
+    {
+      shortest = std::min(shortest, edge.norm());
+      longest = std::max(longest, edge.norm());
+    }
+  }
+  EXPECT_GE(worstAngle, 25.0);
+  EXPECT_GE(shortest, 0.5 * wallEdge);
+  EXPECT_LE(longest, 2.0 * wallEdge);
+  std::cout << c.Name << ": " << output->GetNumberOfCells() << " triangles, device " << stent.DevicePoints.size()
+            << " vertices, worst angle " << worstAngle << " deg, edges " << shortest / wallEdge << "-"
+            << longest / wallEdge << " of the wall's\n";
+
+  EXPECT_TRUE(TetGenMeshes(output, c.Name)) << "TetGen failed";
+  return checked;
+}
+
+} // namespace
+
+class StentOfPhantom : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(StentOfPhantom, KeepsEveryPromise)
+{
+  StentCase c = PhantomCase(GetParam());
+  if (GetParam() == vtkVesselPhantomSource::CORONARY_STENOSIS)
+  {
+    // Across the stenosis (18 mm) and short of the side branch (24 mm).
+    const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(c.Centerlines);
+    const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
+    c.Proximal = vi::LocateAbscissa(paths[0].Points, arc, 12.0).Point;
+    c.Distal = vi::LocateAbscissa(paths[0].Points, arc, 20.5).Point;
+    c.TransitionLength = 1.5;
+  }
+  RunAndCheck(c);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, StentOfPhantom,
+  ::testing::Values(vtkVesselPhantomSource::THORACIC_ANEURYSM, vtkVesselPhantomSource::COARCTATION,
+    vtkVesselPhantomSource::CORONARY_STENOSIS),
+  [](const ::testing::TestParamInfo<int>& info) { return vitest::ModelName(info.param); });
+
+TEST(VirtualStent, RealThoracicAortaDescendingSegment)
+{
+  RunAndCheck(RealCase("thoracic"));
+}
+
+TEST(VirtualStent, RealAbdominalAortaInfrarenalSegment)
+{
+  RunAndCheck(RealCase("abdominal"));
+}
