@@ -128,38 +128,52 @@ std::vector<Point3> SmoothedAxis(const std::vector<Point3>& axis, double edge)
   return points;
 }
 
-// The axis leaves the first contour square to its plane and arrives at the
-// second one square to its plane: near each end it is blended, with a
-// smooth step over up to two radii, into the straight line along the
-// plane's normal. Rings near the ends are then parallel to the contours.
-std::vector<Point3> AlignedEnds(std::vector<Point3> axis, Point3 firstNormal, Point3 secondNormal, double radius)
+// The axis starts at the first contour's centre square to its plane and
+// ends at the second's square to its plane. The given path (a centerline,
+// which passes the cuts near but not exactly at the centres, and not
+// exactly square to them) gets a correction at each end that moves its end
+// point onto the centre and turns its tangent into the plane's normal. Both
+// parts fade out over four radii (or less on a short axis) with profiles
+// whose second derivative vanishes where they end, so that the correction
+// bends the tube no tighter than it must: a turn of d radians over a length
+// b curves it by about 6 d / b.
+std::vector<Point3> AlignedEnds(const std::vector<Point3>& path, const Point3& firstCenter, Point3 firstNormal,
+  const Point3& secondCenter, Point3 secondNormal, double radius)
 {
+  std::vector<Point3> axis = path;
   const std::vector<double> arc = ArcLengths(axis);
   const double length = arc.back();
-  const double blend = std::min(2.0 * radius, length / 3.0);
-  const Point3 start = axis.front(), end = axis.back();
-  if ((axis.back() - axis.front()).dot(firstNormal) < 0.0)
+  const double blend = std::min(4.0 * radius, length / 2.2);
+  const double probe = std::min(0.5 * radius, 0.2 * length);
+  const Point3 startTangent = (LocateAbscissa(axis, arc, probe).Point - axis.front()).normalized();
+  const Point3 endTangent = (axis.back() - LocateAbscissa(axis, arc, length - probe).Point).normalized();
+  if (startTangent.dot(firstNormal) < 0.0)
   {
     firstNormal = -firstNormal;
   }
-  if ((axis.back() - axis.front()).dot(secondNormal) < 0.0)
+  if (endTangent.dot(secondNormal) < 0.0)
   {
     secondNormal = -secondNormal;
   }
+  // shift(t): 1 at t = 0, flat there and at t = blend (smootherstep);
+  // turn(t) = t (1 - t/blend)^3: slope 1 at t = 0, none at blend.
+  auto shift = [&](double t) {
+    const double u = std::min(1.0, t / blend);
+    return 1.0 - u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+  };
+  auto turn = [&](double t) {
+    const double u = std::min(1.0, t / blend);
+    return t * (1.0 - u) * (1.0 - u) * (1.0 - u);
+  };
+  const Point3 startOffset = firstCenter - axis.front(), endOffset = secondCenter - axis.back();
   for (std::size_t k = 0; k < axis.size(); ++k)
   {
-    const double s = arc[k];
-    if (s < blend)
-    {
-      const double u = s / blend, w = u * u * (3.0 - 2.0 * u);
-      axis[k] = (1.0 - w) * (start + s * firstNormal) + w * axis[k];
-    }
-    else if (length - s < blend)
-    {
-      const double u = (length - s) / blend, w = u * u * (3.0 - 2.0 * u);
-      axis[k] = (1.0 - w) * (end - (length - s) * secondNormal) + w * axis[k];
-    }
+    const double s = arc[k], t = length - s;
+    axis[k] += shift(s) * startOffset + turn(s) * (firstNormal - startTangent);
+    axis[k] += shift(t) * endOffset - turn(t) * (secondNormal - endTangent);
   }
+  axis.front() = firstCenter;
+  axis.back() = secondCenter;
   return axis;
 }
 
@@ -195,35 +209,57 @@ BridgeResult BuildBridgeTube(EditedSurface& surface, const BridgeParameters& par
   // Chord of the evenly spaced contours: the edge length the tube matches.
   const double edge = 0.5 * (2.0 * first.Radius * std::sin(Pi / n0) + 2.0 * second.Radius * std::sin(Pi / n1));
 
-  // The axis, from centroid to centroid, without points that fall behind
-  // either end (a centerline passes the cut planes at slightly other points).
-  std::vector<Point3> axis{ first.Center };
-  const Point3 chord = second.Center - first.Center;
-  if (!(chord.norm() > 0.0))
+  // The axis, from centre to centre.
+  if (!((second.Center - first.Center).norm() > 0.0))
   {
     result.Error = "The two contours have the same centroid; bridge two separate cuts.";
     return result;
   }
-  for (std::size_t k = 1; k + 1 < parameters.Axis.size(); ++k)
-  {
-    const Point3& p = parameters.Axis[k];
-    if ((p - first.Center).dot(chord) > 0.5 * edge * chord.norm() &&
-      (second.Center - p).dot(chord) > 0.5 * edge * chord.norm())
-    {
-      axis.push_back(p);
-    }
-  }
-  axis.push_back(second.Center);
-  axis = AlignedEnds(SmoothedAxis(axis, edge), first.Normal, second.Normal, std::max(first.Radius, second.Radius));
+  std::vector<Point3> axis = parameters.Axis.size() >= 2 ? parameters.Axis
+                                                          : std::vector<Point3>{ first.Center, second.Center };
+  axis = AlignedEnds(SmoothedAxis(axis, edge), first.Center, first.Normal, second.Center, second.Normal,
+    std::max(first.Radius, second.Radius));
   const std::vector<double> arc = ArcLengths(axis);
   const double length = arc.back();
-  // Rings an equilateral triangle's height apart.
-  const std::size_t segments =
-    std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(length / (edge * std::sqrt(3.0) / 2.0))));
+  // How sharply the axis bends at s, over one radius each way (the scale at
+  // which a tube cuts into itself).
+  const double reach = std::max(r0, r1);
+  auto curvature = [&](double s) {
+    s = std::clamp(s, std::min(reach, 0.5 * length), std::max(length - reach, 0.5 * length));
+    const Point3 a = LocateAbscissa(axis, arc, std::max(0.0, s - reach)).Point;
+    const Point3 b = LocateAbscissa(axis, arc, s).Point;
+    const Point3 c = LocateAbscissa(axis, arc, std::min(length, s + reach)).Point;
+    const double product = (b - a).norm() * (c - b).norm() * (c - a).norm();
+    return product > 0.0 ? 2.0 * (b - a).cross(c - a).norm() / product : 0.0;
+  };
+  auto radiusAt = [&](double s) { return r0 + (r1 - r0) * s / length; };
+
+  // Rings an equilateral triangle's height apart on a straight tube; where
+  // it bends, rings crowd on the inside and spread on the outside, so the
+  // spacing grows to keep the inside from getting much shorter than that.
+  std::vector<double> stations{ 0.0 };
+  const double height = edge * std::sqrt(3.0) / 2.0;
+  while (stations.back() < length)
+  {
+    const double s = stations.back();
+    const double crowding = std::min(0.8, radiusAt(s) * curvature(s));
+    stations.push_back(s + height / (1.0 - 0.75 * crowding));
+  }
+  const double overshoot = stations.back() - length, lastStep = stations.back() - stations[stations.size() - 2];
+  if (overshoot > 0.5 * lastStep && stations.size() > 2)
+  {
+    stations.pop_back();
+  }
+  const double scale = length / stations.back();
+  for (double& station : stations)
+  {
+    station *= scale;
+  }
+  const std::size_t segments = stations.size() - 1;
   std::vector<Point3> centers(segments + 1);
   for (std::size_t i = 0; i <= segments; ++i)
   {
-    centers[i] = LocateAbscissa(axis, arc, length * static_cast<double>(i) / static_cast<double>(segments)).Point;
+    centers[i] = LocateAbscissa(axis, arc, stations[i]).Point;
   }
   centers.front() = first.Center;
   centers.back() = second.Center;
@@ -237,28 +273,14 @@ BridgeResult BuildBridgeTube(EditedSurface& surface, const BridgeParameters& par
   result.Radii.resize(segments + 1);
   for (std::size_t i = 0; i <= segments; ++i)
   {
-    result.Radii[i] = r0 + (r1 - r0) * static_cast<double>(i) / static_cast<double>(segments);
-  }
-
-  // A tube bent tighter than its radius cuts into itself: the bend is
-  // measured over one radius each way, the scale at which that happens.
-  for (std::size_t i = 0; i <= segments; ++i)
-  {
-    const double s = length * static_cast<double>(i) / static_cast<double>(segments);
-    const double reach = result.Radii[i];
-    if (s - reach < 0.0 || s + reach > length)
-    {
-      continue;
-    }
-    const Point3 a = LocateAbscissa(axis, arc, s - reach).Point, b = centers[i];
-    const Point3 c = LocateAbscissa(axis, arc, s + reach).Point;
-    const double twiceArea = (b - a).cross(c - a).norm();
-    const double bend = twiceArea > 0.0 ? (b - a).norm() * (c - b).norm() * (c - a).norm() / (2.0 * twiceArea) : 1e300;
+    result.Radii[i] = radiusAt(stations[i]);
+    const double bend = 1.0 / std::max(1e-300, curvature(stations[i]));
     if (result.Radii[i] >= bend)
     {
       std::ostringstream message;
       message << "The device radius " << result.Radii[i] << " is larger than the bend of its axis allows (radius of "
-              << "curvature " << bend << "); the tube would cut into itself: use a smaller radius or straighten the path.";
+              << "curvature " << bend << "); the tube would cut into itself: use a smaller radius or straighten the "
+              << "path.";
       result.Error = message.str();
       return result;
     }
@@ -351,7 +373,7 @@ BridgeResult BuildBridgeTube(EditedSurface& surface, const BridgeParameters& par
   };
   for (std::size_t i = 1; i < segments; ++i)
   {
-    const double t = static_cast<double>(i) / static_cast<double>(segments);
+    const double t = stations[i] / length;
     const std::size_t count = std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(n0 + (n1 - n0) * t)));
     for (std::size_t j = 0; j < count; ++j)
     {

@@ -24,8 +24,9 @@ struct BridgeParameters
   // runs). First is where the axis starts.
   std::vector<vtkIdType> First;
   std::vector<vtkIdType> Second;
-  // The tube's axis; its ends are replaced by the contours' centroids.
-  // Fewer than two points: a straight axis between the centroids.
+  // The tube's axis, for example the centerline between the cuts; near its
+  // ends it is bent onto the contours' centres and normals. Fewer than two
+  // points: a straight axis between the centres.
   std::vector<Point3> Axis;
   // Radii at the two ends (<= 0: the contour's mean distance from its
   // centroid).

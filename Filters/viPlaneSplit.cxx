@@ -403,10 +403,11 @@ constexpr double MaximumWallAlignment = 0.8;
 class SectionAreaFunction
 {
 public:
-  SectionAreaFunction(const Patch& patch, vtkIdType planePoint, const Point3& n0)
+  SectionAreaFunction(const Patch& patch, vtkIdType planePoint, const Point3& n0, double maximumTilt = 1.5707963267948966)
     : ThePatch(patch)
     , PlanePoint(planePoint)
     , N0(n0.normalized())
+    , MaximumTiltTangent(maximumTilt < 1.5707963267948966 ? std::tan(maximumTilt) : Infinity)
   {
     this->E0 = this->N0.unitOrthogonal();
     this->E1 = this->N0.cross(this->E0);
@@ -417,6 +418,10 @@ public:
   double operator()(const Eigen::VectorXd& u, Eigen::VectorXd& gradient) const
   {
     gradient = Eigen::VectorXd::Zero(2);
+    if (u.norm() > this->MaximumTiltTangent)
+    {
+      return Infinity;
+    }
     const Point3 m = this->N0 + u[0] * this->E0 + u[1] * this->E1;
     const Point3 n = m.normalized();
     Point3 dAreaDn;
@@ -519,13 +524,15 @@ private:
   const Patch& ThePatch;
   vtkIdType PlanePoint;
   Point3 N0, E0, E1;
+  double MaximumTiltTangent;
   mutable Section Cut;
   mutable std::vector<Point3> Offsets;
 };
 
-SectionNormal OptimizeSectionNormal(const Patch& patch, vtkIdType planePoint, const Point3& start)
+SectionNormal OptimizeSectionNormal(
+  const Patch& patch, vtkIdType planePoint, const Point3& start, double maximumTilt = 1.5707963267948966)
 {
-  SectionAreaFunction area(patch, planePoint, start);
+  SectionAreaFunction area(patch, planePoint, start, maximumTilt);
   ConjugateGradientOptions options;
   options.InitialStep = 0.05; // radians of tilt
   options.GradientTolerance = 1e-9;
@@ -1587,7 +1594,7 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
     result.Area = result.InitialArea;
     if (parameters.OptimizeNormal)
     {
-      const SectionNormal optimum = OptimizeSectionNormal(patch, planePoint, startNormal);
+      const SectionNormal optimum = OptimizeSectionNormal(patch, planePoint, startNormal, parameters.MaximumTilt);
       if (optimum.Area <= result.InitialArea)
       {
         normal = optimum.Normal;

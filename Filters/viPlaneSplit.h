@@ -28,6 +28,9 @@ struct PlaneSplitParameters
   Point3 Origin = Point3::Zero();
   Point3 Normal = Point3::UnitZ();
   bool OptimizeNormal = true;
+  // The optimizer tilts the normal at most this far from Normal (radians;
+  // the default leaves it free).
+  double MaximumTilt = 1.5707963267948966;
   // The vessel radius near Origin when a centerline tells it (0: unknown);
   // only sizes the region searched first.
   double RadiusHint = 0.0;

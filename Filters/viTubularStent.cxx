@@ -14,6 +14,8 @@ namespace vi
 namespace
 {
 
+constexpr double MaximumCutTilt = 10.0 * 3.14159265358979323846 / 180.0;
+
 TubularStentResult Failure(const std::string& error)
 {
   TubularStentResult result;
@@ -190,6 +192,11 @@ TubularStentResult PlaceTubularStent(
   cut.Origin = proximal.Point;
   cut.Normal = tangentAt(proximal);
   cut.RadiusHint = radiusAtProximal;
+  // A device end is square to the vessel, give or take: the least-area
+  // plane may tilt from the centerline's tangent only so far (in a
+  // narrowing it would otherwise lean into the throat, and the tube would
+  // have to bend to meet it square).
+  cut.MaximumTilt = MaximumCutTilt;
   const PlaneSplitResult first = SplitByPlane(surface, cut);
   if (!first.Error.empty())
   {
@@ -292,15 +299,18 @@ TubularStentResult PlaceTubularStent(
   BridgeParameters bridge;
   bridge.First = OrientedLike(first.Contour, upstream.Triangles);
   bridge.Second = OrientedLike(second.Contour, downstream.Triangles);
+  // The centerline between where it meets the two circles' centres.
+  const double axisStart = ClosestPointOnPolyline(path.Points, upstreamMorph.FirstCenter).Abscissa;
+  const double axisEnd = ClosestPointOnPolyline(path.Points, downstreamMorph.FirstCenter).Abscissa;
+  bridge.Axis.push_back(LocateAbscissa(path.Points, arc, axisStart).Point);
   for (std::size_t k = 0; k < path.Points.size(); ++k)
   {
-    if (arc[k] > proximal.Abscissa && arc[k] < distal.Abscissa)
+    if (arc[k] > axisStart && arc[k] < axisEnd)
     {
       bridge.Axis.push_back(path.Points[k]);
     }
   }
-  bridge.Axis.insert(bridge.Axis.begin(), upstreamMorph.FirstCenter);
-  bridge.Axis.push_back(downstreamMorph.FirstCenter);
+  bridge.Axis.push_back(LocateAbscissa(path.Points, arc, axisEnd).Point);
   bridge.FirstRadius = upstreamMorph.Radius;
   bridge.SecondRadius = downstreamMorph.Radius;
   bridge.FirstCenter = upstreamMorph.FirstCenter;

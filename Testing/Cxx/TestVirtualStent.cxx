@@ -133,11 +133,19 @@ double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& 
   return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
 }
 
-// TetGen meshes the closed surface without complaint.
+// TetGen meshes the surface, closed by one flat polygon per opening (TetGen
+// triangulates those facets itself), without complaint.
 bool TetGenMeshes(vtkPolyData* surface, const std::string& name)
 {
-  const vi::OpeningsResult openings = vi::FindOpenings(surface);
-  vtkSmartPointer<vtkPolyData> closed = vi::CloseOpenings(surface, openings);
+  vtkNew<vtkPolyData> closed;
+  closed->DeepCopy(surface);
+  closed->GetPointData()->Initialize();
+  closed->GetCellData()->Initialize();
+  for (const vi::BoundaryLoop& loop : vi::ExtractBoundaryLoops(surface))
+  {
+    std::vector<vtkIdType> cap(loop.PointIds.rbegin(), loop.PointIds.rend());
+    closed->GetPolys()->InsertNextCell(static_cast<vtkIdType>(cap.size()), cap.data());
+  }
   const std::filesystem::path directory = std::filesystem::temp_directory_path() / ("vi_tetgen_" + name);
   std::filesystem::create_directories(directory);
   // Debian's TetGen reads ASCII PLY (its binary STL reader aborts).
@@ -260,19 +268,24 @@ Checked RunAndCheck(const StentCase& c)
     }
   }
 
-  // New triangles: well shaped, sized like the wall next to them.
+  // New triangles: well shaped, sized like the patient's wall next to them
+  // (the input's triangles within two radii of the device's ends).
   double wallEdge = 0.0;
   int wallEdges = 0;
   std::set<vtkIdType> contour(stent.ProximalContour.begin(), stent.ProximalContour.end());
   contour.insert(stent.DistalContour.begin(), stent.DistalContour.end());
-  for (std::size_t t = 0; t < stent.Triangles.size(); ++t)
+  for (vtkIdType cell = 0; cell < c.Surface->GetNumberOfCells(); ++cell)
   {
-    const vi::Triangle& tri = stent.Triangles[t];
-    if (stent.Region[t] != 2 && (contour.count(tri[0]) || contour.count(tri[1]) || contour.count(tri[2])))
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    c.Surface->GetPolys()->GetCellAtId(cell, count, ids);
+    const vi::Point3 a = PointOf(c.Surface, ids[0]);
+    if ((a - stent.DeviceAxis.front()).norm() < 2.0 * stent.ProximalRadius ||
+      (a - stent.DeviceAxis.back()).norm() < 2.0 * stent.DistalRadius)
     {
       for (int k = 0; k < 3; ++k)
       {
-        wallEdge += (stent.Points[tri[k]] - stent.Points[tri[(k + 1) % 3]]).norm();
+        wallEdge += (PointOf(c.Surface, ids[k]) - PointOf(c.Surface, ids[(k + 1) % 3])).norm();
         ++wallEdges;
       }
     }
@@ -290,6 +303,7 @@ Checked RunAndCheck(const StentCase& c)
     worstAngle = std::min(worstAngle, MinimumAngle(a, b, d));
     for (const auto& edge : { b - a, d - b, a - d })
     {
+      if (edge.norm() < 0.5 * wallEdge) std::cerr << "short " << edge.norm() / wallEdge << " at " << (a - stent.DeviceAxis.front()).norm() << " / " << (a - stent.DeviceAxis.back()).norm() << " contour? " << contour.count(tri[0]) << contour.count(tri[1]) << contour.count(tri[2]) << "\n";
       shortest = std::min(shortest, edge.norm());
       longest = std::max(longest, edge.norm());
     }
