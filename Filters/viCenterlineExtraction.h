@@ -1,10 +1,10 @@
-// Multi-branch centerline extraction (paper section 3): on a voxel grid of
-// the model, the distance to the wall (Euclidean distance transform) and
-// the distance to the inlet (fast marching); the lumen is cut into slabs of
-// equal inlet distance, each connected piece of a slab is a region, and the
-// regions, linked by adjacency, form a tree whose branching is the model's.
-// Each region gives a node; the node paths from the inlet to each outlet are
-// smoothed with cubic B-splines and resampled.
+// Multi-branch centerline extraction (after paper section 3): on a voxel
+// grid of the model, the distance to the wall (Euclidean distance transform)
+// and the minimal-cost arrival time from the inlet (fast marching at that
+// distance squared); from each outlet the steepest descent to the inlet,
+// centred in its cross-sections, smoothed with a cubic B-spline and
+// resampled. All grid work is in voxels, so results scale with the input's
+// units.
 #ifndef viCenterlineExtraction_h
 #define viCenterlineExtraction_h
 

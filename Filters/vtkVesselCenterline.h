@@ -3,12 +3,14 @@
  * @brief   multi-branch centerlines of a vessel surface
  *
  * vtkVesselCenterline computes one centerline path from the inlet to every
- * outlet of a vessel surface, as in section 3 of the paper: on a voxel grid
- * of the model, the distance to the wall (Euclidean distance transform) and
- * the distance to the inlet (fast marching); slabs of equal inlet distance
- * cut the lumen into regions, the regions linked by adjacency form a tree
- * with the model's branching, and the node paths are smoothed with cubic
- * B-splines and resampled at the voxel size.
+ * outlet of a vessel surface (section 3 of the paper, with minimal paths in
+ * place of its slabs, which measured worse): on a voxel grid of the model,
+ * the distance to the wall (Euclidean distance transform) and a
+ * fast-marching front from the inlet moving at the squared wall distance;
+ * the minimal path from each outlet back to the inlet, centred in its
+ * cross-sections, smoothed with a cubic B-spline and resampled at the voxel
+ * size. The grid is counted in voxels from the bounding box, so the same
+ * surface in other units gives the same centerline, scaled.
  *
  * The input is a triangle surface open at its inlet and outlets, or capped:
  * caps are recognized by a `ModelFaceID` cell array (the wall being the face

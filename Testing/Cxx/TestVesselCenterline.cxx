@@ -17,6 +17,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSphereSource.h>
 #include <vtkStaticCellLocator.h>
@@ -253,8 +254,53 @@ TEST(VesselCenterline, MatchesVmtkOnTheThoracicAorta)
 
 TEST(VesselCenterline, UnitsScaleTheCenterline)
 {
-  // The thoracic aneurysm: arch, aneurysm, no junction (where a voxel
-  // flips a path within the bifurcation tolerance).
+  // The extraction works in voxels counted from the bounding box, so the
+  // same surface in cm, m or inches gives the same centerline, scaled, to
+  // rounding: point for point, with and without a bifurcation.
+  for (const int model : { vtkVesselPhantomSource::THORACIC_ANEURYSM, vtkVesselPhantomSource::ABDOMINAL_ANEURYSM })
+  {
+    const vitest::Phantom phantom = vitest::MakePhantom(model);
+    const std::vector<vi::CenterlinePath> reference = vi::ReadCenterlinePaths(Centerline(phantom.Surface));
+    for (double scale : { 0.1, 0.001, 25.4 })
+    {
+      vtkNew<vtkPolyData> scaled;
+      scaled->DeepCopy(phantom.Surface);
+      vtkNew<vtkPoints> points;
+      points->SetDataTypeToDouble();
+      points->SetNumberOfPoints(phantom.Surface->GetNumberOfPoints());
+      for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+      {
+        vi::Point3 p;
+        phantom.Surface->GetPoint(i, p.data());
+        p *= scale;
+        points->SetPoint(i, p.data());
+      }
+      scaled->SetPoints(points);
+      const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(Centerline(scaled));
+      ASSERT_EQ(paths.size(), reference.size()) << vitest::ModelName(model) << ", scale " << scale;
+      double worst = 0.0, worstRadius = 0.0;
+      for (std::size_t p = 0; p < paths.size(); ++p)
+      {
+        ASSERT_EQ(paths[p].Points.size(), reference[p].Points.size()) << vitest::ModelName(model) << ", scale " << scale;
+        for (std::size_t i = 0; i < paths[p].Points.size(); ++i)
+        {
+          const double radius = reference[p].Radii[i];
+          worst = std::max(worst, (paths[p].Points[i] / scale - reference[p].Points[i]).norm() / radius);
+          worstRadius = std::max(worstRadius, std::abs(paths[p].Radii[i] / scale - radius) / radius);
+        }
+      }
+      // Measured: below 1e-12.
+      EXPECT_LT(worst, 1e-9) << vitest::ModelName(model) << ", scale " << scale << ", in local radii";
+      EXPECT_LT(worstRadius, 1e-9) << vitest::ModelName(model) << ", scale " << scale;
+    }
+  }
+}
+
+TEST(VesselCenterline, PhantomsMadeInOtherUnitsGiveTheSameCenterline)
+{
+  // Made in cm or m, the phantom's surface is not the mm surface scaled:
+  // its distance field is float, so its vertices differ by up to 4e-5 mm
+  // on a 12 mm vessel, and the centerline follows them as closely.
   const int model = vtkVesselPhantomSource::THORACIC_ANEURYSM;
   const std::vector<vi::CenterlinePath> reference =
     vi::ReadCenterlinePaths(Centerline(vitest::MakePhantom(model, 1.0, 0, 1.0).Surface));
@@ -265,17 +311,14 @@ TEST(VesselCenterline, UnitsScaleTheCenterline)
     ASSERT_EQ(paths.size(), reference.size());
     for (std::size_t p = 0; p < paths.size(); ++p)
     {
-      double worst = 0.0, sum = 0.0;
+      double worst = 0.0;
       for (const vi::Point3& q : paths[p].Points)
       {
-        const double d = vi::ClosestPointOnPolyline(reference[p].Points, q / scale).Distance;
-        worst = std::max(worst, d);
-        sum += d;
+        const vi::PolylineLocation at = vi::ClosestPointOnPolyline(reference[p].Points, q / scale);
+        worst = std::max(worst, at.Distance / vi::InterpolateAt(reference[p].Radii, at));
       }
-      // In mm, against the 12 mm radius: the voxel grid does not scale
-      // bit for bit, so the paths agree to the method's accuracy.
-      EXPECT_LT(sum / paths[p].Points.size(), 0.02 * 12.0) << "scale " << scale;
-      EXPECT_LT(worst, 0.15 * 12.0) << "scale " << scale;
+      // Measured: below 1e-6.
+      EXPECT_LT(worst, 1e-4) << "scale " << scale << ", in local radii";
     }
   }
 }
