@@ -12,9 +12,6 @@ namespace
 {
 
 constexpr double Pi = 3.14159265358979323846;
-// Smoothing passes over an axis sampled at half an edge: each spreads a
-// kink by about that much, so 40 passes spread it over three edges or so.
-constexpr int AxisSmoothingIterations = 40;
 
 // A contour's circle: centroid, the normal its order turns about
 // (right-hand rule), mean radius, and whether it is a circle already.
@@ -107,17 +104,22 @@ std::vector<double> Unwrapped(std::vector<double> angles)
   return angles;
 }
 
-// The device's axis: the given path, resampled finely and smoothed with
-// its ends held, so that the kinks where a centerline meets the contours'
-// centroids (and its voxel-scale wiggles) do not tilt the rings.
-std::vector<Point3> SmoothedAxis(const std::vector<Point3>& axis, double edge)
+// The device's axis: the given path, resampled at half an edge and smoothed
+// with its ends held, over a length of about half the tube's radius: a
+// centerline's wiggles at that scale would tilt neighbouring rings against
+// each other, and on the inside of an S-bend bring the wall closer to the
+// axis than the radius. Each pass spreads a kink by about half an edge, so
+// n passes smooth over sqrt(n) half-edges.
+std::vector<Point3> SmoothedAxis(const std::vector<Point3>& axis, double edge, double radius)
 {
   CenterlinePath path;
   path.Points = axis;
   path.Radii.assign(axis.size(), 0.0);
   std::vector<Point3> points = ResamplePath(path, 0.5 * edge).Points;
   std::vector<Point3> next = points;
-  for (int iteration = 0; iteration < AxisSmoothingIterations; ++iteration)
+  const double scale = radius / edge; // half the radius, in half edges
+  const int passes = static_cast<int>(std::clamp(scale * scale, 40.0, 4000.0));
+  for (int iteration = 0; iteration < passes; ++iteration)
   {
     for (std::size_t k = 1; k + 1 < points.size(); ++k)
     {
@@ -217,7 +219,7 @@ BridgeResult BuildBridgeTube(EditedSurface& surface, const BridgeParameters& par
   }
   std::vector<Point3> axis = parameters.Axis.size() >= 2 ? parameters.Axis
                                                           : std::vector<Point3>{ first.Center, second.Center };
-  axis = AlignedEnds(SmoothedAxis(axis, edge), first.Center, first.Normal, second.Center, second.Normal,
+  axis = AlignedEnds(SmoothedAxis(axis, edge, std::max(r0, r1)), first.Center, first.Normal, second.Center, second.Normal,
     std::max(first.Radius, second.Radius));
   const std::vector<double> arc = ArcLengths(axis);
   const double length = arc.back();

@@ -1802,7 +1802,8 @@ double SectionArea(const TriangleSurface& surface, vtkIdType planePoint, const P
   });
 }
 
-SectionNormal MinimizeSectionArea(const TriangleSurface& surface, vtkIdType planePoint, const Point3& normal)
+SectionNormal MinimizeSectionArea(
+  const TriangleSurface& surface, vtkIdType planePoint, const Point3& normal, double maximumTilt)
 {
   SectionNormal none;
   none.Normal = normal;
@@ -1813,7 +1814,7 @@ SectionNormal MinimizeSectionArea(const TriangleSurface& surface, vtkIdType plan
   }
   return WithPatchAround(surface, planePoint, [&](const Patch& patch, bool& leftPatch) {
     // The patch must hold the starting section with room to tilt.
-    const SectionNormal optimum = OptimizeSectionNormal(patch, planePoint, normal);
+    const SectionNormal optimum = OptimizeSectionNormal(patch, planePoint, normal, maximumTilt);
     leftPatch = !std::isfinite(optimum.InitialArea);
     return optimum;
   });

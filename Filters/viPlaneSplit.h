@@ -73,7 +73,8 @@ VIRTUALINTERVENTIONFILTERS_EXPORT double SectionArea(
   const TriangleSurface& surface, vtkIdType planePoint, const Point3& normal);
 
 // The normal of least section area through the vertex `planePoint`, by the
-// Hager-Zhang conjugate gradient method started at `normal`.
+// Hager-Zhang conjugate gradient method started at `normal` and tilted from
+// it by at most `maximumTilt` radians.
 struct SectionNormal
 {
   Point3 Normal = Point3::UnitZ();
@@ -81,8 +82,8 @@ struct SectionNormal
   double Area = 0.0;
   int Iterations = 0;
 };
-VIRTUALINTERVENTIONFILTERS_EXPORT SectionNormal MinimizeSectionArea(
-  const TriangleSurface& surface, vtkIdType planePoint, const Point3& normal);
+VIRTUALINTERVENTIONFILTERS_EXPORT SectionNormal MinimizeSectionArea(const TriangleSurface& surface,
+  vtkIdType planePoint, const Point3& normal, double maximumTilt = 1.5707963267948966);
 
 } // namespace vi
 

@@ -3,7 +3,6 @@
 #include "viPlaneSplit.h"
 
 #include <algorithm>
-#include <iostream>
 #include <cmath>
 #include <sstream>
 
@@ -75,6 +74,9 @@ bool OnBoundary(vtkIdType v, const Stars& stars, const std::vector<Triangle>& tr
   return false;
 }
 
+// Plane 2 may tilt this far from square to the centerline (radians).
+constexpr double MaximumSecondPlaneTilt = 20.0 * 3.14159265358979323846 / 180.0;
+
 TransitionResult Failure(const std::string& error)
 {
   TransitionResult result;
@@ -144,14 +146,24 @@ TransitionResult MorphTransition(
     radius /= static_cast<double>(contour.size());
   }
 
-  // Plane 2: least section area through the wall vertex nearest to c2,
-  // starting square to the centerline there.
+  // Plane 2: least section area through a wall vertex of the section at
+  // c2 square to the centerline: of the vertices within an edge of that
+  // plane, the nearest to c2 (the vertex nearest to c2 outright may sit on
+  // a side branch's ostium).
   const Stars stars(points.size(), triangles);
+  const std::size_t segment = std::min(atSecond.Segment, line.size() - 2);
+  const Point3 tangent = (line[segment + 1] - line[segment]).normalized();
+  double meanEdge = 0.0;
+  for (std::size_t k = 0; k < contour.size(); ++k)
+  {
+    meanEdge += (points[contour[k]] - points[contour[(k + 1) % contour.size()]]).norm();
+  }
+  meanEdge /= static_cast<double>(contour.size());
   vtkIdType nearest = -1;
   double nearest2 = 1e300;
   for (std::size_t v = 0; v < points.size(); ++v)
   {
-    if (stars.Offsets[v + 1] > stars.Offsets[v])
+    if (stars.Offsets[v + 1] > stars.Offsets[v] && std::abs(tangent.dot(points[v] - atSecond.Point)) <= meanEdge)
     {
       const double d2 = (points[v] - atSecond.Point).squaredNorm();
       if (d2 < nearest2)
@@ -161,12 +173,14 @@ TransitionResult MorphTransition(
       }
     }
   }
-  const std::size_t segment = std::min(atSecond.Segment, line.size() - 2);
-  const Point3 tangent = (line[segment + 1] - line[segment]).normalized();
+  if (nearest < 0)
+  {
+    return Failure("The part has no wall where the transition should end; change TransitionLength.");
+  }
   TriangleSurface part;
   part.Points = points;
   part.Triangles = triangles;
-  const SectionNormal second = MinimizeSectionArea(part, nearest, tangent);
+  const SectionNormal second = MinimizeSectionArea(part, nearest, tangent, MaximumSecondPlaneTilt);
   if (!std::isfinite(second.Area))
   {
     return Failure("No plane across the vessel was found where the transition ends; change TransitionLength.");
@@ -177,7 +191,6 @@ TransitionResult MorphTransition(
     secondNormal = -secondNormal;
   }
   const Point3 secondPoint = points[nearest];
-  std::cerr << "c2 " << atSecond.Point.transpose() << " q2 " << secondPoint.transpose() << " n2 " << secondNormal.transpose() << " tangent " << tangent.transpose() << " dist " << (secondPoint - atSecond.Point).norm() << " area " << second.Area << " init " << second.InitialArea << "\n";
 
   // The transition: every vertex reached from the contour before plane 2.
   std::vector<char> state(points.size(), 0); // 1 contour, 2 transition

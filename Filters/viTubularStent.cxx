@@ -14,8 +14,6 @@ namespace vi
 namespace
 {
 
-constexpr double MaximumCutTilt = 10.0 * 3.14159265358979323846 / 180.0;
-
 TubularStentResult Failure(const std::string& error)
 {
   TubularStentResult result;
@@ -192,11 +190,11 @@ TubularStentResult PlaceTubularStent(
   cut.Origin = proximal.Point;
   cut.Normal = tangentAt(proximal);
   cut.RadiusHint = radiusAtProximal;
-  // A device end is square to the vessel, give or take: the least-area
-  // plane may tilt from the centerline's tangent only so far (in a
-  // narrowing it would otherwise lean into the throat, and the tube would
-  // have to bend to meet it square).
-  cut.MaximumTilt = MaximumCutTilt;
+  // A device's ends are square to its axis, and its axis is the
+  // centerline: the cuts are square to the centerline. (The least-area
+  // plane leans into a narrowing, and the tube would have to bend to meet
+  // a leaning cut square.)
+  cut.OptimizeNormal = false;
   const PlaneSplitResult first = SplitByPlane(surface, cut);
   if (!first.Error.empty())
   {
