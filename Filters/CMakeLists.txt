@@ -1,4 +1,6 @@
 set(classes
+  vtkBridgeTube
+  vtkMorphTransition
   vtkSplitByPlane
   vtkSurfaceIntegrity
   vtkVesselCenterline

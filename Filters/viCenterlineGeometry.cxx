@@ -261,4 +261,31 @@ CenterlineLocation ProjectOntoCenterlines(const std::vector<CenterlinePath>& pat
   return best;
 }
 
+std::vector<Point3> PathFrom(const std::vector<Point3>& points, double abscissa, bool forward)
+{
+  const std::vector<double> arc = ArcLengths(points);
+  std::vector<Point3> line{ LocateAbscissa(points, arc, abscissa).Point };
+  if (forward)
+  {
+    for (std::size_t k = 0; k < points.size(); ++k)
+    {
+      if (arc[k] > abscissa)
+      {
+        line.push_back(points[k]);
+      }
+    }
+  }
+  else
+  {
+    for (std::size_t k = points.size(); k-- > 0;)
+    {
+      if (arc[k] < abscissa)
+      {
+        line.push_back(points[k]);
+      }
+    }
+  }
+  return line;
+}
+
 } // namespace vi

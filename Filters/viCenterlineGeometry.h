@@ -76,6 +76,11 @@ VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Frame> ParallelTransportFrames(
 // most `spacing` apart; radii are interpolated linearly.
 VIRTUALINTERVENTIONFILTERS_EXPORT CenterlinePath ResamplePath(const CenterlinePath& path, double spacing);
 
+// The path's points from `abscissa` on, forward (increasing abscissa) or
+// backward, starting with the point at `abscissa` itself.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> PathFrom(
+  const std::vector<Point3>& points, double abscissa, bool forward);
+
 // Every polyline cell of `centerlines` as a path; the radius comes from
 // `MaximumInscribedSphereRadius` when present.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<CenterlinePath> ReadCenterlinePaths(vtkPolyData* centerlines);

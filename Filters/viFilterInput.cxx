@@ -4,7 +4,13 @@
 
 #include "vtkVesselCenterline.h"
 
+#include "viBoundaryLoops.h"
+
 #include <vtkAlgorithm.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkCommand.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -88,6 +94,52 @@ std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPoly
     return {};
   }
   return paths;
+}
+
+std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface)
+{
+  std::vector<std::vector<vtkIdType>> contours;
+  vtkDataArray* marks = surface->GetPointData()->GetArray("CutContour");
+  if (!marks)
+  {
+    return contours;
+  }
+  for (const BoundaryLoop& loop : ExtractBoundaryLoops(surface))
+  {
+    bool marked = !loop.PointIds.empty();
+    for (vtkIdType v : loop.PointIds)
+    {
+      marked = marked && marks->GetTuple1(v) != 0.0;
+    }
+    if (marked)
+    {
+      contours.push_back(loop.PointIds);
+    }
+  }
+  return contours;
+}
+
+void MarkInterventionRegion(vtkPolyData* surface, const std::vector<unsigned char>& region)
+{
+  vtkCellData* cells = surface->GetCellData();
+  auto* existing = vtkUnsignedCharArray::SafeDownCast(cells->GetArray("InterventionRegion"));
+  vtkSmartPointer<vtkUnsignedCharArray> array = existing;
+  if (!array || array->GetNumberOfTuples() != static_cast<vtkIdType>(region.size()))
+  {
+    array = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    array->SetName("InterventionRegion");
+    array->SetNumberOfTuples(static_cast<vtkIdType>(region.size()));
+    array->FillValue(0);
+    cells->RemoveArray("InterventionRegion");
+    cells->AddArray(array);
+  }
+  for (std::size_t t = 0; t < region.size(); ++t)
+  {
+    if (region[t] != 0)
+    {
+      array->SetValue(static_cast<vtkIdType>(t), region[t]);
+    }
+  }
 }
 
 } // namespace vi

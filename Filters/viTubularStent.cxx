@@ -249,34 +249,10 @@ TubularStentResult PlaceTubularStent(
   }
 
   // Morph both sides, each into its own part, away from the gap.
-  auto centerlineFrom = [&](double abscissa, bool forward) {
-    std::vector<Point3> line{ LocateAbscissa(path.Points, arc, abscissa).Point };
-    if (forward)
-    {
-      for (std::size_t k = 0; k < path.Points.size(); ++k)
-      {
-        if (arc[k] > abscissa)
-        {
-          line.push_back(path.Points[k]);
-        }
-      }
-    }
-    else
-    {
-      for (std::size_t k = path.Points.size(); k-- > 0;)
-      {
-        if (arc[k] < abscissa)
-        {
-          line.push_back(path.Points[k]);
-        }
-      }
-    }
-    return line;
-  };
   TransitionParameters morph;
   morph.Radius = parameters.StentRadius;
   morph.Contour = first.Contour;
-  morph.Centerline = centerlineFrom(proximal.Abscissa, false);
+  morph.Centerline = PathFrom(path.Points, proximal.Abscissa, false);
   morph.TransitionLength = parameters.TransitionLength > 0.0 ? parameters.TransitionLength : 2.0 * proximalContourRadius;
   const TransitionResult upstreamMorph = MorphTransition(points, upstream.Triangles, morph);
   if (!upstreamMorph.Error.empty())
@@ -284,7 +260,7 @@ TubularStentResult PlaceTubularStent(
     return Failure("Upstream of the stent: " + upstreamMorph.Error);
   }
   morph.Contour = second.Contour;
-  morph.Centerline = centerlineFrom(distal.Abscissa, true);
+  morph.Centerline = PathFrom(path.Points, distal.Abscissa, true);
   morph.TransitionLength = parameters.TransitionLength > 0.0 ? parameters.TransitionLength : 2.0 * distalContourRadius;
   const TransitionResult downstreamMorph = MorphTransition(points, downstream.Triangles, morph);
   if (!downstreamMorph.Error.empty())

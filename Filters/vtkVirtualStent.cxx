@@ -8,7 +8,6 @@
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
-#include <vtkUnsignedCharArray.h>
 
 vtkStandardNewMacro(vtkVirtualStent);
 
@@ -72,14 +71,7 @@ int vtkVirtualStent::RequestData(
 
   vtkSmartPointer<vtkPolyData> surface =
     vi::MakeSurfacePart(triangles, stent, std::vector<char>(stent.Triangles.size(), 1));
-  auto regions = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  regions->SetName("InterventionRegion");
-  regions->SetNumberOfTuples(static_cast<vtkIdType>(stent.Region.size()));
-  for (std::size_t t = 0; t < stent.Region.size(); ++t)
-  {
-    regions->SetValue(static_cast<vtkIdType>(t), stent.Region[t]);
-  }
-  surface->GetCellData()->AddArray(regions);
+  vi::MarkInterventionRegion(surface, stent.Region);
   output->ShallowCopy(surface);
   this->UpdateProgress(1.0);
   return 1;

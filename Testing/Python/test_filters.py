@@ -29,7 +29,8 @@ def field(data, name):
 
 
 def test_import_names_every_public_class():
-    for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane"):
+    for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane",
+                 "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
 
@@ -198,3 +199,72 @@ def test_split_by_plane_rejects_a_zero_normal_and_a_plane_that_misses(messages):
     split.Update()
     assert len(messages.errors) == 2
     assert all(split.GetOutput(i).GetNumberOfPoints() == 0 for i in range(3))
+
+
+def region_values(data):
+    regions = data.GetCellData().GetArray("InterventionRegion")
+    assert regions is not None
+    return {int(regions.GetValue(i)) for i in range(regions.GetNumberOfTuples())}
+
+
+def check_watertight_stent(data, openings):
+    integrity = vi.vtkSurfaceIntegrity()
+    integrity.SetInputData(data)
+    integrity.Update()
+    assert integrity.GetNumberOfBoundaryLoops() == openings
+    assert integrity.GetNumberOfNonManifoldEdges() == 0
+    assert integrity.GetNumberOfSelfIntersections() == 0
+    assert integrity.GetNumberOfConnectedComponents() == 1
+    assert region_values(data) == {0, 1, 2}
+
+
+def test_virtual_stent_in_one_filter():
+    phantom = vi.vtkVesselPhantomSource()
+    phantom.SetModelToThoracicAneurysm()
+    phantom.Update()
+    stent = vi.vtkVirtualStent()
+    stent.SetInputConnection(phantom.GetOutputPort(0))
+    stent.SetCenterlineConnection(phantom.GetOutputPort(1))
+    # Distal first: the centerline decides which end is upstream.
+    stent.SetProximalPoint(landmark(phantom.GetOutput(0), "DistalPoint"))
+    stent.SetDistalPoint(landmark(phantom.GetOutput(0), "ProximalPoint"))
+    stent.Update()
+    check_watertight_stent(stent.GetOutput(), 2)
+
+
+def test_split_morph_and_bridge_compose_the_same_operation():
+    phantom = vi.vtkVesselPhantomSource()
+    phantom.SetModelToThoracicAneurysm()
+    phantom.Update()
+    surface = phantom.GetOutput(0)
+    first = vi.vtkSplitByPlane()
+    first.SetInputConnection(phantom.GetOutputPort(0))
+    first.SetCenterlineConnection(phantom.GetOutputPort(1))
+    first.SetOrigin(landmark(surface, "ProximalPoint"))
+    second = vi.vtkSplitByPlane()
+    second.SetInputConnection(first.GetOutputPort(1))
+    second.SetCenterlineConnection(phantom.GetOutputPort(1))
+    second.SetOrigin(landmark(surface, "DistalPoint"))
+    upstream = vi.vtkMorphTransition()
+    upstream.SetInputConnection(first.GetOutputPort(0))
+    upstream.SetCenterlineConnection(phantom.GetOutputPort(1))
+    downstream = vi.vtkMorphTransition()
+    downstream.SetInputConnection(second.GetOutputPort(1))
+    downstream.SetCenterlineConnection(phantom.GetOutputPort(1))
+    both = vtk.vtkAppendPolyData()
+    both.AddInputConnection(upstream.GetOutputPort())
+    both.AddInputConnection(downstream.GetOutputPort())
+    bridge = vi.vtkBridgeTube()
+    bridge.SetInputConnection(both.GetOutputPort())
+    bridge.Update()
+    check_watertight_stent(bridge.GetOutput(), 2)
+
+
+def test_morph_and_bridge_reject_surfaces_without_cut_contours(messages):
+    phantom = vi.vtkVesselPhantomSource()
+    for filter_class in (vi.vtkMorphTransition, vi.vtkBridgeTube):
+        f = messages.watch(filter_class())
+        f.SetInputConnection(phantom.GetOutputPort(0))
+        f.Update()
+        assert f.GetOutput().GetNumberOfPoints() == 0
+    assert len(messages.errors) == 2

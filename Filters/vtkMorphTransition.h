@@ -1,0 +1,73 @@
+/**
+ * @class   vtkMorphTransition
+ * @brief   make a cut contour circular and blend it back into the vessel
+ *
+ * vtkMorphTransition is section 5.2 of the paper on one part of a split
+ * vessel (an output of vtkSplitByPlane): the contour marked by the point
+ * array `CutContour` is moved onto a circle (centre c1 the contour's
+ * centroid, radius the mean distance to c1, or `Radius`), and every vertex
+ * between the cut plane and a second plane, `TransitionLength` along the
+ * centerline, is blended from that circle back to its own position with the
+ * paper's formula, the weight growing linearly from 0 on the cut plane to 1
+ * on the second plane. The second plane has the least section area near
+ * there (vtkSplitByPlane's optimizer). Vertices on and beyond it do not move.
+ *
+ * Port 1 takes a centerline; without one, vtkVesselCenterline computes it.
+ * The output is the part with the cell array `InterventionRegion` (1 on
+ * triangles of the transition, 0 elsewhere), the input's data, and
+ * vtkOriginalPointIds / vtkOriginalCellIds.
+ */
+#ifndef vtkMorphTransition_h
+#define vtkMorphTransition_h
+
+#include "VirtualInterventionFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class VIRTUALINTERVENTIONFILTERS_EXPORT vtkMorphTransition : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMorphTransition* New();
+  vtkTypeMacro(vtkMorphTransition, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Length of the transition along the centerline (default 0: one vessel
+   * diameter, twice the contour's radius).
+   */
+  vtkSetMacro(TransitionLength, double);
+  vtkGetMacro(TransitionLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Radius of the circle (default 0: the contour's mean distance from its
+   * centroid).
+   */
+  vtkSetMacro(Radius, double);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  /**
+   * An optional centerline on port 1.
+   */
+  void SetCenterlineConnection(vtkAlgorithmOutput* output);
+  void SetCenterlineData(vtkPolyData* centerline);
+
+protected:
+  vtkMorphTransition();
+  ~vtkMorphTransition() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double TransitionLength = 0.0;
+  double Radius = 0.0;
+
+private:
+  vtkMorphTransition(const vtkMorphTransition&) = delete;
+  void operator=(const vtkMorphTransition&) = delete;
+};
+
+#endif
