@@ -1,5 +1,8 @@
-"""The main job, today: a vessel phantom as a segmentation gives it, checked
-for volume meshing, written as .vtp and rendered to a PNG.
+"""The main job: a virtual stent on a bundled vessel. A vessel phantom as a
+segmentation gives it (ThoracicAneurysm by default) gets a stent graft
+between its ProximalPoint and DistalPoint landmarks (Coarctation: a 9 mm
+stent that opens the narrowing); before and after are checked for volume
+meshing, written as .vtp and rendered to PNGs.
 
     /usr/bin/python3 main_job.py [output directory] [model]
 """
@@ -12,28 +15,34 @@ import virtualintervention as vi
 
 
 def render(surface, centerline, path, title):
-    """Writes a picture of the surface (translucent) with its centerline."""
+    """Writes a picture of the surface (translucent) with its centerline;
+    InterventionRegion, where present, colours the wall (red), the
+    transitions (orange) and the device (grey)."""
     renderer = vtk.vtkRenderer()
     renderer.SetBackground(1.0, 1.0, 1.0)
 
     surface_mapper = vtk.vtkPolyDataMapper()
     surface_mapper.SetInputData(surface)
     surface_mapper.ScalarVisibilityOff()
+    if surface.GetCellData().GetArray("InterventionRegion") is not None:
+        colours = vtk.vtkLookupTable()
+        colours.SetNumberOfTableValues(3)
+        colours.SetTableValue(0, 0.85, 0.35, 0.3, 1.0)
+        colours.SetTableValue(1, 0.95, 0.65, 0.2, 1.0)
+        colours.SetTableValue(2, 0.6, 0.6, 0.65, 1.0)
+        colours.SetTableRange(0, 2)
+        colours.Build()
+        surface_mapper.SetScalarModeToUseCellFieldData()
+        surface_mapper.SelectColorArray("InterventionRegion")
+        surface_mapper.SetLookupTable(colours)
+        surface_mapper.SetScalarRange(0, 2)
+        surface_mapper.SetColorModeToMapScalars()  # unsigned char would be taken as colours
+        surface_mapper.ScalarVisibilityOn()
     surface_actor = vtk.vtkActor()
     surface_actor.SetMapper(surface_mapper)
     surface_actor.GetProperty().SetColor(0.85, 0.35, 0.3)
-    surface_actor.GetProperty().SetOpacity(0.55)
+    surface_actor.GetProperty().SetOpacity(0.6)
     renderer.AddActor(surface_actor)
-
-    edges = vtk.vtkActor()
-    edges_mapper = vtk.vtkPolyDataMapper()
-    edges_mapper.SetInputData(surface)
-    edges_mapper.ScalarVisibilityOff()
-    edges.SetMapper(edges_mapper)
-    edges.GetProperty().SetRepresentationToWireframe()
-    edges.GetProperty().SetColor(0.4, 0.1, 0.1)
-    edges.GetProperty().SetOpacity(0.15)
-    renderer.AddActor(edges)
 
     tube = vtk.vtkTubeFilter()
     tube.SetInputData(centerline)
@@ -72,6 +81,27 @@ def render(surface, centerline, path, title):
     writer.Write()
 
 
+def check(surface):
+    integrity = vi.vtkSurfaceIntegrity()
+    integrity.SetInputData(surface)
+    integrity.Update()
+    return integrity
+
+
+def summary_of(integrity, what):
+    return "%s: %d triangles, %d openings,\n%d self-intersections, minimum angle %.1f deg, %s" % (
+        what, integrity.GetOutput().GetNumberOfCells(), integrity.GetNumberOfBoundaryLoops(),
+        integrity.GetNumberOfSelfIntersections(), integrity.GetMinimumAngle(),
+        "clean" if integrity.IsClean() else "NOT clean")
+
+
+def write(data, path):
+    writer = vtk.vtkXMLPolyDataWriter()
+    writer.SetInputData(data)
+    writer.SetFileName(path)
+    writer.Write()
+
+
 def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else "out"
     model = sys.argv[2] if len(sys.argv) > 2 else "ThoracicAneurysm"
@@ -79,27 +109,37 @@ def main():
 
     phantom = vi.vtkVesselPhantomSource()
     getattr(phantom, "SetModelTo" + model)()
-    integrity = vi.vtkSurfaceIntegrity()
-    integrity.SetInputConnection(phantom.GetOutputPort(0))
-    integrity.Update()
-    surface = integrity.GetOutput()
+    phantom.Update()
+    surface = phantom.GetOutput(0)
     centerline = phantom.GetOutput(1)
+    before = check(surface)
+    print(summary_of(before, model + " phantom").replace("\n", " "))
 
-    summary = "%s phantom: %d triangles, %d openings,\n%d self-intersections, minimum angle %.1f deg, %s" % (
-        model, surface.GetNumberOfCells(), integrity.GetNumberOfBoundaryLoops(),
-        integrity.GetNumberOfSelfIntersections(), integrity.GetMinimumAngle(),
-        "clean" if integrity.IsClean() else "NOT clean")
-    print(summary.replace("\n", " "))
+    field = surface.GetFieldData()
+    stent = vi.vtkVirtualStent()
+    stent.SetInputData(surface)
+    stent.SetCenterlineData(centerline)
+    stent.SetProximalPoint(field.GetArray("ProximalPoint").GetTuple3(0))
+    distal = field.GetArray("DistalPoint") or field.GetArray("DistalPoint1")
+    stent.SetDistalPoint(distal.GetTuple3(0))
+    if model == "Coarctation":
+        stent.SetStentRadius(9.0)
+    stent.Update()
+    stented = stent.GetOutput()
+    if stented.GetNumberOfPoints() == 0:
+        print("the virtual stent failed; see the error above")
+        return 1
+    after = check(stented)
+    print(summary_of(after, "with the stent").replace("\n", " "))
 
-    for data, name in ((surface, "phantom.vtp"), (centerline, "phantom_centerline.vtp")):
-        writer = vtk.vtkXMLPolyDataWriter()
-        writer.SetInputData(data)
-        writer.SetFileName(os.path.join(out_dir, name))
-        writer.Write()
-    picture = os.path.join(out_dir, "phantom.png")
-    render(surface, centerline, picture, summary)
-    print("wrote", os.path.join(out_dir, "phantom.vtp"), "and", picture)
-    return 0 if integrity.IsClean() else 1
+    write(surface, os.path.join(out_dir, "phantom.vtp"))
+    write(centerline, os.path.join(out_dir, "phantom_centerline.vtp"))
+    write(stented, os.path.join(out_dir, "stented.vtp"))
+    render(surface, centerline, os.path.join(out_dir, "before.png"), summary_of(before, model + ", before"))
+    render(stented, centerline, os.path.join(out_dir, "after.png"), summary_of(after, "after: wall, transition, device"))
+    print("wrote", os.path.join(out_dir, "stented.vtp"), "and", os.path.join(out_dir, "before.png"), "and",
+          os.path.join(out_dir, "after.png"))
+    return 0 if before.IsClean() and after.IsClean() else 1
 
 
 if __name__ == "__main__":

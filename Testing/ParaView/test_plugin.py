@@ -14,6 +14,9 @@ VesselPhantomSource = globals()["VesselPhantomSource"]
 SurfaceIntegrity = globals()["SurfaceIntegrity"]
 VesselCenterline = globals()["VesselCenterline"]
 SplitByPlane = globals()["SplitByPlane"]
+MorphTransition = globals()["MorphTransition"]
+BridgeTube = globals()["BridgeTube"]
+VirtualStent = globals()["VirtualStent"]
 
 
 def field_value(data, name):
@@ -89,4 +92,28 @@ check(abs(sum(n * n for n in normal) - 1.0) < 1e-9, "the normal used should be a
 bad = SplitByPlane(Input=phantom, Normal=[0, 0, 0])
 check(servermanager.Fetch(bad).GetNumberOfPoints() == 0, "a zero normal should give empty outputs")
 print("split ok")
+# A stent graft in the thoracic aneurysm phantom, in one proxy and composed
+# from split, morph and bridge; the points in either order.
+phantom = VesselPhantomSource(Model="ThoracicAneurysm")
+phantom.UpdatePipeline()
+field = servermanager.Fetch(phantom).GetFieldData()
+proximal = list(field.GetArray("ProximalPoint").GetTuple3(0))
+distal = list(field.GetArray("DistalPoint").GetTuple3(0))
+stent = VirtualStent(Input=phantom, Centerline=OutputPort(phantom, 1), ProximalPoint=distal, DistalPoint=proximal)
+data = servermanager.Fetch(stent)
+regions = data.GetCellData().GetArray("InterventionRegion")
+check(regions is not None and regions.GetRange()[1] == 2, "the stent should carry InterventionRegion up to 2")
+integrity = servermanager.Fetch(SurfaceIntegrity(Input=stent))
+check(field_value(integrity, "NumberOfBoundaryLoops") == 2, "the stented phantom should keep its 2 openings")
+check(field_value(integrity, "NumberOfSelfIntersections") == 0, "the stented phantom should not self-intersect")
+first = SplitByPlane(Input=phantom, Centerline=OutputPort(phantom, 1), Origin=proximal)
+second = SplitByPlane(Input=OutputPort(first, 1), Centerline=OutputPort(phantom, 1), Origin=distal)
+upstream = MorphTransition(Input=OutputPort(first, 0), Centerline=OutputPort(phantom, 1))
+downstream = MorphTransition(Input=OutputPort(second, 1), Centerline=OutputPort(phantom, 1))
+from paraview.simple import AppendGeometry
+bridge = BridgeTube(Input=AppendGeometry(Input=[upstream, downstream]))
+integrity = servermanager.Fetch(SurfaceIntegrity(Input=bridge))
+check(field_value(integrity, "NumberOfBoundaryLoops") == 2, "the composed stent should keep 2 openings")
+check(field_value(integrity, "NumberOfNonManifoldEdges") == 0, "the composed stent should be manifold")
+print("stent ok")
 print("1 passed, 0 failed")

@@ -153,5 +153,137 @@
         <ShowInMenu category="Virtual Intervention"/>
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="MorphTransition" class="vtkMorphTransition" label="Morph Transition">
+      <Documentation short_help="Make a cut contour circular and blend it back into the vessel.">
+        The contour marked by CutContour is moved onto a circle and the wall up to a second plane,
+        TransitionLength along the centerline, is blended from the circle back to its own shape.
+        Transition cells get InterventionRegion 1.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A part of vtkSplitByPlane (one cut contour).</Documentation>
+      </InputProperty>
+      <InputProperty name="Centerline" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional centerline; computed when absent.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TransitionLength" command="SetTransitionLength" number_of_elements="1" default_values="0">
+        <Documentation>Length along the centerline; 0: one vessel diameter.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="0">
+        <Documentation>Radius of the circle; 0: the contour's mean radius.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Virtual Intervention"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="BridgeTube" class="vtkBridgeTube" label="Bridge Tube">
+      <Documentation short_help="Stitch a device tube between two cut contours.">
+        Rings along the axis (port 1, or straight), radius and vertex count varying linearly,
+        stitched by angular distance; watertight with the contours. Tube cells get
+        InterventionRegion 2.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A surface with two cut contours (CutContour).</Documentation>
+      </InputProperty>
+      <InputProperty name="Axis" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional axis polyline, for example the centerline of the removed segment.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="FirstRadius" command="SetFirstRadius" number_of_elements="1" default_values="0">
+        <Documentation>Radius at the first contour; 0: its own.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SecondRadius" command="SetSecondRadius" number_of_elements="1" default_values="0">
+        <Documentation>Radius at the second contour; 0: its own.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Virtual Intervention"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="VirtualStent" class="vtkVirtualStent" label="Virtual Stent">
+      <Documentation short_help="Put a tubular stent or stent graft into a vessel (case 1).">
+        Splits at ProximalPoint and DistalPoint, removes the segment between, morphs both sides
+        into circles over TransitionLength and bridges them with the device along the centerline.
+        The points may be given in either order. InterventionRegion: 0 wall, 1 transition, 2 device.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The vessel surface.</Documentation>
+      </InputProperty>
+      <InputProperty name="Centerline" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional centerline; computed when absent.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="ProximalPoint" command="SetProximalPoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>One end of the diseased segment.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="ProximalPoint" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="ProximalPoint"/>
+      </PropertyGroup>
+      <DoubleVectorProperty name="DistalPoint" command="SetDistalPoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>The other end.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="DistalPoint" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="DistalPoint"/>
+      </PropertyGroup>
+      <DoubleVectorProperty name="StentRadius" command="SetStentRadius" number_of_elements="1" default_values="0">
+        <Documentation>Device radius; 0: each end keeps its contour's radius.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TransitionLength" command="SetTransitionLength" number_of_elements="1" default_values="0">
+        <Documentation>Length of each transition; 0: one vessel diameter.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Virtual Intervention"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
