@@ -1,3 +1,7 @@
 add_executable(PhantomCheck Cxx/PhantomCheck.cxx)
 target_link_libraries(PhantomCheck PRIVATE VirtualIntervention::Filters VTK::IOXML)
 vi_target_warnings(PhantomCheck)
+
+add_executable(StentGraft Cxx/StentGraft.cxx)
+target_link_libraries(StentGraft PRIVATE VirtualIntervention::Filters VTK::IOXML)
+vi_target_warnings(StentGraft)

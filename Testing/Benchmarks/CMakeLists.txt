@@ -5,7 +5,8 @@ add_executable(viBenchmarks
   BenchSplitByPlane.cxx
   BenchSurfaceIntegrity.cxx
   BenchVesselCenterline.cxx
-  BenchVesselPhantomSource.cxx)
+  BenchVesselPhantomSource.cxx
+  BenchVirtualStent.cxx)
 target_include_directories(viBenchmarks PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
 target_link_libraries(viBenchmarks PRIVATE
   VirtualIntervention::Filters benchmark::benchmark benchmark::benchmark_main CGAL::CGAL Eigen3::Eigen

@@ -85,9 +85,11 @@ behind, front, contour = (servermanager.Fetch(split, idx=i) for i in range(3))
 check(behind.GetNumberOfCells() > 1000 and front.GetNumberOfCells() > 1000, "both parts should be non-empty")
 check(contour.GetNumberOfLines() == 1, "the contour should be one polyline")
 check(front.GetPointData().GetArray("CutContour") is not None, "CutContour missing")
+# Information-only properties are read from the server-manager proxy.
 split.UpdatePropertyInformation()
-check(split.CrossSectionArea > 0.0, "the cross-section area should be reported")
-normal = split.NormalUsed
+area = split.SMProxy.GetProperty("CrossSectionArea").GetElement(0)
+check(area > 0.0, "the cross-section area should be reported")
+normal = [split.SMProxy.GetProperty("NormalUsed").GetElement(i) for i in range(3)]
 check(abs(sum(n * n for n in normal) - 1.0) < 1e-9, "the normal used should be a unit vector")
 bad = SplitByPlane(Input=phantom, Normal=[0, 0, 0])
 check(servermanager.Fetch(bad).GetNumberOfPoints() == 0, "a zero normal should give empty outputs")

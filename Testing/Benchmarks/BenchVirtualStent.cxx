@@ -1,0 +1,79 @@
+// vtkVirtualStent end to end (two splits, two morphs, the bridge, the
+// output with its data) with the phantom's centerline given, on the
+// ThoracicAneurysm phantom at about 60k and 200k triangles; one
+// vtkCleanPolyData pass over the same mesh is the yardstick (the least a
+// pipeline does to a surface of that size). The goal is a stent that
+// follows a dragged point in ParaView live: under 100 ms at 200k.
+#include <vtkVesselPhantomSource.h>
+#include <vtkVirtualStent.h>
+
+#include <vtkCleanPolyData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+namespace
+{
+struct Phantom
+{
+  vtkSmartPointer<vtkPolyData> Surface;
+  vtkSmartPointer<vtkPolyData> Centerline;
+};
+
+// range: voxel factor in hundredths.
+const Phantom& GetPhantom(int hundredths)
+{
+  static std::map<int, Phantom> phantoms;
+  auto found = phantoms.find(hundredths);
+  if (found != phantoms.end())
+  {
+    return found->second;
+  }
+  vtkNew<vtkVesselPhantomSource> source;
+  source->SetModelToThoracicAneurysm();
+  source->Update();
+  source->SetVoxelSize(source->GetVoxelSizeUsed() * hundredths / 100.0);
+  source->Update();
+  Phantom phantom;
+  phantom.Surface = source->GetOutput(0);
+  phantom.Centerline = source->GetOutput(1);
+  return phantoms.emplace(hundredths, phantom).first->second;
+}
+} // namespace
+
+static void BM_vtkVirtualStent(benchmark::State& state)
+{
+  const Phantom& phantom = GetPhantom(static_cast<int>(state.range(0)));
+  vtkNew<vtkVirtualStent> stent;
+  stent->SetInputData(phantom.Surface);
+  stent->SetCenterlineData(phantom.Centerline);
+  stent->SetProximalPoint(phantom.Surface->GetFieldData()->GetArray("ProximalPoint")->GetTuple3(0));
+  stent->SetDistalPoint(phantom.Surface->GetFieldData()->GetArray("DistalPoint")->GetTuple3(0));
+  for (auto _ : state)
+  {
+    stent->Modified();
+    stent->Update();
+  }
+  state.counters["triangles"] = static_cast<double>(phantom.Surface->GetNumberOfCells());
+  state.counters["output"] = static_cast<double>(stent->GetOutput()->GetNumberOfCells());
+}
+BENCHMARK(BM_vtkVirtualStent)->Arg(68)->Arg(38)->Unit(benchmark::kMillisecond);
+
+static void BM_vtkCleanPolyData(benchmark::State& state)
+{
+  const Phantom& phantom = GetPhantom(static_cast<int>(state.range(0)));
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputData(phantom.Surface);
+  for (auto _ : state)
+  {
+    clean->Modified();
+    clean->Update();
+  }
+  state.counters["triangles"] = static_cast<double>(phantom.Surface->GetNumberOfCells());
+}
+BENCHMARK(BM_vtkCleanPolyData)->Arg(68)->Arg(38)->Unit(benchmark::kMillisecond);
