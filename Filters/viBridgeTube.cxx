@@ -358,20 +358,13 @@ BridgeResult BuildBridgeTube(EditedSurface& surface, const BridgeParameters& par
   }
 
   // Rings between, each vertex interpolating the contour vertices nearest
-  // to its angle at both ends.
+  // to its angle at both ends. The contours are evenly spaced by now, so the
+  // nearest is found from the angle directly.
   auto nearestByAngle = [&](const Ring& ring, double angle) {
-    std::size_t best = 0;
-    double bestDistance = 1e300;
-    for (std::size_t k = 0; k < ring.Ids.size(); ++k)
-    {
-      const double d = std::abs(std::remainder(ring.Angles[k] - angle, 2.0 * Pi));
-      if (d < bestDistance)
-      {
-        bestDistance = d;
-        best = k;
-      }
-    }
-    return ring.Ids[best];
+    const double n = static_cast<double>(ring.Ids.size());
+    const long k = std::lround((angle - ring.Angles[0]) * n / (2.0 * Pi));
+    const long count = static_cast<long>(ring.Ids.size());
+    return ring.Ids[static_cast<std::size_t>(((k % count) + count) % count)];
   };
   for (std::size_t i = 1; i < segments; ++i)
   {

@@ -9,6 +9,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkInformation.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkCommand.h>
@@ -53,6 +54,16 @@ public:
   std::string Message;
 };
 } // namespace
+
+int FillSurfaceAndOptionalLinePorts(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
 
 std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPolyData* surface, vtkPolyData* centerline)
 {

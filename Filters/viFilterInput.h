@@ -11,6 +11,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkInformation;
 class vtkPolyData;
 
 namespace vi
@@ -19,6 +20,10 @@ namespace vi
 // The input as triangles, or null after one error sentence on `filter`;
 // a warning when other polygons had to be triangulated.
 vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPolyData* input);
+
+// FillInputPortInformation of the filters that take a surface on port 0 and
+// an optional polyline (a centerline or an axis) on port 1.
+int FillSurfaceAndOptionalLinePorts(int port, vtkInformation* info);
 
 // The paths of the centerline on a filter's optional port, or, when nothing
 // is connected there, the ones vtkVesselCenterline computes for `surface`.

@@ -31,12 +31,7 @@ void vtkBridgeTube::SetAxisData(vtkPolyData* axis)
 
 int vtkBridgeTube::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
+  return vi::FillSurfaceAndOptionalLinePorts(port, info);
 }
 
 int vtkBridgeTube::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)

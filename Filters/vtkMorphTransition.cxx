@@ -75,12 +75,7 @@ void vtkMorphTransition::SetCenterlineData(vtkPolyData* centerline)
 
 int vtkMorphTransition::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
+  return vi::FillSurfaceAndOptionalLinePorts(port, info);
 }
 
 int vtkMorphTransition::RequestData(
