@@ -236,16 +236,17 @@ BridgeResult BuildBridgeTube(EditedSurface& surface, const BridgeParameters& par
   };
   auto radiusAt = [&](double s) { return r0 + (r1 - r0) * s / length; };
 
-  // Rings an equilateral triangle's height apart on a straight tube; where
-  // it bends, rings crowd on the inside and spread on the outside, so the
-  // spacing grows to keep the inside from getting much shorter than that.
+  // Rings one contour edge apart on a straight tube (with every other ring
+  // turned by half a step, near equilateral triangles). Where the axis
+  // bends, rings crowd on the inside by 1 - r k and spread on the outside by
+  // 1 + r k; the spacing grows by 1 / sqrt(1 - (r k)^2), so that both sides
+  // stay equally far from the edge length, in ratio.
   std::vector<double> stations{ 0.0 };
-  const double height = edge * std::sqrt(3.0) / 2.0;
   while (stations.back() < length)
   {
     const double s = stations.back();
     const double crowding = std::min(0.8, radiusAt(s) * curvature(s));
-    stations.push_back(s + height / (1.0 - 0.75 * crowding));
+    stations.push_back(s + edge / std::sqrt(1.0 - crowding * crowding));
   }
   const double overshoot = stations.back() - length, lastStep = stations.back() - stations[stations.size() - 2];
   if (overshoot > 0.5 * lastStep && stations.size() > 2)
@@ -372,7 +373,10 @@ BridgeResult BuildBridgeTube(EditedSurface& surface, const BridgeParameters& par
     const std::size_t count = std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(n0 + (n1 - n0) * t)));
     for (std::size_t j = 0; j < count; ++j)
     {
-      const double angle = 2.0 * Pi * static_cast<double>(j) / static_cast<double>(count);
+      // Every other ring turned by half a step, so that stitched triangles
+      // are isosceles (near equilateral) instead of right-angled.
+      const double angle =
+        2.0 * Pi * (static_cast<double>(j) + 0.5 * static_cast<double>(i % 2)) / static_cast<double>(count);
       const vtkIdType id = static_cast<vtkIdType>(points.size());
       points.push_back(centers[i] + result.Radii[i] * (std::cos(angle) * xs[i] + std::sin(angle) * ys[i]));
       InsertedPoint origin;

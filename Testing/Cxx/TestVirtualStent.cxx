@@ -138,18 +138,30 @@ double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& 
   return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
 }
 
-// TetGen meshes the surface, closed by one flat polygon per opening (TetGen
-// triangulates those facets itself), without complaint.
+// TetGen meshes the surface, closed at each opening (a flat polygon facet,
+// which TetGen triangulates itself, or a fan), without complaint.
 bool TetGenMeshes(vtkPolyData* surface, const std::string& name)
 {
   vtkNew<vtkPolyData> closed;
   closed->DeepCopy(surface);
   closed->GetPointData()->Initialize();
   closed->GetCellData()->Initialize();
+  // A flat opening (the phantoms' are cut flat) becomes one polygon facet;
+  // a real segmentation's, not quite flat, a fan around its centroid.
   for (const vi::BoundaryLoop& loop : vi::ExtractBoundaryLoops(surface))
   {
     std::vector<vtkIdType> cap(loop.PointIds.rbegin(), loop.PointIds.rend());
-    closed->GetPolys()->InsertNextCell(static_cast<vtkIdType>(cap.size()), cap.data());
+    if (loop.PlaneDeviation <= 1e-6 * loop.MeanRadius)
+    {
+      closed->GetPolys()->InsertNextCell(static_cast<vtkIdType>(cap.size()), cap.data());
+      continue;
+    }
+    const vtkIdType center = closed->GetPoints()->InsertNextPoint(loop.Centroid.data());
+    for (std::size_t k = 0; k < cap.size(); ++k)
+    {
+      const vtkIdType fan[3] = { cap[k], cap[(k + 1) % cap.size()], center };
+      closed->GetPolys()->InsertNextCell(3, fan);
+    }
   }
   const std::filesystem::path directory = std::filesystem::temp_directory_path() / ("vi_tetgen_" + name);
   std::filesystem::create_directories(directory);
@@ -349,12 +361,7 @@ INSTANTIATE_TEST_SUITE_P(Models, StentOfPhantom,
     vtkVesselPhantomSource::CORONARY_STENOSIS),
   [](const ::testing::TestParamInfo<int>& info) { return vitest::ModelName(info.param); });
 
-// Known gap, kept visible: between its inlet and the arch junction this
-// aorta leaves room for a device only about 2.5 radii long, and there the
-// bends of the real centerline give device triangles of 23-25 degrees and
-// edges 0.41-1.9 times the wall's, just outside the 25-degree and factor-2
-// bounds. Everything else holds. Run it with --gtest_also_run_disabled_tests.
-TEST(VirtualStent, DISABLED_RealThoracicAortaDescendingSegment)
+TEST(VirtualStent, RealThoracicAortaDescendingSegment)
 {
   RunAndCheck(RealCase("thoracic"));
 }
