@@ -9,6 +9,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <numeric>
 
 vtkStandardNewMacro(vtkMorphTransition);
@@ -91,12 +92,31 @@ int vtkMorphTransition::RequestData(
   {
     return 1;
   }
-  const std::vector<std::vector<vtkIdType>> contours = vi::MarkedContours(triangles);
+  std::vector<std::vector<vtkIdType>> contours = vi::MarkedContours(triangles);
+  if (contours.size() > 1 && this->UseContourPoint)
+  {
+    // Keep the contour with the vertex nearest to ContourPoint.
+    const vi::Point3 point(this->ContourPoint[0], this->ContourPoint[1], this->ContourPoint[2]);
+    auto distance = [&](const std::vector<vtkIdType>& loop) {
+      double nearest = VTK_DOUBLE_MAX;
+      for (vtkIdType v : loop)
+      {
+        double p[3];
+        triangles->GetPoint(v, p);
+        nearest = std::min(nearest, (vi::Point3(p[0], p[1], p[2]) - point).norm());
+      }
+      return nearest;
+    };
+    std::sort(contours.begin(), contours.end(),
+      [&](const std::vector<vtkIdType>& a, const std::vector<vtkIdType>& b) { return distance(a) < distance(b); });
+    contours.resize(1);
+  }
   if (contours.size() != 1)
   {
     vtkErrorMacro("The part has " << contours.size()
                                   << " cut contours (open loops marked by the point array CutContour); connect one "
-                                     "part of vtkSplitByPlane, which has exactly one.");
+                                     "part of vtkSplitByPlane, which has exactly one, or choose one with "
+                                     "ContourPoint and UseContourPoint.");
     return 1;
   }
   if (!std::isfinite(this->TransitionLength) || this->TransitionLength < 0.0 || !std::isfinite(this->Radius))
@@ -166,4 +186,5 @@ void vtkMorphTransition::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TransitionLength: " << this->TransitionLength << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "UseContourPoint: " << this->UseContourPoint << "\n";
 }

@@ -4,7 +4,8 @@
  *
  * vtkMorphTransition is section 5.2 of the paper on one part of a split
  * vessel (an output of vtkSplitByPlane): the contour marked by the point
- * array `CutContour` is moved onto a circle (centre c1 the contour's
+ * array `CutContour` (or, among several, the one nearest to ContourPoint) is
+ * moved onto a circle (centre c1 the contour's
  * centroid, radius the mean distance to c1, or `Radius`), and every vertex
  * between the cut plane and a second plane, `TransitionLength` along the
  * centerline, is blended from that circle back to its own position with the
@@ -49,6 +50,18 @@ public:
   vtkGetMacro(Radius, double);
   ///@}
 
+  ///@{
+  /**
+   * When the part has several cut contours, the one nearest to ContourPoint
+   * is morphed (UseContourPoint on; default off: a part must have one).
+   */
+  vtkSetVector3Macro(ContourPoint, double);
+  vtkGetVector3Macro(ContourPoint, double);
+  vtkSetMacro(UseContourPoint, bool);
+  vtkGetMacro(UseContourPoint, bool);
+  vtkBooleanMacro(UseContourPoint, bool);
+  ///@}
+
   /**
    * An optional centerline on port 1.
    */
@@ -64,6 +77,8 @@ protected:
 
   double TransitionLength = 0.0;
   double Radius = 0.0;
+  double ContourPoint[3] = { 0.0, 0.0, 0.0 };
+  bool UseContourPoint = false;
 
 private:
   vtkMorphTransition(const vtkMorphTransition&) = delete;

@@ -5,6 +5,7 @@
 // device of good triangles, a TetGen volume mesh; the coarctation opened to
 // the device's area; bad input.
 #include "viBoundaryLoops.h"
+#include "viBridgeTube.h"
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
 #include "viOpenings.h"
@@ -477,4 +478,38 @@ TEST(VirtualStent, BadInputGivesOneErrorAndAnEmptyOutput)
   StentCase far = c;
   far.Distal = far.Distal + vi::Point3(500.0, 0.0, 0.0);
   ExpectStentError(far, "more than two vessel radii");
+}
+
+TEST(BridgeTube, RefusesARadiusThatMakesTheTubeCutIntoItself)
+{
+  // Two circles of 32 vertices facing up at x = 0 and x = 20, joined by an
+  // axis that rises, turns over with a bend radius of 10 and comes down.
+  auto bridgeWithRadius = [](double radius) {
+    vi::EditedSurface surface;
+    vi::BridgeParameters parameters;
+    for (int end = 0; end < 2; ++end)
+    {
+      std::vector<vtkIdType>& loop = end == 0 ? parameters.First : parameters.Second;
+      for (int k = 0; k < 32; ++k)
+      {
+        // Both ends run the same way seen from above: along the axis, which
+        // turns over, that is opposite senses, as for one oriented surface.
+        const double angle = 2.0 * Pi * k / 32.0;
+        loop.push_back(static_cast<vtkIdType>(surface.Points.size()));
+        surface.Points.emplace_back(20.0 * end + radius * std::cos(angle), radius * std::sin(angle), 0.0);
+      }
+    }
+    parameters.Axis.emplace_back(0.0, 0.0, 0.0);
+    for (int k = 0; k <= 40; ++k)
+    {
+      const double a = Pi * k / 40.0;
+      parameters.Axis.emplace_back(10.0 - 10.0 * std::cos(a), 0.0, 10.0 + 10.0 * std::sin(a));
+    }
+    parameters.Axis.emplace_back(20.0, 0.0, 0.0);
+    return vi::BuildBridgeTube(surface, parameters);
+  };
+  EXPECT_TRUE(bridgeWithRadius(4.0).Error.empty()) << bridgeWithRadius(4.0).Error;
+  const vi::BridgeResult tooWide = bridgeWithRadius(12.0);
+  EXPECT_NE(tooWide.Error.find("cut into itself"), std::string::npos) << tooWide.Error;
+  EXPECT_TRUE(tooWide.Triangles.empty());
 }

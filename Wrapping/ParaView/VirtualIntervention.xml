@@ -189,6 +189,16 @@
       <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="0">
         <Documentation>Radius of the circle; 0: the contour's mean radius.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="UseContourPoint" command="SetUseContourPoint" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Among several cut contours, morph the one nearest to ContourPoint.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ContourPoint" command="SetContourPoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>A point near the contour to morph.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="ContourPoint" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="ContourPoint"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Virtual Intervention"/>
       </Hints>
