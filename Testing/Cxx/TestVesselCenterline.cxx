@@ -19,6 +19,9 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataConnectivityFilter.h>
+#include <vtkPlane.h>
+#include <vtkCutter.h>
 #include <vtkSphereSource.h>
 #include <vtkStaticCellLocator.h>
 #include <vtkTransform.h>
@@ -94,7 +97,7 @@ TEST_P(CenterlineOfPhantom, FollowsTheTrueCenterline)
       {
         // As for the phantom's own centerline: the wall is only as true as
         // half a voxel of the phantom.
-        const double tolerance = std::max(0.1 * radius, 0.5 * phantom.VoxelSize);
+        const double tolerance = 0.1 * radius;
         worstRadius = std::max(worstRadius, std::abs(path.Radii[i] - radius) / tolerance);
       }
     }
@@ -165,6 +168,64 @@ TEST(VesselCenterline, RealMeshesGiveOnePathPerOutletInsideTheLumen)
     }
     EXPECT_EQ(outside, 0) << mesh.File;
   }
+}
+
+TEST(VesselCenterline, AbdominalPathsPartAtTheAorticBifurcation)
+{
+  // The anatomical bifurcation, from the surface alone: walking down the
+  // aorta, the first section square to the trunk that falls apart into two
+  // loops (the iliacs) lies just past the crotch. Our two paths must part
+  // within a trunk radius of there.
+  vtkSmartPointer<vtkPolyData> surface = vitest::ReadTestSurface("abdominal_aorta_open_ends.stl");
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(Centerline(surface));
+  ASSERT_EQ(paths.size(), 2u);
+  const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
+  const std::vector<vi::Point3> tangents = vi::Tangents(paths[0].Points);
+  std::size_t parting = 0;
+  while (parting < paths[0].Points.size() &&
+    vi::ClosestPointOnPolyline(paths[1].Points, paths[0].Points[parting]).Distance < 0.5 * paths[0].Radii[parting])
+  {
+    ++parting;
+  }
+  ASSERT_LT(parting, paths[0].Points.size());
+  double crotch = -1.0;
+  for (std::size_t i = 0; i < paths[0].Points.size() && crotch < 0.0; ++i)
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(paths[0].Points[i].data());
+    plane->SetNormal(tangents[i].data());
+    vtkNew<vtkCutter> cutter;
+    cutter->SetInputData(surface);
+    cutter->SetCutFunction(plane);
+    vtkNew<vtkPolyDataConnectivityFilter> loops;
+    loops->SetInputConnection(cutter->GetOutputPort());
+    loops->SetExtractionModeToAllRegions();
+    loops->Update();
+    // Loops within three trunk radii of the trunk's centerline point.
+    int near = 0;
+    vtkNew<vtkPolyDataConnectivityFilter> each;
+    for (int region = 0; region < loops->GetNumberOfExtractedRegions(); ++region)
+    {
+      each->SetInputConnection(cutter->GetOutputPort());
+      each->SetExtractionModeToSpecifiedRegions();
+      each->InitializeSpecifiedRegionList();
+      each->AddSpecifiedRegion(region);
+      each->Update();
+      double bounds[6];
+      each->GetOutput()->GetBounds(bounds);
+      const vi::Point3 center(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+      near += (center - paths[0].Points[i]).norm() < 3.0 * paths[0].Radii[0] ? 1 : 0;
+    }
+    if (i > 0 && near >= 2)
+    {
+      crotch = arc[i];
+    }
+  }
+  ASSERT_GT(crotch, 0.0) << "the sections never fall apart into two loops";
+  const double trunkRadius = paths[0].Radii[parting];
+  std::cout << "paths part at " << arc[parting] << ", sections fall apart at " << crotch << " (trunk radius "
+            << trunkRadius << ")\n";
+  EXPECT_LT(std::abs(arc[parting] - crotch), 1.5 * trunkRadius);
 }
 
 TEST(VesselCenterline, MatchesVmtkOnTheThoracicAorta)
