@@ -1,8 +1,13 @@
 #include "viTubularStent.h"
 
 #include "viBridgeTube.h"
+#include "viMeshIntegrity.h"
 #include "viPlaneSplit.h"
 #include "viTransitionMorph.h"
+
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 
 #include <algorithm>
 #include <cmath>
@@ -137,6 +142,40 @@ std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
     boundary += edge.second == 1;
   }
   return boundary;
+}
+
+// Intersecting pairs among the transitions' triangles: where a short
+// transition between different radii folds the wall. The device tube
+// cannot cut into itself (the bridge refuses such a bend), and the
+// untouched wall is the input's.
+vtkIdType CountTransitionIntersections(const TubularStentResult& result)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  std::vector<vtkIdType> local(result.Points.size(), -1);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  for (std::size_t t = 0; t < result.Triangles.size(); ++t)
+  {
+    const Triangle& tri = result.Triangles[t];
+    if (result.Region[t] != 1)
+    {
+      continue;
+    }
+    vtkIdType ids[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (local[tri[k]] < 0)
+      {
+        local[tri[k]] = points->InsertNextPoint(result.Points[tri[k]].data());
+      }
+      ids[k] = local[tri[k]];
+    }
+    cells->InsertNextCell(3, ids);
+  }
+  auto subset = vtkSmartPointer<vtkPolyData>::New();
+  subset->SetPoints(points);
+  subset->SetPolys(cells);
+  return CountSelfIntersections(subset);
 }
 
 } // namespace
@@ -339,6 +378,15 @@ TubularStentResult PlaceTubularStent(
     result.SourceTriangle.push_back(-1);
     result.CellDataFrom.push_back(wallAtCut);
     result.Region.push_back(2);
+  }
+  if (CountTransitionIntersections(result) > 0)
+  {
+    std::ostringstream message;
+    message << "The transitions fold the wall onto itself (TransitionLength " << morph.TransitionLength
+            << " is too short to blend the vessel's radii " << proximalContourRadius << " and " << distalContourRadius
+            << " into the device's " << upstreamMorph.Radius << " and " << downstreamMorph.Radius
+            << "); lengthen TransitionLength or give a StentRadius nearer the vessel's.";
+    return Failure(message.str());
   }
   result.DeviceAxis = tube.Axis;
   result.DeviceRadii = tube.Radii;

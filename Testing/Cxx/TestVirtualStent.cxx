@@ -64,6 +64,10 @@ StentCase PhantomCase(int model, double stentRadius = 0.0)
   c.Name = vitest::ModelName(model);
   c.Surface = phantom.Surface;
   c.Centerlines = phantom.Centerlines;
+  if (!phantom.Surface->GetFieldData()->GetArray("ProximalPoint"))
+  {
+    return c; // no landmarks: the caller places the points
+  }
   c.Proximal = Landmark(phantom.Surface, "ProximalPoint");
   const bool bifurcated = phantom.Surface->GetFieldData()->GetArray("DistalPoint") == nullptr;
   c.Distal = Landmark(phantom.Surface, bifurcated ? "DistalPoint1" : "DistalPoint");
@@ -478,6 +482,16 @@ TEST(VirtualStent, BadInputGivesOneErrorAndAnEmptyOutput)
   StentCase far = c;
   far.Distal = far.Distal + vi::Point3(500.0, 0.0, 0.0);
   ExpectStentError(far, "more than two vessel radii");
+
+  // A device a fifth narrower than the 4 mm Tube, blended in over half a
+  // radius: the transitions would fold the wall (found by a random search).
+  StentCase narrow = PhantomCase(vtkVesselPhantomSource::TUBE);
+  const std::vector<vi::CenterlinePath> tube = vi::ReadCenterlinePaths(narrow.Centerlines);
+  narrow.Proximal = tube[0].Points[87];
+  narrow.Distal = tube[0].Points[191];
+  narrow.StentRadius = 3.2;
+  narrow.TransitionLength = 2.0;
+  ExpectStentError(narrow, "fold the wall");
 }
 
 TEST(BridgeTube, RefusesARadiusThatMakesTheTubeCutIntoItself)
