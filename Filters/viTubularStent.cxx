@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <sstream>
 
 namespace vi
@@ -67,20 +66,24 @@ int ChoosePath(const std::vector<CenterlinePath>& paths, const Point3& a, const 
   return best;
 }
 
-// The triangles of one side of a split, to edit further in the same index
-// space, with the input triangle each came from.
-TriangleSurface SideOf(const PlaneSplitResult& split, unsigned char side, const std::vector<vtkIdType>& sourceOfInput,
-  std::vector<vtkIdType>& source)
+// The triangles of one side of a split, in the split's index space, with
+// the input triangle each came from (through `sourceOfInput` when the split
+// itself cut a part of an earlier split).
+struct SplitSide
 {
-  TriangleSurface part;
-  part.Points = split.Points;
-  source.clear();
+  std::vector<Triangle> Triangles;
+  std::vector<vtkIdType> Source;
+};
+
+SplitSide SideOf(const PlaneSplitResult& split, unsigned char side, const std::vector<vtkIdType>& sourceOfInput)
+{
+  SplitSide part;
   for (std::size_t t = 0; t < split.Triangles.size(); ++t)
   {
     if (split.Side[t] == side)
     {
       part.Triangles.push_back(split.Triangles[t]);
-      source.push_back(sourceOfInput.empty() ? split.SourceTriangle[t] : sourceOfInput[split.SourceTriangle[t]]);
+      part.Source.push_back(sourceOfInput.empty() ? split.SourceTriangle[t] : sourceOfInput[split.SourceTriangle[t]]);
     }
   }
   return part;
@@ -124,22 +127,30 @@ double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType
   return radius / static_cast<double>(loop.size());
 }
 
-// Boundary edges of a set of triangles.
+// Boundary edges of a set of triangles: edges that occur once.
 std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
 {
-  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
+  edges.reserve(3 * triangles.size());
   for (const Triangle& tri : triangles)
   {
     for (int k = 0; k < 3; ++k)
     {
       const vtkIdType a = tri[k], b = tri[(k + 1) % 3];
-      ++edges[{ std::min(a, b), std::max(a, b) }];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
     }
   }
+  std::sort(edges.begin(), edges.end());
   std::size_t boundary = 0;
-  for (const auto& edge : edges)
+  for (std::size_t k = 0; k < edges.size();)
   {
-    boundary += edge.second == 1;
+    std::size_t same = k + 1;
+    while (same < edges.size() && edges[same] == edges[k])
+    {
+      ++same;
+    }
+    boundary += same - k == 1;
+    k = same;
   }
   return boundary;
 }
@@ -240,9 +251,11 @@ TubularStentResult PlaceTubularStent(
     return Failure("At ProximalPoint: " + first.Error);
   }
   progress(0.2);
-  std::vector<vtkIdType> upstreamSource, restSource, diseasedSource, downstreamSource;
-  const TriangleSurface upstream = SideOf(first, 0, {}, upstreamSource);
-  const TriangleSurface rest = SideOf(first, 1, {}, restSource);
+  const SplitSide upstream = SideOf(first, 0, {});
+  const SplitSide restSide = SideOf(first, 1, {});
+  TriangleSurface rest;
+  rest.Points = first.Points;
+  rest.Triangles = restSide.Triangles;
   cut.Origin = distal.Point;
   cut.Normal = tangentAt(distal);
   cut.RadiusHint = radiusAtDistal;
@@ -252,8 +265,8 @@ TubularStentResult PlaceTubularStent(
     return Failure("At DistalPoint: " + second.Error);
   }
   progress(0.4);
-  const TriangleSurface diseased = SideOf(second, 0, restSource, diseasedSource);
-  TriangleSurface downstream = SideOf(second, 1, restSource, downstreamSource);
+  const SplitSide diseased = SideOf(second, 0, restSide.Source);
+  const SplitSide downstream = SideOf(second, 1, restSide.Source);
   if (CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size())
   {
     return Failure("The segment between ProximalPoint and DistalPoint has another opening (a side branch, or an end "
@@ -348,30 +361,24 @@ TubularStentResult PlaceTubularStent(
   }
   result.ProximalTransitionPoints = upstreamMorph.Moved;
   result.DistalTransitionPoints = downstreamMorph.Moved;
-  const vtkIdType deviceCellData = upstreamSource.empty() ? -1 : upstreamSource[0];
-  auto addPart = [&](const TriangleSurface& part, const std::vector<vtkIdType>& source) {
+  auto addPart = [&](const SplitSide& part) {
     for (std::size_t t = 0; t < part.Triangles.size(); ++t)
     {
       const Triangle& tri = part.Triangles[t];
       result.Triangles.push_back(tri);
-      result.SourceTriangle.push_back(source[t]);
-      result.CellDataFrom.push_back(source[t]);
+      result.SourceTriangle.push_back(part.Source[t]);
+      result.CellDataFrom.push_back(part.Source[t]);
       result.Region.push_back(moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? 1 : 0);
     }
   };
-  addPart(upstream, upstreamSource);
-  addPart(downstream, downstreamSource);
-  // A tube triangle takes the cell data of a wall triangle at the upstream cut.
-  vtkIdType wallAtCut = deviceCellData;
-  for (std::size_t t = 0; t < upstream.Triangles.size(); ++t)
-  {
-    const Triangle& tri = upstream.Triangles[t];
-    if (moved[tri[0]] || moved[tri[1]] || moved[tri[2]])
-    {
-      wallAtCut = upstreamSource[t];
-      break;
-    }
-  }
+  addPart(upstream);
+  addPart(downstream);
+  // A tube triangle takes the cell data of a wall triangle at the upstream
+  // cut: the first of the upstream transition's (which addPart put first).
+  const auto upstreamEnd = result.Region.begin() + static_cast<std::ptrdiff_t>(upstream.Triangles.size());
+  const auto atCut = std::find(result.Region.begin(), upstreamEnd, 1);
+  const vtkIdType wallAtCut = atCut != upstreamEnd ? result.SourceTriangle[atCut - result.Region.begin()]
+                                                   : (upstream.Source.empty() ? -1 : upstream.Source[0]);
   for (const Triangle& tri : tube.Triangles)
   {
     result.Triangles.push_back(tri);
