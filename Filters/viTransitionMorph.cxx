@@ -98,10 +98,9 @@ TransitionResult MorphTransition(
   {
     return Failure("The centerline into the part has fewer than two points; connect a centerline.");
   }
-  if (!std::isfinite(parameters.TransitionLength) || !(parameters.TransitionLength > 0.0))
+  if (!std::isfinite(parameters.TransitionLength) || !std::isfinite(parameters.Radius))
   {
-    return Failure("TransitionLength must be positive; set it to the length over which the device blends back into "
-                   "the vessel, for example one vessel diameter.");
+    return Failure("TransitionLength and Radius must be finite (0 for their defaults).");
   }
   TransitionResult result;
   Point3 center = Point3::Zero();
@@ -116,16 +115,24 @@ TransitionResult MorphTransition(
     newell += (points[contour[k]] - center).cross(points[contour[(k + 1) % contour.size()]] - center);
   }
   Point3 normal = newell.normalized();
+  double contourRadius = 0.0;
+  for (vtkIdType v : contour)
+  {
+    contourRadius += (points[v] - center).norm();
+  }
+  contourRadius /= static_cast<double>(contour.size());
+  const double radius = parameters.Radius > 0.0 ? parameters.Radius : contourRadius;
+  const double length = parameters.TransitionLength > 0.0 ? parameters.TransitionLength : 2.0 * contourRadius;
 
   // c2, TransitionLength along the centerline from c1.
   const std::vector<Point3>& line = parameters.Centerline;
   const std::vector<double> arc = ArcLengths(line);
   const PolylineLocation atCut = ClosestPointOnPolyline(line, center);
-  const double end = atCut.Abscissa + parameters.TransitionLength;
+  const double end = atCut.Abscissa + length;
   if (end >= arc.back())
   {
     std::ostringstream message;
-    message << "The transition of length " << parameters.TransitionLength
+    message << "The transition of length " << length
             << " reaches an opening of the vessel from this cut (only " << arc.back() - atCut.Abscissa
             << " of centerline is left); shorten TransitionLength or move the cut.";
     return Failure(message.str());
@@ -134,16 +141,6 @@ TransitionResult MorphTransition(
   if (normal.dot(atSecond.Point - center) < 0.0)
   {
     normal = -normal;
-  }
-  double radius = parameters.Radius;
-  if (!(radius > 0.0))
-  {
-    radius = 0.0;
-    for (vtkIdType v : contour)
-    {
-      radius += (points[v] - center).norm();
-    }
-    radius /= static_cast<double>(contour.size());
   }
 
   // Plane 2: least section area through a wall vertex of the section at
@@ -265,6 +262,7 @@ TransitionResult MorphTransition(
   result.FirstCenter = center;
   result.FirstNormal = normal;
   result.Radius = radius;
+  result.TransitionLength = length;
   result.SecondPoint = secondPoint;
   result.SecondNormal = secondNormal;
   result.Moved = contour;

@@ -20,7 +20,7 @@ struct TransitionParameters
   // point near the contour's centroid).
   std::vector<Point3> Centerline;
   double Radius = 0.0;           // <= 0: the contour's mean distance from its centroid
-  double TransitionLength = 0.0; // along the centerline; > 0
+  double TransitionLength = 0.0; // along the centerline; <= 0: one vessel diameter (twice that distance)
 };
 
 struct TransitionResult
@@ -29,6 +29,7 @@ struct TransitionResult
   Point3 FirstCenter = Point3::Zero(); // c1, the circle's centre on plane 1
   Point3 FirstNormal = Point3::UnitZ(); // into the part
   double Radius = 0.0;
+  double TransitionLength = 0.0; // as used
   Point3 SecondPoint = Point3::Zero(); // a vertex on plane 2
   Point3 SecondNormal = Point3::UnitZ(); // into the part
   std::vector<vtkIdType> Moved;        // the contour's vertices and every vertex blended

@@ -305,7 +305,7 @@ TubularStentResult PlaceTubularStent(
   morph.Radius = parameters.StentRadius;
   morph.Contour = first.Contour;
   morph.Centerline = PathFrom(path.Points, proximal.Abscissa, false);
-  morph.TransitionLength = parameters.TransitionLength > 0.0 ? parameters.TransitionLength : 2.0 * proximalContourRadius;
+  morph.TransitionLength = parameters.TransitionLength;
   const TransitionResult upstreamMorph = MorphTransition(points, upstream.Triangles, morph);
   if (!upstreamMorph.Error.empty())
   {
@@ -313,7 +313,6 @@ TubularStentResult PlaceTubularStent(
   }
   morph.Contour = second.Contour;
   morph.Centerline = PathFrom(path.Points, distal.Abscissa, true);
-  morph.TransitionLength = parameters.TransitionLength > 0.0 ? parameters.TransitionLength : 2.0 * distalContourRadius;
   const TransitionResult downstreamMorph = MorphTransition(points, downstream.Triangles, morph);
   if (!downstreamMorph.Error.empty())
   {
@@ -389,8 +388,8 @@ TubularStentResult PlaceTubularStent(
   if (CountTransitionIntersections(result) > 0)
   {
     std::ostringstream message;
-    message << "The transitions fold the wall onto itself (TransitionLength " << morph.TransitionLength
-            << " is too short to blend the vessel's radii " << proximalContourRadius << " and " << distalContourRadius
+    message << "The transitions fold the wall onto itself (transitions of length " << upstreamMorph.TransitionLength
+            << " and " << downstreamMorph.TransitionLength << " are too short to blend the vessel's radii " << proximalContourRadius << " and " << distalContourRadius
             << " into the device's " << upstreamMorph.Radius << " and " << downstreamMorph.Radius
             << "); lengthen TransitionLength or give a StentRadius nearer the vessel's.";
     return Failure(message.str());

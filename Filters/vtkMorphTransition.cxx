@@ -131,36 +131,21 @@ int vtkMorphTransition::RequestData(
   }
   this->UpdateProgress(0.3);
 
-  vi::EditedSurface part;
   vi::TriangleSurface flat = vi::ToTriangleSurface(triangles);
   vi::TransitionParameters parameters;
   parameters.Contour = contours[0];
   parameters.Centerline = CenterlineIntoPart(paths, flat, contours[0]);
   parameters.Radius = this->Radius;
   parameters.TransitionLength = this->TransitionLength;
-  if (!(parameters.TransitionLength > 0.0))
-  {
-    vi::Point3 center = vi::Point3::Zero();
-    for (vtkIdType v : contours[0])
-    {
-      center += flat.Points[v];
-    }
-    center /= static_cast<double>(contours[0].size());
-    double radius = 0.0;
-    for (vtkIdType v : contours[0])
-    {
-      radius += (flat.Points[v] - center).norm();
-    }
-    parameters.TransitionLength = 2.0 * radius / static_cast<double>(contours[0].size());
-  }
-  part.Points = flat.Points;
-  const vi::TransitionResult morph = vi::MorphTransition(part.Points, flat.Triangles, parameters);
+  vi::EditedSurface part;
+  part.Points = std::move(flat.Points);
+  part.Triangles = std::move(flat.Triangles);
+  const vi::TransitionResult morph = vi::MorphTransition(part.Points, part.Triangles, parameters);
   if (!morph.Error.empty())
   {
     vtkErrorMacro(<< morph.Error);
     return 1;
   }
-  part.Triangles = flat.Triangles;
   part.SourceTriangle.resize(part.Triangles.size());
   std::iota(part.SourceTriangle.begin(), part.SourceTriangle.end(), vtkIdType(0));
   std::vector<char> moved(part.Points.size(), 0);
