@@ -1409,17 +1409,17 @@ private:
   std::vector<std::uint32_t> Parent;
 };
 
-double SampledMeanEdge(const TriangleSurface& surface)
+double SampledMeanEdge(const std::vector<Point3>& points, const std::vector<Triangle>& triangles)
 {
-  const std::size_t step = std::max<std::size_t>(1, surface.Triangles.size() / 2000);
+  const std::size_t step = std::max<std::size_t>(1, triangles.size() / 2000);
   double sum = 0.0;
   std::size_t count = 0;
-  for (std::size_t t = 0; t < surface.Triangles.size(); t += step)
+  for (std::size_t t = 0; t < triangles.size(); t += step)
   {
-    const Triangle& tri = surface.Triangles[t];
+    const Triangle& tri = triangles[t];
     for (int k = 0; k < 3; ++k)
     {
-      sum += (surface.Points[tri[k]] - surface.Points[tri[(k + 1) % 3]]).norm();
+      sum += (points[tri[k]] - points[tri[(k + 1) % 3]]).norm();
       ++count;
     }
   }
@@ -1521,7 +1521,7 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
   progress(0.1);
 
   double radius =
-    std::max({ 3.5 * std::sqrt(nearest2), 3.0 * parameters.RadiusHint, 15.0 * SampledMeanEdge(surface) });
+    std::max({ 3.5 * std::sqrt(nearest2), 3.0 * parameters.RadiusHint, 15.0 * SampledMeanEdge(surface.Points, surface.Triangles) });
   for (;;)
   {
     const bool wholeSurface = radius >= 2.0 * diagonal;
@@ -1761,20 +1761,22 @@ namespace
 {
 // A patch around a vertex, grown until `use` no longer reports LeftPatch.
 template <class Use>
-auto WithPatchAround(const TriangleSurface& surface, vtkIdType planePoint, const Use& use)
+auto WithPatchAround(
+  const std::vector<Point3>& points, const std::vector<Triangle>& triangles, vtkIdType planePoint, const Use& use)
 {
-  Point3 boxMin = surface.Points[0], boxMax = surface.Points[0];
-  for (const Point3& p : surface.Points)
+  Point3 boxMin = points[0], boxMax = points[0];
+  for (const Point3& p : points)
   {
     boxMin = boxMin.cwiseMin(p);
     boxMax = boxMax.cwiseMax(p);
   }
   const double diagonal = (boxMax - boxMin).norm();
-  std::vector<Point3> points = surface.Points;
-  for (double radius = 15.0 * SampledMeanEdge(surface);; radius *= 2.0)
+  // A patch works on a point array it may extend, so it gets its own.
+  std::vector<Point3> working = points;
+  for (double radius = 15.0 * SampledMeanEdge(points, triangles);; radius *= 2.0)
   {
     const bool whole = radius >= 2.0 * diagonal;
-    Patch patch(points, surface.Triangles, surface.Points[planePoint], whole ? Infinity : radius);
+    Patch patch(working, triangles, points[planePoint], whole ? Infinity : radius);
     bool leftPatch = false;
     auto result = use(patch, leftPatch);
     if (!leftPatch || whole)
@@ -1791,7 +1793,7 @@ double SectionArea(const TriangleSurface& surface, vtkIdType planePoint, const P
   {
     return Infinity;
   }
-  return WithPatchAround(surface, planePoint, [&](const Patch& patch, bool& leftPatch) {
+  return WithPatchAround(surface.Points, surface.Triangles, planePoint, [&](const Patch& patch, bool& leftPatch) {
     const Point3 n = normal.normalized();
     const Point3& origin = patch.Points[planePoint];
     Section section;
@@ -1802,17 +1804,17 @@ double SectionArea(const TriangleSurface& surface, vtkIdType planePoint, const P
   });
 }
 
-SectionNormal MinimizeSectionArea(
-  const TriangleSurface& surface, vtkIdType planePoint, const Point3& normal, double maximumTilt)
+SectionNormal MinimizeSectionArea(const std::vector<Point3>& points, const std::vector<Triangle>& triangles,
+  vtkIdType planePoint, const Point3& normal, double maximumTilt)
 {
   SectionNormal none;
   none.Normal = normal;
   none.InitialArea = none.Area = Infinity;
-  if (planePoint < 0 || planePoint >= static_cast<vtkIdType>(surface.Points.size()) || !(normal.norm() > 0.0))
+  if (planePoint < 0 || planePoint >= static_cast<vtkIdType>(points.size()) || !(normal.norm() > 0.0))
   {
     return none;
   }
-  return WithPatchAround(surface, planePoint, [&](const Patch& patch, bool& leftPatch) {
+  return WithPatchAround(points, triangles, planePoint, [&](const Patch& patch, bool& leftPatch) {
     // The patch must hold the starting section with room to tilt.
     const SectionNormal optimum = OptimizeSectionNormal(patch, planePoint, normal, maximumTilt);
     leftPatch = !std::isfinite(optimum.InitialArea);

@@ -82,8 +82,9 @@ struct SectionNormal
   double Area = 0.0;
   int Iterations = 0;
 };
-VIRTUALINTERVENTIONFILTERS_EXPORT SectionNormal MinimizeSectionArea(const TriangleSurface& surface,
-  vtkIdType planePoint, const Point3& normal, double maximumTilt = 1.5707963267948966);
+VIRTUALINTERVENTIONFILTERS_EXPORT SectionNormal MinimizeSectionArea(const std::vector<Point3>& points,
+  const std::vector<Triangle>& triangles, vtkIdType planePoint, const Point3& normal,
+  double maximumTilt = 1.5707963267948966);
 
 } // namespace vi
 

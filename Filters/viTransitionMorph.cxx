@@ -174,10 +174,7 @@ TransitionResult MorphTransition(
   {
     return Failure("The part has no wall where the transition should end; change TransitionLength.");
   }
-  TriangleSurface part;
-  part.Points = points;
-  part.Triangles = triangles;
-  const SectionNormal second = MinimizeSectionArea(part, nearest, tangent, MaximumSecondPlaneTilt);
+  const SectionNormal second = MinimizeSectionArea(points, triangles, nearest, tangent, MaximumSecondPlaneTilt);
   if (!std::isfinite(second.Area))
   {
     return Failure("No plane across the vessel was found where the transition ends; change TransitionLength.");
