@@ -54,7 +54,6 @@ public:
     {
       this->BestValue = point.Value;
       this->Best = point;
-      this->BestGradient = gradient;
     }
     return point;
   }
@@ -68,7 +67,6 @@ public:
   int Calls = 0;
   double BestValue = std::numeric_limits<double>::infinity();
   LinePoint Best;
-  Eigen::VectorXd BestGradient;
 };
 
 class HagerZhangLineSearch

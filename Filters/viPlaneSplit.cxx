@@ -493,8 +493,6 @@ public:
     return std::abs(signedArea);
   }
 
-  const Section& LastSection() const { return this->Cut; }
-
 private:
   // Least area has a false minimum: a plane that turns tangent to the wall
   // at p_Pi, whose section is a sliver around p_Pi. A section across the
@@ -519,8 +517,6 @@ private:
     return alignment <= MaximumWallAlignment * static_cast<double>(this->Cut.Triangles.size());
   }
 
-public:
-private:
   const Patch& ThePatch;
   vtkIdType PlanePoint;
   Point3 N0, E0, E1;
@@ -1553,27 +1549,27 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
     {
       return Failure(TraceError(traced));
     }
+    std::vector<Point3> cuts;
     Point3 centroid = Point3::Zero();
     double extent = 0.0;
     for (const CutEdge& edge : section.Edges)
     {
-      const Point3 x = CutPoint(patch.Points, edge, CutParameter(patch.Points, edge, origin, startNormal));
-      centroid += x;
-      extent = std::max(extent, (x - origin).norm());
+      cuts.push_back(CutPoint(patch.Points, edge, CutParameter(patch.Points, edge, origin, startNormal)));
+      centroid += cuts.back();
+      extent = std::max(extent, (cuts.back() - origin).norm());
     }
-    centroid /= static_cast<double>(section.Edges.size());
+    centroid /= static_cast<double>(cuts.size());
     if (parameters.OptimizeNormal && TiltRoom * extent > radius && !wholeSurface)
     {
       radius = TiltRoom * extent;
       continue;
     }
     double sectionRadius = 0.0;
-    for (const CutEdge& edge : section.Edges)
+    for (const Point3& x : cuts)
     {
-      sectionRadius +=
-        (CutPoint(patch.Points, edge, CutParameter(patch.Points, edge, origin, startNormal)) - centroid).norm();
+      sectionRadius += (x - centroid).norm();
     }
-    sectionRadius /= static_cast<double>(section.Edges.size());
+    sectionRadius /= static_cast<double>(cuts.size());
     const double offSurface = (parameters.Origin - closest).norm();
     if (offSurface > 2.0 * sectionRadius)
     {
