@@ -261,6 +261,19 @@ CenterlineLocation ProjectOntoCenterlines(const std::vector<CenterlinePath>& pat
   return best;
 }
 
+Point3 TangentAt(const std::vector<Point3>& points, const PolylineLocation& location)
+{
+  const std::vector<Point3> tangents = Tangents(points);
+  const std::size_t next = std::min(location.Segment + 1, points.size() - 1);
+  return ((1.0 - location.T) * tangents[location.Segment] + location.T * tangents[next]).normalized();
+}
+
+bool HasDirectedPath(const std::vector<CenterlinePath>& paths)
+{
+  return std::any_of(
+    paths.begin(), paths.end(), [](const CenterlinePath& path) { return path.Points.size() >= 2; });
+}
+
 std::vector<Point3> PathFrom(const std::vector<Point3>& points, double abscissa, bool forward)
 {
   const std::vector<double> arc = ArcLengths(points);

@@ -59,6 +59,13 @@ VIRTUALINTERVENTIONFILTERS_EXPORT double InterpolateAt(
 // points take the tangent of their neighbours.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> Tangents(const std::vector<Point3>& points);
 
+// The unit tangent at a location: the Tangents of its segment's two ends,
+// interpolated.
+VIRTUALINTERVENTIONFILTERS_EXPORT Point3 TangentAt(const std::vector<Point3>& points, const PolylineLocation& location);
+
+// Whether some path has two or more points, and so a direction.
+VIRTUALINTERVENTIONFILTERS_EXPORT bool HasDirectedPath(const std::vector<CenterlinePath>& paths);
+
 // Rotation-minimizing (parallel-transport) frame along a polyline, by the
 // double-reflection method, so that tubes built on it do not twist.
 struct Frame

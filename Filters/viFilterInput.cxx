@@ -70,12 +70,7 @@ std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPoly
   if (centerline && centerline->GetNumberOfPoints() > 0)
   {
     std::vector<CenterlinePath> paths = ReadCenterlinePaths(centerline);
-    bool usable = false;
-    for (const CenterlinePath& path : paths)
-    {
-      usable = usable || path.Points.size() >= 2;
-    }
-    if (!usable)
+    if (!HasDirectedPath(paths))
     {
       vtkErrorWithObjectMacro(filter, "The centerline on port 1 has no polyline of two or more points; connect a "
                                       "centerline, or disconnect port 1 to have one computed.");

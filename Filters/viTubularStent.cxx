@@ -229,16 +229,11 @@ TubularStentResult PlaceTubularStent(
             << radiusAtProximal + radiusAtDistal << " apart.";
     return Failure(message.str());
   }
-  const std::vector<Point3> tangents = Tangents(path.Points);
-  auto tangentAt = [&](const PolylineLocation& at) {
-    const std::size_t next = std::min(at.Segment + 1, path.Points.size() - 1);
-    return Point3(((1.0 - at.T) * tangents[at.Segment] + at.T * tangents[next]).normalized());
-  };
 
   // Two cuts: upstream part | diseased segment | downstream part.
   PlaneSplitParameters cut;
   cut.Origin = proximal.Point;
-  cut.Normal = tangentAt(proximal);
+  cut.Normal = TangentAt(path.Points, proximal);
   cut.RadiusHint = radiusAtProximal;
   // A device's ends are square to its axis, and its axis is the
   // centerline: the cuts are square to the centerline. (The least-area
@@ -257,7 +252,7 @@ TubularStentResult PlaceTubularStent(
   rest.Points = first.Points;
   rest.Triangles = restSide.Triangles;
   cut.Origin = distal.Point;
-  cut.Normal = tangentAt(distal);
+  cut.Normal = TangentAt(path.Points, distal);
   cut.RadiusHint = radiusAtDistal;
   const PlaneSplitResult second = SplitByPlane(rest, cut);
   if (!second.Error.empty())

@@ -26,22 +26,13 @@ namespace
 bool CenterlineTangentAt(vtkPolyData* centerline, const vi::Point3& origin, vi::Point3& tangent, double& radius)
 {
   const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(centerline);
-  bool any = false;
-  for (const vi::CenterlinePath& path : paths)
-  {
-    any = any || path.Points.size() >= 2;
-  }
-  if (!any)
+  if (!vi::HasDirectedPath(paths))
   {
     return false;
   }
   const vi::CenterlineLocation nearest = vi::ProjectOntoCenterlines(paths, origin);
   const vi::CenterlinePath& path = paths[nearest.Path];
-  const std::vector<vi::Point3> tangents = vi::Tangents(path.Points);
-  const std::size_t s = nearest.Location.Segment;
-  const std::size_t next = std::min(s + 1, path.Points.size() - 1);
-  const double t = nearest.Location.T;
-  tangent = ((1.0 - t) * tangents[s] + t * tangents[next]).normalized();
+  tangent = vi::TangentAt(path.Points, nearest.Location);
   radius = vi::InterpolateAt(path.Radii, nearest.Location);
   return tangent.allFinite() && tangent.norm() > 0.0;
 }
