@@ -274,30 +274,31 @@ bool HasDirectedPath(const std::vector<CenterlinePath>& paths)
     paths.begin(), paths.end(), [](const CenterlinePath& path) { return path.Points.size() >= 2; });
 }
 
-std::vector<Point3> PathFrom(const std::vector<Point3>& points, double abscissa, bool forward)
+std::vector<Point3> PathBetween(const std::vector<Point3>& points, double from, double to)
 {
   const std::vector<double> arc = ArcLengths(points);
-  std::vector<Point3> line{ LocateAbscissa(points, arc, abscissa).Point };
+  std::vector<Point3> line{ LocateAbscissa(points, arc, from).Point };
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    if (arc[k] > from && arc[k] < to)
+    {
+      line.push_back(points[k]);
+    }
+  }
+  // At the path's end, its own last point (interpolation could round it).
+  line.push_back(to >= arc.back() ? points.back() : LocateAbscissa(points, arc, to).Point);
+  return line;
+}
+
+std::vector<Point3> PathFrom(const std::vector<Point3>& points, double abscissa, bool forward)
+{
+  const double length = ArcLengths(points).back();
   if (forward)
   {
-    for (std::size_t k = 0; k < points.size(); ++k)
-    {
-      if (arc[k] > abscissa)
-      {
-        line.push_back(points[k]);
-      }
-    }
+    return PathBetween(points, abscissa, length);
   }
-  else
-  {
-    for (std::size_t k = points.size(); k-- > 0;)
-    {
-      if (arc[k] < abscissa)
-      {
-        line.push_back(points[k]);
-      }
-    }
-  }
+  std::vector<Point3> line = PathBetween(points, 0.0, abscissa);
+  std::reverse(line.begin(), line.end());
   return line;
 }
 

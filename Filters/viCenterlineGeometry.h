@@ -83,6 +83,11 @@ VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Frame> ParallelTransportFrames(
 // most `spacing` apart; radii are interpolated linearly.
 VIRTUALINTERVENTIONFILTERS_EXPORT CenterlinePath ResamplePath(const CenterlinePath& path, double spacing);
 
+// The path between two abscissas (from <= to): the points at both, and the
+// path's own points strictly between.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> PathBetween(
+  const std::vector<Point3>& points, double from, double to);
+
 // The path's points from `abscissa` on, forward (increasing abscissa) or
 // backward, starting with the point at `abscissa` itself.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> PathFrom(

@@ -322,15 +322,7 @@ TubularStentResult PlaceTubularStent(
   // The centerline between where it meets the two circles' centres.
   const double axisStart = ClosestPointOnPolyline(path.Points, upstreamMorph.FirstCenter).Abscissa;
   const double axisEnd = ClosestPointOnPolyline(path.Points, downstreamMorph.FirstCenter).Abscissa;
-  bridge.Axis.push_back(LocateAbscissa(path.Points, arc, axisStart).Point);
-  for (std::size_t k = 0; k < path.Points.size(); ++k)
-  {
-    if (arc[k] > axisStart && arc[k] < axisEnd)
-    {
-      bridge.Axis.push_back(path.Points[k]);
-    }
-  }
-  bridge.Axis.push_back(LocateAbscissa(path.Points, arc, axisEnd).Point);
+  bridge.Axis = PathBetween(path.Points, axisStart, axisEnd);
   bridge.FirstRadius = upstreamMorph.Radius;
   bridge.SecondRadius = downstreamMorph.Radius;
   bridge.FirstCenter = upstreamMorph.FirstCenter;
@@ -384,8 +376,8 @@ TubularStentResult PlaceTubularStent(
   {
     std::ostringstream message;
     message << "The transitions fold the wall onto itself (transitions of length " << upstreamMorph.TransitionLength
-            << " and " << downstreamMorph.TransitionLength << " are too short to blend the vessel's radii " << proximalContourRadius << " and " << distalContourRadius
-            << " into the device's " << upstreamMorph.Radius << " and " << downstreamMorph.Radius
+            << " and " << downstreamMorph.TransitionLength << " are too short to blend the vessel's radii "
+            << proximalContourRadius << " and " << distalContourRadius << " into the device's " << upstreamMorph.Radius << " and " << downstreamMorph.Radius
             << "); lengthen TransitionLength or give a StentRadius nearer the vessel's.";
     return Failure(message.str());
   }
