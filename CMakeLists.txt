@@ -46,14 +46,18 @@ if(VI_BUILD_PARAVIEW_PLUGIN)
   return()
 endif()
 
+# What the module itself needs (vtk.module), its Python wrapping, and what
+# the tests and benchmarks read and build their inputs with. The examples
+# ask for their own (rendering) in Examples/.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel
-  FiltersCore FiltersGeneral FiltersModeling FiltersSources ImagingCore
-  IOGeometry IOImage IOXML InteractionStyle RenderingCore RenderingOpenGL2
-  RenderingFreeType WrappingPythonCore Python)
+  FiltersCore FiltersGeneral FiltersModeling ImagingCore
+  WrappingPythonCore Python
+  OPTIONAL_COMPONENTS CommonTransforms FiltersSources IOGeometry IOPLY IOXML)
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
-set(VI_PYTHON_DESTINATION
-  "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages")
+vtk_module_python_default_destination(VI_PYTHON_DESTINATION)
+# Where the scripts and tests find the package in this build tree.
+file(WRITE "${CMAKE_BINARY_DIR}/python-path.txt" "${CMAKE_BINARY_DIR}/${VI_PYTHON_DESTINATION}\n")
 
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"

@@ -1,3 +1,6 @@
+# Runnable C++ pipelines; the Python ones (Examples/Python) need no build.
+find_package(VTK 9.1 REQUIRED COMPONENTS IOXML)
+
 add_executable(PhantomCheck Cxx/PhantomCheck.cxx)
 target_link_libraries(PhantomCheck PRIVATE VirtualIntervention::Filters VTK::IOXML)
 vi_target_warnings(PhantomCheck)

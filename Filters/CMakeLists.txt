@@ -1,52 +1,54 @@
-set(classes
-  vtkBridgeTube
-  vtkMorphTransition
-  vtkSplitByPlane
-  vtkSurfaceIntegrity
-  vtkVesselCenterline
-  vtkVesselPhantomSource
-  vtkVirtualStent)
+# One module, VirtualIntervention::Filters, its sources grouped by the domain
+# of the paper they implement. Public classes (vtk*) are wrapped and
+# installed flat, so that users include <vtkSplitByPlane.h>; geometry cores
+# (vi*) are free functions that know nothing of the pipeline, tested on
+# their own (Testing/Cxx), not wrapped, not installed.
+set(vi_domains Core Centerlines Cutting Devices Sources)
 
-# Geometry cores: free functions that know nothing of the pipeline, tested
-# on their own (Testing/Cxx). Not wrapped, not installed.
-set(core_sources
-  viBoundaryLoops.cxx
-  viBridgeTube.cxx
-  viCenterlineExtraction.cxx
-  viCenterlineGeometry.cxx
-  viConjugateGradient.cxx
-  viFilterInput.cxx
-  viMeshIntegrity.cxx
-  viOpenings.cxx
-  viPlaneSplit.cxx
-  viRingStitch.cxx
-  viSurfaceInput.cxx
-  viSurfaceMesh.cxx
-  viTransitionMorph.cxx
-  viTriangleSurface.cxx
-  viTubularStent.cxx
-  viVesselPhantom.cxx)
-set(core_headers
-  viBoundaryLoops.h
-  viBridgeTube.h
-  viCenterlineExtraction.h
-  viCenterlineGeometry.h
-  viConjugateGradient.h
-  viFilterInput.h
-  viMeshIntegrity.h
-  viOpenings.h
-  viPlaneSplit.h
-  viRingStitch.h
-  viSurfaceInput.h
-  viSurfaceMesh.h
-  viTransitionMorph.h
-  viTriangleSurface.h
-  viTubularStent.h
-  viVesselPhantom.h)
+set(Core_classes vtkInterventionArrays vtkSurfaceIntegrity)
+set(Core_cores
+  viBoundaryLoops viCenterlineGeometry viConjugateGradient viFilterInput viMeshIntegrity
+  viOpenings viSurfaceInput viSurfaceMesh viTriangleSurface)
+set(Core_headers viCgalKernel.h viConventions.h viDisjointSets.h viTypes.h)
+
+set(Centerlines_classes vtkVesselCenterline)
+set(Centerlines_cores viCenterlineExtraction)
+set(Centerlines_headers)
+
+set(Cutting_classes vtkBridgeTube vtkMorphTransition vtkSplitByPlane)
+set(Cutting_cores viBridgeTube viPlaneSplit viRingStitch viTransitionMorph)
+set(Cutting_headers)
+
+set(Devices_classes vtkVirtualStent)
+set(Devices_cores viTubularStent)
+set(Devices_headers)
+
+set(Sources_classes vtkVesselPhantomSource)
+set(Sources_cores viVesselPhantom)
+set(Sources_headers)
+
+set(classes)
+set(core_sources)
+set(core_headers)
+set(include_dirs)
+foreach(domain IN LISTS vi_domains)
+  foreach(class IN LISTS ${domain}_classes)
+    list(APPEND classes "${domain}/${class}")
+  endforeach()
+  foreach(core IN LISTS ${domain}_cores)
+    list(APPEND core_sources "${domain}/${core}.cxx")
+    list(APPEND core_headers "${domain}/${core}.h")
+  endforeach()
+  foreach(header IN LISTS ${domain}_headers)
+    list(APPEND core_headers "${domain}/${header}")
+  endforeach()
+  list(APPEND include_dirs "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${domain}>")
+endforeach()
 
 vtk_module_add_module(VirtualIntervention::Filters
   CLASSES         ${classes}
   SOURCES         ${core_sources}
   PRIVATE_HEADERS ${core_headers})
+vtk_module_include(VirtualIntervention::Filters PUBLIC ${include_dirs})
 vtk_module_link(VirtualIntervention::Filters PRIVATE CGAL::CGAL Eigen3::Eigen)
 vtk_module_compile_options(VirtualIntervention::Filters PRIVATE ${VI_WARNING_FLAGS})

@@ -45,6 +45,8 @@ vi_build_paraview() {
   cmake --build "$VI_PARAVIEW_BUILD_DIR" -j "$VI_JOBS"
 }
 
+# The package's directory in the build tree (VTK's default destination,
+# which CMake writes down when it configures).
 vi_python_path() {
-  echo "$VI_BUILD_DIR/lib/python3.11/dist-packages"
+  cat "$VI_BUILD_DIR/python-path.txt"
 }

@@ -1,13 +1,13 @@
 # Google Benchmark: each filter against what a user would run instead, in
-# the same executable. Not a test; run it by hand (see README).
+# the same executable, sources grouped by the domain of Filters/. Not a
+# test; run it by hand (see README).
 find_package(benchmark REQUIRED)
 add_executable(viBenchmarks
-  BenchSplitByPlane.cxx
-  BenchSurfaceIntegrity.cxx
-  BenchVesselCenterline.cxx
-  BenchVesselPhantomSource.cxx
-  BenchVirtualStent.cxx)
-target_include_directories(viBenchmarks PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+  Core/BenchSurfaceIntegrity.cxx
+  Centerlines/BenchVesselCenterline.cxx
+  Cutting/BenchSplitByPlane.cxx
+  Devices/BenchVirtualStent.cxx
+  Sources/BenchVesselPhantomSource.cxx)
 target_link_libraries(viBenchmarks PRIVATE
   VirtualIntervention::Filters benchmark::benchmark benchmark::benchmark_main CGAL::CGAL Eigen3::Eigen
   VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOXML)

@@ -1,21 +1,76 @@
+# GoogleTest, one executable per domain of Filters/ (Testing/Cxx/<Domain>),
+# its tests named <Domain>.<Suite>.<Test> (`ctest -R '^Cutting\.'`). Each
+# test has one label (gtest_discover_tests passes a single value through):
+#   fast       a few seconds at most: `ctest -L fast` is the edit-compile loop
+#   real-data  reads the real meshes of Testing/Data
+#   slow       long sweeps (hundreds of cuts, every phantom at two sizes)
+# Which tests are slow or read real data is said here by gtest filters.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(viTests
-  TestBoundaryLoops.cxx
-  TestCenterlineGeometry.cxx
-  TestSurfaceIntegrity.cxx
-  TestSplitByPlane.cxx
-  TestSurfaceMesh.cxx
-  TestVirtualStent.cxx
-  TestVesselCenterline.cxx
-  TestVesselPhantomSource.cxx
-  viTestUtilities.cxx)
-# The tests reach the geometry cores through their private headers.
-target_include_directories(viTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
-target_compile_definitions(viTests PRIVATE VI_TEST_DATA_DIR="${VI_TEST_DATA_DIR}")
-target_link_libraries(viTests PRIVATE
-  VirtualIntervention::Filters GTest::gtest GTest::gtest_main CGAL::CGAL Eigen3::Eigen
-  VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonComputationalGeometry VTK::IOGeometry VTK::IOPLY VTK::IOXML)
-vi_target_warnings(viTests)
-gtest_discover_tests(viTests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 LABELS cxx)
+add_library(viTestUtilities STATIC viTestUtilities.cxx)
+target_include_directories(viTestUtilities PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(viTestUtilities PUBLIC VI_TEST_DATA_DIR="${VI_TEST_DATA_DIR}")
+target_link_libraries(viTestUtilities PUBLIC
+  VirtualIntervention::Filters GTest::gtest GTest::gtest_main Eigen3::Eigen
+  VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+  VTK::CommonComputationalGeometry VTK::IOGeometry VTK::IOPLY VTK::IOXML)
+vi_target_warnings(viTestUtilities)
+
+# vi_add_tests(DOMAIN SOURCES ... [SLOW filter] [REAL_DATA filter] [CGAL])
+function(vi_add_tests domain)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "CGAL" "SLOW;REAL_DATA" "SOURCES")
+  set(target "viTests${domain}")
+  add_executable(${target} ${arg_SOURCES})
+  target_link_libraries(${target} PRIVATE viTestUtilities)
+  if(arg_CGAL)
+    target_link_libraries(${target} PRIVATE CGAL::CGAL)
+  endif()
+  vi_target_warnings(${target})
+  set(exclude "")
+  if(arg_SLOW)
+    gtest_discover_tests(${target} TEST_PREFIX "${domain}." TEST_FILTER "${arg_SLOW}" DISCOVERY_TIMEOUT 120
+      PROPERTIES TIMEOUT 1200 LABELS slow)
+    set(exclude "${arg_SLOW}")
+  endif()
+  if(arg_REAL_DATA)
+    if(exclude)
+      set(filter "${arg_REAL_DATA}-${exclude}")
+    else()
+      set(filter "${arg_REAL_DATA}")
+    endif()
+    gtest_discover_tests(${target} TEST_PREFIX "${domain}." TEST_FILTER "${filter}" DISCOVERY_TIMEOUT 120
+      PROPERTIES TIMEOUT 900 LABELS real-data)
+    if(exclude)
+      set(exclude "${exclude}:${arg_REAL_DATA}")
+    else()
+      set(exclude "${arg_REAL_DATA}")
+    endif()
+  endif()
+  if(exclude)
+    set(filter "-${exclude}")
+  else()
+    set(filter "*")
+  endif()
+  gtest_discover_tests(${target} TEST_PREFIX "${domain}." TEST_FILTER "${filter}" DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 600 LABELS fast)
+endfunction()
+
+vi_add_tests(Core CGAL
+  SOURCES Core/TestBoundaryLoops.cxx Core/TestCenterlineGeometry.cxx Core/TestSurfaceIntegrity.cxx
+          Core/TestSurfaceMesh.cxx
+  REAL_DATA "*Real*")
+vi_add_tests(Centerlines
+  SOURCES Centerlines/TestVesselCenterline.cxx
+  REAL_DATA "*Real*:*Abdominal*:*Vmtk*")
+vi_add_tests(Cutting
+  SOURCES Cutting/TestSplitByPlane.cxx
+  SLOW "*ThreeHundredRandomCuts*"
+  REAL_DATA "*Real*")
+vi_add_tests(Devices
+  SOURCES Devices/TestVirtualStent.cxx
+  SLOW "*StentOfPhantom*:*OpensTheCoarctation*"
+  REAL_DATA "*Real*")
+vi_add_tests(Sources
+  SOURCES Sources/TestVesselPhantomSource.cxx
+  SLOW "*QuarterMillion*:*Fine*")

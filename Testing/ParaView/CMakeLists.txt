@@ -6,5 +6,5 @@ foreach(test_name IN ITEMS test_plugin)
     COMMAND "${VI_XVFB_RUN}" -a "${VI_PVBATCH}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/${test_name}.py" "$<TARGET_FILE:VirtualIntervention>"
             "${VI_TEST_DATA_DIR}")
-  set_tests_properties(ParaView.${test_name} PROPERTIES TIMEOUT 300)
+  set_tests_properties(ParaView.${test_name} PROPERTIES TIMEOUT 300 LABELS paraview)
 endforeach()

@@ -4,7 +4,7 @@ add_test(NAME Python.filters
   COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(Python.filters PROPERTIES
   ENVIRONMENT "PYTHONPATH=${vi_python_path};VI_TEST_DATA_DIR=${VI_TEST_DATA_DIR}"
-  TIMEOUT 600 LABELS python)
+  TIMEOUT 600 LABELS fast)
 
 # After `cmake --install`, the package imports with nothing from the build tree.
 set(vi_install_prefix "${CMAKE_BINARY_DIR}/test-install")
@@ -13,4 +13,4 @@ add_test(NAME Python.install
     -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${vi_install_prefix}
     -DPYTHON=${Python3_EXECUTABLE} -DPACKAGE_DIR=${vi_install_prefix}/${VI_PYTHON_DESTINATION}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/InstallAndImport.cmake")
-set_tests_properties(Python.install PROPERTIES TIMEOUT 300 LABELS python)
+set_tests_properties(Python.install PROPERTIES TIMEOUT 300 LABELS fast)

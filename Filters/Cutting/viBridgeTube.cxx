@@ -1,0 +1,402 @@
+#include "viBridgeTube.h"
+#include "viCenterlineGeometry.h"
+
+#include "viRingStitch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vi
+{
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+// A contour's circle: centroid, the normal its order turns about
+// (right-hand rule), mean radius, and whether it is a circle already.
+struct LoopCircle
+{
+  Point3 Center = Point3::Zero();
+  Point3 Normal = Point3::UnitZ();
+  double Radius = 0.0;
+  bool IsCircle = false;
+};
+
+LoopCircle MeasureCircle(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+{
+  LoopCircle circle;
+  for (vtkIdType v : loop)
+  {
+    circle.Center += points[v];
+  }
+  circle.Center /= static_cast<double>(loop.size());
+  Point3 newell = Point3::Zero();
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    newell += (points[loop[k]] - circle.Center).cross(points[loop[(k + 1) % loop.size()]] - circle.Center);
+  }
+  circle.Normal = newell.normalized();
+  for (vtkIdType v : loop)
+  {
+    circle.Radius += (points[v] - circle.Center).norm();
+  }
+  circle.Radius /= static_cast<double>(loop.size());
+  // A circle to the precision the morph leaves it at.
+  circle.IsCircle = true;
+  for (vtkIdType v : loop)
+  {
+    const Point3 d = points[v] - circle.Center;
+    circle.IsCircle = circle.IsCircle && std::abs(d.norm() - circle.Radius) <= 1e-9 * circle.Radius &&
+      std::abs(d.dot(circle.Normal)) <= 1e-9 * circle.Radius;
+  }
+  return circle;
+}
+
+// Even spacing along the contour, vertex 0 fixed: by angle on a circle (so
+// that it stays one), by arc length along the polygon otherwise (so that
+// its shape stays).
+void Redistribute(std::vector<Point3>& points, const std::vector<vtkIdType>& loop, const LoopCircle& circle)
+{
+  const std::size_t n = loop.size();
+  if (circle.IsCircle)
+  {
+    Point3 ex = points[loop[0]] - circle.Center;
+    ex = (ex - circle.Normal * circle.Normal.dot(ex)).normalized();
+    const Point3 ey = circle.Normal.cross(ex);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const double angle = 2.0 * Pi * static_cast<double>(k) / static_cast<double>(n);
+      points[loop[k]] = circle.Center + circle.Radius * (std::cos(angle) * ex + std::sin(angle) * ey);
+    }
+    return;
+  }
+  std::vector<Point3> polygon;
+  for (vtkIdType v : loop)
+  {
+    polygon.push_back(points[v]);
+  }
+  polygon.push_back(points[loop[0]]);
+  const std::vector<double> arc = ArcLengths(polygon);
+  for (std::size_t k = 1; k < n; ++k)
+  {
+    points[loop[k]] = LocateAbscissa(polygon, arc, arc.back() * static_cast<double>(k) / static_cast<double>(n)).Point;
+  }
+}
+
+// Angle of p about the axis point c in the frame (x, y).
+double AngleIn(const Point3& p, const Point3& c, const Point3& x, const Point3& y)
+{
+  const Point3 d = p - c;
+  return std::atan2(d.dot(y), d.dot(x));
+}
+
+// Angles from `start`, unwrapped to increase.
+std::vector<double> Unwrapped(std::vector<double> angles)
+{
+  for (std::size_t k = 1; k < angles.size(); ++k)
+  {
+    while (angles[k] <= angles[k - 1])
+    {
+      angles[k] += 2.0 * Pi;
+    }
+  }
+  return angles;
+}
+
+// The device's axis: the given path, resampled at half an edge and smoothed
+// with its ends held, over a length of about half the tube's radius: a
+// centerline's wiggles at that scale would tilt neighbouring rings against
+// each other, and on the inside of an S-bend bring the wall closer to the
+// axis than the radius. Each pass spreads a kink by about half an edge, so
+// n passes smooth over sqrt(n) half-edges.
+std::vector<Point3> SmoothedAxis(const std::vector<Point3>& axis, double edge, double radius)
+{
+  CenterlinePath path;
+  path.Points = axis;
+  path.Radii.assign(axis.size(), 0.0);
+  std::vector<Point3> points = ResamplePath(path, 0.5 * edge).Points;
+  std::vector<Point3> next = points;
+  const double scale = radius / edge; // half the radius, in half edges
+  const int passes = static_cast<int>(std::clamp(scale * scale, 40.0, 4000.0));
+  for (int iteration = 0; iteration < passes; ++iteration)
+  {
+    for (std::size_t k = 1; k + 1 < points.size(); ++k)
+    {
+      next[k] = 0.5 * points[k] + 0.25 * (points[k - 1] + points[k + 1]);
+    }
+    points.swap(next);
+  }
+  return points;
+}
+
+// The axis starts at the first contour's centre square to its plane and
+// ends at the second's square to its plane. The given path (a centerline,
+// which passes the cuts near but not exactly at the centres, and not
+// exactly square to them) gets a correction at each end that moves its end
+// point onto the centre and turns its tangent into the plane's normal. Both
+// parts fade out over four radii (or less on a short axis) with profiles
+// whose second derivative vanishes where they end, so that the correction
+// bends the tube no tighter than it must: a turn of d radians over a length
+// b curves it by about 6 d / b.
+std::vector<Point3> AlignedEnds(const std::vector<Point3>& path, const Point3& firstCenter, Point3 firstNormal,
+  const Point3& secondCenter, Point3 secondNormal, double radius)
+{
+  std::vector<Point3> axis = path;
+  const std::vector<double> arc = ArcLengths(axis);
+  const double length = arc.back();
+  const double blend = std::min(4.0 * radius, length / 2.2);
+  const double probe = std::min(0.5 * radius, 0.2 * length);
+  const Point3 startTangent = (LocateAbscissa(axis, arc, probe).Point - axis.front()).normalized();
+  const Point3 endTangent = (axis.back() - LocateAbscissa(axis, arc, length - probe).Point).normalized();
+  if (startTangent.dot(firstNormal) < 0.0)
+  {
+    firstNormal = -firstNormal;
+  }
+  if (endTangent.dot(secondNormal) < 0.0)
+  {
+    secondNormal = -secondNormal;
+  }
+  // shift(t): 1 at t = 0, flat there and at t = blend (smootherstep);
+  // turn(t) = t (1 - t/blend)^3: slope 1 at t = 0, none at blend.
+  auto shift = [&](double t) {
+    const double u = std::min(1.0, t / blend);
+    return 1.0 - u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+  };
+  auto turn = [&](double t) {
+    const double u = std::min(1.0, t / blend);
+    return t * (1.0 - u) * (1.0 - u) * (1.0 - u);
+  };
+  const Point3 startOffset = firstCenter - axis.front(), endOffset = secondCenter - axis.back();
+  for (std::size_t k = 0; k < axis.size(); ++k)
+  {
+    const double s = arc[k], t = length - s;
+    axis[k] += shift(s) * startOffset + turn(s) * (firstNormal - startTangent);
+    axis[k] += shift(t) * endOffset - turn(t) * (secondNormal - endTangent);
+  }
+  axis.front() = firstCenter;
+  axis.back() = secondCenter;
+  return axis;
+}
+
+} // namespace
+
+BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& parameters)
+{
+  BridgeResult result;
+  std::vector<Point3>& points = surface.Points;
+  if (parameters.First.size() < 3 || parameters.Second.size() < 3)
+  {
+    result.Error = "A contour to bridge has fewer than three vertices; cut the vessel where it is open all round.";
+    return result;
+  }
+  LoopCircle first = MeasureCircle(points, parameters.First);
+  LoopCircle second = MeasureCircle(points, parameters.Second);
+  auto adopt = [&](LoopCircle& circle, const Point3& center, const Point3& normal, double radius) {
+    if (normal.norm() > 0.0 && radius > 0.0)
+    {
+      circle.Center = center;
+      circle.Normal = circle.Normal.dot(normal) >= 0.0 ? Point3(normal.normalized()) : Point3(-normal.normalized());
+      circle.Radius = radius;
+      circle.IsCircle = true;
+    }
+  };
+  adopt(first, parameters.FirstCenter, parameters.FirstNormal, parameters.FirstRadius);
+  adopt(second, parameters.SecondCenter, parameters.SecondNormal, parameters.SecondRadius);
+  const double r0 = parameters.FirstRadius > 0.0 ? parameters.FirstRadius : first.Radius;
+  const double r1 = parameters.SecondRadius > 0.0 ? parameters.SecondRadius : second.Radius;
+  Redistribute(points, parameters.First, first);
+  Redistribute(points, parameters.Second, second);
+  const double n0 = static_cast<double>(parameters.First.size()), n1 = static_cast<double>(parameters.Second.size());
+  // Chord of the evenly spaced contours: the edge length the tube matches.
+  const double edge = 0.5 * (2.0 * first.Radius * std::sin(Pi / n0) + 2.0 * second.Radius * std::sin(Pi / n1));
+
+  // The axis, from centre to centre.
+  if (!((second.Center - first.Center).norm() > 0.0))
+  {
+    result.Error = "The two contours have the same centroid; bridge two separate cuts.";
+    return result;
+  }
+  std::vector<Point3> axis = parameters.Axis.size() >= 2 ? parameters.Axis
+                                                          : std::vector<Point3>{ first.Center, second.Center };
+  axis = AlignedEnds(SmoothedAxis(axis, edge, std::max(r0, r1)), first.Center, first.Normal, second.Center, second.Normal,
+    std::max(first.Radius, second.Radius));
+  const std::vector<double> arc = ArcLengths(axis);
+  const double length = arc.back();
+  // How sharply the axis bends at s, over one radius each way (the scale at
+  // which a tube cuts into itself).
+  const double reach = std::max(r0, r1);
+  auto curvature = [&](double s) {
+    s = std::clamp(s, std::min(reach, 0.5 * length), std::max(length - reach, 0.5 * length));
+    const Point3 a = LocateAbscissa(axis, arc, std::max(0.0, s - reach)).Point;
+    const Point3 b = LocateAbscissa(axis, arc, s).Point;
+    const Point3 c = LocateAbscissa(axis, arc, std::min(length, s + reach)).Point;
+    const double product = (b - a).norm() * (c - b).norm() * (c - a).norm();
+    return product > 0.0 ? 2.0 * (b - a).cross(c - a).norm() / product : 0.0;
+  };
+  auto radiusAt = [&](double s) { return r0 + (r1 - r0) * s / length; };
+
+  // Rings one contour edge apart on a straight tube (with every other ring
+  // turned by half a step, near equilateral triangles). Where the axis
+  // bends, rings crowd on the inside by 1 - r k and spread on the outside by
+  // 1 + r k; the spacing grows by 1 / sqrt(1 - (r k)^2), so that both sides
+  // stay equally far from the edge length, in ratio.
+  std::vector<double> stations{ 0.0 };
+  while (stations.back() < length)
+  {
+    const double s = stations.back();
+    const double crowding = std::min(0.8, radiusAt(s) * curvature(s));
+    stations.push_back(s + edge / std::sqrt(1.0 - crowding * crowding));
+  }
+  const double overshoot = stations.back() - length, lastStep = stations.back() - stations[stations.size() - 2];
+  if (overshoot > 0.5 * lastStep && stations.size() > 2)
+  {
+    stations.pop_back();
+  }
+  const double scale = length / stations.back();
+  for (double& station : stations)
+  {
+    station *= scale;
+  }
+  const std::size_t segments = stations.size() - 1;
+  std::vector<Point3> centers(segments + 1);
+  for (std::size_t i = 0; i <= segments; ++i)
+  {
+    centers[i] = LocateAbscissa(axis, arc, stations[i]).Point;
+  }
+  centers.front() = first.Center;
+  centers.back() = second.Center;
+  std::vector<Point3> normals(segments + 1);
+  for (std::size_t i = 0; i < segments; ++i)
+  {
+    normals[i] = (centers[i + 1] - centers[i]).normalized();
+  }
+  normals[segments] = normals[segments - 1];
+  result.Axis = centers;
+  result.Radii.resize(segments + 1);
+  for (std::size_t i = 0; i <= segments; ++i)
+  {
+    result.Radii[i] = radiusAt(stations[i]);
+    const double bend = 1.0 / std::max(1e-300, curvature(stations[i]));
+    if (result.Radii[i] >= bend)
+    {
+      std::ostringstream message;
+      message << "The device radius " << result.Radii[i] << " is larger than the bend of its axis allows (radius of "
+              << "curvature " << bend << "); the tube would cut into itself: use a smaller radius or straighten the "
+              << "path.";
+      result.Error = message.str();
+      return result;
+    }
+  }
+
+  // Frames: x carried from ring to ring by the paper's formula, y turning
+  // the way the first contour runs.
+  std::vector<Point3> xs(segments + 1), ys(segments + 1);
+  const Point3 towards = points[parameters.First[0]] - centers[0];
+  xs[0] = (towards - normals[0] * normals[0].dot(towards)).normalized();
+  double sense = 1.0;
+  if (AngleIn(points[parameters.First[1]], centers[0], xs[0], normals[0].cross(xs[0])) < 0.0)
+  {
+    sense = -1.0;
+  }
+  ys[0] = sense * normals[0].cross(xs[0]);
+  for (std::size_t i = 1; i <= segments; ++i)
+  {
+    const Point3 carried = normals[i - 1].cross(xs[i - 1]).cross(normals[i]);
+    xs[i] = (carried - normals[i] * normals[i].dot(carried)).normalized();
+    ys[i] = sense * normals[i].cross(xs[i]);
+  }
+
+  // First and last rings are the contours.
+  std::vector<Ring> rings(segments + 1);
+  {
+    std::vector<double> angles;
+    for (vtkIdType v : parameters.First)
+    {
+      angles.push_back(AngleIn(points[v], centers[0], xs[0], ys[0]));
+    }
+    rings[0].Ids = parameters.First;
+    rings[0].Angles = Unwrapped(angles);
+  }
+  {
+    const std::size_t n = parameters.Second.size();
+    const Point3 reference = centers[segments] + r1 * xs[segments];
+    std::size_t start = 0;
+    for (std::size_t k = 1; k < n; ++k)
+    {
+      if ((points[parameters.Second[k]] - reference).squaredNorm() <
+        (points[parameters.Second[start]] - reference).squaredNorm())
+      {
+        start = k;
+      }
+    }
+    // Angles must increase against the second contour's order, for the band
+    // to meet the surface beyond it with a consistent orientation.
+    const double next = AngleIn(points[parameters.Second[(start + 1) % n]], centers[segments], xs[segments], ys[segments]);
+    const double previous =
+      AngleIn(points[parameters.Second[(start + n - 1) % n]], centers[segments], xs[segments], ys[segments]);
+    if (next > previous)
+    {
+      result.Error = "The two sides of the cut are oriented inconsistently (their triangles face opposite ways); "
+                     "orient the surface consistently first, for example with vtkPolyDataNormals.";
+      return result;
+    }
+    std::vector<double> angles;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const vtkIdType v = parameters.Second[(start + n - k) % n];
+      rings[segments].Ids.push_back(v);
+      angles.push_back(AngleIn(points[v], centers[segments], xs[segments], ys[segments]));
+    }
+    rings[segments].Angles = Unwrapped(angles);
+    while (rings[segments].Angles.front() > Pi)
+    {
+      for (double& a : rings[segments].Angles)
+      {
+        a -= 2.0 * Pi;
+      }
+    }
+  }
+
+  // Rings between, each vertex interpolating the contour vertices nearest
+  // to its angle at both ends. The contours are evenly spaced by now, so the
+  // nearest is found from the angle directly.
+  auto nearestByAngle = [&](const Ring& ring, double angle) {
+    const double n = static_cast<double>(ring.Ids.size());
+    const long k = std::lround((angle - ring.Angles[0]) * n / (2.0 * Pi));
+    const long count = static_cast<long>(ring.Ids.size());
+    return ring.Ids[static_cast<std::size_t>(((k % count) + count) % count)];
+  };
+  for (std::size_t i = 1; i < segments; ++i)
+  {
+    const double t = stations[i] / length;
+    const std::size_t count = std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(n0 + (n1 - n0) * t)));
+    for (std::size_t j = 0; j < count; ++j)
+    {
+      // Every other ring turned by half a step, so that stitched triangles
+      // are isosceles (near equilateral) instead of right-angled.
+      const double angle =
+        2.0 * Pi * (static_cast<double>(j) + 0.5 * static_cast<double>(i % 2)) / static_cast<double>(count);
+      const vtkIdType id = static_cast<vtkIdType>(points.size());
+      points.push_back(centers[i] + result.Radii[i] * (std::cos(angle) * xs[i] + std::sin(angle) * ys[i]));
+      InsertedPoint origin;
+      origin.From = { nearestByAngle(rings[0], angle), nearestByAngle(rings[segments], angle) };
+      origin.Weights = { 1.0 - t, t };
+      surface.Inserted.push_back(origin);
+      rings[i].Ids.push_back(id);
+      rings[i].Angles.push_back(angle);
+      result.NewPoints.push_back(id);
+    }
+  }
+
+  for (std::size_t i = 0; i < segments; ++i)
+  {
+    const std::vector<Triangle> band = StitchRings(rings[i], rings[i + 1]);
+    result.Triangles.insert(result.Triangles.end(), band.begin(), band.end());
+  }
+  result.Rings = segments + 1;
+  return result;
+}
+
+} // namespace vi

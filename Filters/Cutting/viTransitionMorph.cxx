@@ -1,0 +1,239 @@
+#include "viTransitionMorph.h"
+#include "viCenterlineGeometry.h"
+
+#include "viPlaneSplit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vi
+{
+namespace
+{
+
+// On the boundary: some edge at v belongs to one triangle only.
+bool OnBoundary(vtkIdType v, const VertexStars& stars, const std::vector<Triangle>& triangles)
+{
+  std::vector<vtkIdType> neighbours;
+  for (vtkIdType k = stars.Offsets[v]; k < stars.Offsets[v + 1]; ++k)
+  {
+    for (vtkIdType w : triangles[stars.Triangles[k]])
+    {
+      if (w != v)
+      {
+        neighbours.push_back(w);
+      }
+    }
+  }
+  std::sort(neighbours.begin(), neighbours.end());
+  for (std::size_t k = 0; k < neighbours.size();)
+  {
+    std::size_t same = k;
+    while (same < neighbours.size() && neighbours[same] == neighbours[k])
+    {
+      ++same;
+    }
+    if (same - k == 1)
+    {
+      return true;
+    }
+    k = same;
+  }
+  return false;
+}
+
+// Plane 2 may tilt this far from square to the centerline (radians).
+constexpr double MaximumSecondPlaneTilt = 20.0 * 3.14159265358979323846 / 180.0;
+
+TransitionResult Failure(const std::string& error)
+{
+  TransitionResult result;
+  result.Error = error;
+  return result;
+}
+
+} // namespace
+
+TransitionResult MorphTransition(
+  std::vector<Point3>& points, const std::vector<Triangle>& triangles, const TransitionParameters& parameters)
+{
+  const std::vector<vtkIdType>& contour = parameters.Contour;
+  if (contour.size() < 3)
+  {
+    return Failure("The cut contour has fewer than three vertices; split the surface first (vtkSplitByPlane).");
+  }
+  if (parameters.Centerline.size() < 2)
+  {
+    return Failure("The centerline into the part has fewer than two points; connect a centerline.");
+  }
+  if (!std::isfinite(parameters.TransitionLength) || !std::isfinite(parameters.Radius))
+  {
+    return Failure("TransitionLength and Radius must be finite (0 for their defaults).");
+  }
+  TransitionResult result;
+  Point3 center = Point3::Zero();
+  for (vtkIdType v : contour)
+  {
+    center += points[v];
+  }
+  center /= static_cast<double>(contour.size());
+  Point3 newell = Point3::Zero();
+  for (std::size_t k = 0; k < contour.size(); ++k)
+  {
+    newell += (points[contour[k]] - center).cross(points[contour[(k + 1) % contour.size()]] - center);
+  }
+  Point3 normal = newell.normalized();
+  double contourRadius = 0.0;
+  for (vtkIdType v : contour)
+  {
+    contourRadius += (points[v] - center).norm();
+  }
+  contourRadius /= static_cast<double>(contour.size());
+  const double radius = parameters.Radius > 0.0 ? parameters.Radius : contourRadius;
+  const double length = parameters.TransitionLength > 0.0 ? parameters.TransitionLength : 2.0 * contourRadius;
+
+  // c2, TransitionLength along the centerline from c1.
+  const std::vector<Point3>& line = parameters.Centerline;
+  const std::vector<double> arc = ArcLengths(line);
+  const PolylineLocation atCut = ClosestPointOnPolyline(line, center);
+  const double end = atCut.Abscissa + length;
+  if (end >= arc.back())
+  {
+    std::ostringstream message;
+    message << "The transition of length " << length
+            << " reaches an opening of the vessel from this cut (only " << arc.back() - atCut.Abscissa
+            << " of centerline is left); shorten TransitionLength or move the cut.";
+    return Failure(message.str());
+  }
+  const PolylineLocation atSecond = LocateAbscissa(line, arc, end);
+  if (normal.dot(atSecond.Point - center) < 0.0)
+  {
+    normal = -normal;
+  }
+
+  // Plane 2: least section area through a wall vertex of the section at
+  // c2 square to the centerline: of the vertices within an edge of that
+  // plane, the nearest to c2 (the vertex nearest to c2 outright may sit on
+  // a side branch's ostium).
+  const VertexStars stars = BuildVertexStars(points.size(), triangles);
+  const std::size_t segment = std::min(atSecond.Segment, line.size() - 2);
+  const Point3 tangent = (line[segment + 1] - line[segment]).normalized();
+  double meanEdge = 0.0;
+  for (std::size_t k = 0; k < contour.size(); ++k)
+  {
+    meanEdge += (points[contour[k]] - points[contour[(k + 1) % contour.size()]]).norm();
+  }
+  meanEdge /= static_cast<double>(contour.size());
+  vtkIdType nearest = -1;
+  double nearest2 = 1e300;
+  for (std::size_t v = 0; v < points.size(); ++v)
+  {
+    if (stars.Offsets[v + 1] > stars.Offsets[v] && std::abs(tangent.dot(points[v] - atSecond.Point)) <= meanEdge)
+    {
+      const double d2 = (points[v] - atSecond.Point).squaredNorm();
+      if (d2 < nearest2)
+      {
+        nearest2 = d2;
+        nearest = static_cast<vtkIdType>(v);
+      }
+    }
+  }
+  if (nearest < 0)
+  {
+    return Failure("The part has no wall where the transition should end; change TransitionLength.");
+  }
+  const SectionNormal second = MinimizeSectionArea(points, triangles, nearest, tangent, MaximumSecondPlaneTilt);
+  if (!std::isfinite(second.Area))
+  {
+    return Failure("No plane across the vessel was found where the transition ends; change TransitionLength.");
+  }
+  Point3 secondNormal = second.Normal;
+  if (secondNormal.dot(tangent) < 0.0)
+  {
+    secondNormal = -secondNormal;
+  }
+  const Point3 secondPoint = points[nearest];
+
+  // The transition: every vertex reached from the contour before plane 2.
+  std::vector<char> state(points.size(), 0); // 1 contour, 2 transition
+  std::vector<vtkIdType> front;
+  for (vtkIdType v : contour)
+  {
+    state[v] = 1;
+    front.push_back(v);
+  }
+  std::vector<vtkIdType> transition;
+  while (!front.empty())
+  {
+    const vtkIdType v = front.back();
+    front.pop_back();
+    for (vtkIdType k = stars.Offsets[v]; k < stars.Offsets[v + 1]; ++k)
+    {
+      for (vtkIdType w : triangles[stars.Triangles[k]])
+      {
+        if (state[w] == 0 && secondNormal.dot(points[w] - secondPoint) < 0.0)
+        {
+          if (OnBoundary(w, stars, triangles))
+          {
+            return Failure("The transition reaches an opening of the surface (or a side branch's end) before its "
+                           "second plane; shorten TransitionLength or move the cut.");
+          }
+          state[w] = 2;
+          transition.push_back(w);
+          front.push_back(w);
+        }
+      }
+    }
+  }
+
+  // The contour onto its circle, exactly in plane 1.
+  for (vtkIdType v : contour)
+  {
+    Point3 d = points[v] - center;
+    d -= normal * normal.dot(d);
+    points[v] = center + radius * d.normalized();
+  }
+  // Blend: w = 0 on plane 1 (the tube), 1 on plane 2 (the patient), linear
+  // in the distances to the two planes so that both ends hold exactly.
+  const double lo = std::max(0.0, atCut.Abscissa - 2.0 * radius), hi = end + 2.0 * radius;
+  std::vector<Point3> nearby;
+  for (std::size_t k = 0; k < line.size(); ++k)
+  {
+    if (arc[k] >= lo && arc[k] <= hi)
+    {
+      nearby.push_back(line[k]);
+    }
+  }
+  if (nearby.size() < 2)
+  {
+    nearby = line;
+  }
+  std::vector<Point3> blended(transition.size());
+  for (std::size_t k = 0; k < transition.size(); ++k)
+  {
+    const Point3& p = points[transition[k]];
+    const double d1 = std::max(0.0, normal.dot(p - center));
+    const double d2 = std::max(0.0, -secondNormal.dot(p - secondPoint));
+    const double w = d1 + d2 > 0.0 ? d1 / (d1 + d2) : 1.0;
+    const Point3 onAxis = ClosestPointOnPolyline(nearby, p).Point;
+    const Point3 out = p - onAxis;
+    blended[k] = out.norm() > 0.0 ? Point3(w * p + (1.0 - w) * (onAxis + radius * out.normalized())) : p;
+  }
+  for (std::size_t k = 0; k < transition.size(); ++k)
+  {
+    points[transition[k]] = blended[k];
+  }
+
+  result.FirstCenter = center;
+  result.FirstNormal = normal;
+  result.Radius = radius;
+  result.TransitionLength = length;
+  result.SecondPoint = secondPoint;
+  result.SecondNormal = secondNormal;
+  result.Moved = contour;
+  result.Moved.insert(result.Moved.end(), transition.begin(), transition.end());
+  return result;
+}
+
+} // namespace vi

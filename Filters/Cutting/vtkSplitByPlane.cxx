@@ -1,0 +1,185 @@
+#include "vtkSplitByPlane.h"
+#include "viConventions.h"
+
+#include "viCenterlineGeometry.h"
+#include "viFilterInput.h"
+#include "viPlaneSplit.h"
+
+#include <vtkCellArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkSplitByPlane);
+
+namespace
+{
+
+// The centerline's direction and radius at its point nearest to `origin`;
+// false when the centerline has no usable path.
+bool CenterlineTangentAt(vtkPolyData* centerline, const vi::Point3& origin, vi::Point3& tangent, double& radius)
+{
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(centerline);
+  if (!vi::HasDirectedPath(paths))
+  {
+    return false;
+  }
+  const vi::CenterlineLocation nearest = vi::ProjectOntoCenterlines(paths, origin);
+  const vi::CenterlinePath& path = paths[nearest.Path];
+  tangent = vi::TangentAt(path.Points, nearest.Location);
+  radius = vi::InterpolateAt(path.Radii, nearest.Location);
+  return tangent.allFinite() && tangent.norm() > 0.0;
+}
+
+void AddContourMarks(vtkPolyData* part, const std::vector<vtkIdType>& contour, const std::vector<vtkIdType>& idInPart)
+{
+  auto marks = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  marks->SetName(vi::CutContourArray);
+  marks->SetNumberOfTuples(part->GetNumberOfPoints());
+  marks->FillValue(0);
+  for (vtkIdType v : contour)
+  {
+    marks->SetValue(idInPart[v], 1);
+  }
+  part->GetPointData()->AddArray(marks);
+}
+
+vtkSmartPointer<vtkPolyData> MakeContourPolyline(const vi::PlaneSplitResult& split, vtkIdType inputPoints)
+{
+  auto contour = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto originalIds = vtkSmartPointer<vtkIdTypeArray>::New();
+  originalIds->SetName(vi::OriginalPointIdsArray);
+  auto line = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType count = static_cast<vtkIdType>(split.Contour.size());
+  line->InsertNextCell(count + 1);
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    const vtkIdType v = split.Contour[k];
+    points->InsertNextPoint(split.Points[v].data());
+    originalIds->InsertNextValue(v < inputPoints ? v : -1);
+    line->InsertCellPoint(k);
+  }
+  line->InsertCellPoint(0);
+  contour->SetPoints(points);
+  contour->SetLines(line);
+  contour->GetPointData()->AddArray(originalIds);
+  return contour;
+}
+
+} // namespace
+
+vtkSplitByPlane::vtkSplitByPlane()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(3);
+}
+
+void vtkSplitByPlane::SetCenterlineConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkSplitByPlane::SetCenterlineData(vtkPolyData* centerline)
+{
+  this->SetInputData(1, centerline);
+}
+
+int vtkSplitByPlane::FillInputPortInformation(int port, vtkInformation* info)
+{
+  return vi::FillSurfaceAndOptionalLinePorts(port, info);
+}
+
+int vtkSplitByPlane::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* behind = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* front = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* contour = vtkPolyData::GetData(outputVector, 2);
+  behind->Initialize();
+  front->Initialize();
+  contour->Initialize();
+  this->CrossSectionArea = this->InitialCrossSectionArea = 0.0;
+  this->NumberOfMovedVertices = this->NumberOfSplitEdges = this->NumberOfSplitEdgesForFolds = 0;
+  this->NumberOfFlippedEdges = 0;
+
+  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
+  if (!triangles)
+  {
+    return 1;
+  }
+  vi::PlaneSplitParameters parameters;
+  parameters.Origin = vi::Point3(this->Origin[0], this->Origin[1], this->Origin[2]);
+  parameters.Normal = vi::Point3(this->Normal[0], this->Normal[1], this->Normal[2]);
+  parameters.OptimizeNormal = this->OptimizeNormal;
+  if (!parameters.Origin.allFinite())
+  {
+    vtkErrorMacro("Origin is not finite; place it on the vessel.");
+    return 1;
+  }
+  if (centerline && centerline->GetNumberOfPoints() > 0 &&
+    !CenterlineTangentAt(centerline, parameters.Origin, parameters.Normal, parameters.RadiusHint))
+  {
+    vtkErrorMacro("The centerline on port 1 has no polyline of two or more points; connect a centerline or "
+                  "disconnect port 1 to use Normal.");
+    return 1;
+  }
+  parameters.Progress = [this](double progress) { this->UpdateProgress(progress); };
+
+  const vi::PlaneSplitResult split = vi::SplitByPlane(vi::ToTriangleSurface(triangles), parameters);
+  if (!split.Error.empty())
+  {
+    vtkErrorMacro(<< split.Error);
+    return 1;
+  }
+
+  std::vector<char> keep(split.Triangles.size());
+  vtkPolyData* parts[2] = { behind, front };
+  for (unsigned char side = 0; side < 2; ++side)
+  {
+    for (std::size_t t = 0; t < keep.size(); ++t)
+    {
+      keep[t] = split.Side[t] == side;
+    }
+    std::vector<vtkIdType> idInPart;
+    vtkSmartPointer<vtkPolyData> part = vi::MakeSurfacePart(triangles, split, keep, &idInPart);
+    AddContourMarks(part, split.Contour, idInPart);
+    parts[side]->ShallowCopy(part);
+  }
+  contour->ShallowCopy(MakeContourPolyline(split, triangles->GetNumberOfPoints()));
+
+  for (int k = 0; k < 3; ++k)
+  {
+    this->NormalUsed[k] = split.Normal[k];
+    this->PlanePoint[k] = split.PlanePoint[k];
+  }
+  this->CrossSectionArea = split.Area;
+  this->InitialCrossSectionArea = split.InitialArea;
+  this->NumberOfMovedVertices = static_cast<vtkIdType>(split.MovedVertices);
+  this->NumberOfSplitEdges = static_cast<vtkIdType>(split.SplitEdges);
+  this->NumberOfSplitEdgesForFolds = static_cast<vtkIdType>(split.SplitEdgesForFolds);
+  this->NumberOfFlippedEdges = static_cast<vtkIdType>(split.FlippedEdges);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkSplitByPlane::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Origin: " << this->Origin[0] << ", " << this->Origin[1] << ", " << this->Origin[2] << "\n";
+  os << indent << "Normal: " << this->Normal[0] << ", " << this->Normal[1] << ", " << this->Normal[2] << "\n";
+  os << indent << "OptimizeNormal: " << this->OptimizeNormal << "\n";
+  os << indent << "NormalUsed: " << this->NormalUsed[0] << ", " << this->NormalUsed[1] << ", " << this->NormalUsed[2]
+     << "\n";
+  os << indent << "CrossSectionArea: " << this->CrossSectionArea << "\n";
+}

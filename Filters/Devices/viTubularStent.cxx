@@ -1,0 +1,397 @@
+#include "viTubularStent.h"
+
+#include "viBridgeTube.h"
+#include "viConventions.h"
+#include "viMeshIntegrity.h"
+#include "viPlaneSplit.h"
+#include "viTransitionMorph.h"
+
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vi
+{
+namespace
+{
+
+TubularStentResult Failure(const std::string& error)
+{
+  TubularStentResult result;
+  result.Error = error;
+  return result;
+}
+
+// The path that holds both points (each within two local radii of it),
+// nearest overall; -1 with an error otherwise.
+int ChoosePath(const std::vector<CenterlinePath>& paths, const Point3& a, const Point3& b, std::string& error)
+{
+  int best = -1;
+  double bestDistance = 1e300;
+  bool aNear = false, bNear = false;
+  for (std::size_t p = 0; p < paths.size(); ++p)
+  {
+    if (paths[p].Points.size() < 2)
+    {
+      continue;
+    }
+    const PolylineLocation la = ClosestPointOnPolyline(paths[p].Points, a);
+    const PolylineLocation lb = ClosestPointOnPolyline(paths[p].Points, b);
+    const bool nearA = la.Distance <= 2.0 * InterpolateAt(paths[p].Radii, la);
+    const bool nearB = lb.Distance <= 2.0 * InterpolateAt(paths[p].Radii, lb);
+    aNear = aNear || nearA;
+    bNear = bNear || nearB;
+    if (nearA && nearB && la.Distance + lb.Distance < bestDistance)
+    {
+      bestDistance = la.Distance + lb.Distance;
+      best = static_cast<int>(p);
+    }
+  }
+  if (best < 0)
+  {
+    if (!aNear || !bNear)
+    {
+      error = std::string(!aNear ? "ProximalPoint" : "DistalPoint") +
+        " is more than two vessel radii from every centerline path; place it in the vessel to be stented.";
+    }
+    else
+    {
+      error = "ProximalPoint and DistalPoint lie on different vessel paths (no path from the inlet to an outlet "
+              "passes both); place both on one vessel.";
+    }
+  }
+  return best;
+}
+
+// The triangles of one side of a split, in the split's index space, with
+// the input triangle each came from (through `sourceOfInput` when the split
+// itself cut a part of an earlier split).
+struct SplitSide
+{
+  std::vector<Triangle> Triangles;
+  std::vector<vtkIdType> Source;
+};
+
+SplitSide SideOf(const PlaneSplitResult& split, unsigned char side, const std::vector<vtkIdType>& sourceOfInput)
+{
+  SplitSide part;
+  for (std::size_t t = 0; t < split.Triangles.size(); ++t)
+  {
+    if (split.Side[t] == side)
+    {
+      part.Triangles.push_back(split.Triangles[t]);
+      part.Source.push_back(sourceOfInput.empty() ? split.SourceTriangle[t] : sourceOfInput[split.SourceTriangle[t]]);
+    }
+  }
+  return part;
+}
+
+// The contour ordered as the part's triangles run along it: the part uses
+// the directed edges loop[k] -> loop[k + 1], as at an opening.
+std::vector<vtkIdType> OrientedLike(const std::vector<vtkIdType>& loop, const std::vector<Triangle>& part)
+{
+  const vtkIdType a = loop[0], b = loop[1];
+  for (const Triangle& tri : part)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (tri[k] == b && tri[(k + 1) % 3] == a)
+      {
+        return std::vector<vtkIdType>(loop.rbegin(), loop.rend());
+      }
+      if (tri[k] == a && tri[(k + 1) % 3] == b)
+      {
+        return loop;
+      }
+    }
+  }
+  return loop;
+}
+
+double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+{
+  Point3 center = Point3::Zero();
+  for (vtkIdType v : loop)
+  {
+    center += points[v];
+  }
+  center /= static_cast<double>(loop.size());
+  double radius = 0.0;
+  for (vtkIdType v : loop)
+  {
+    radius += (points[v] - center).norm();
+  }
+  return radius / static_cast<double>(loop.size());
+}
+
+// Boundary edges of a set of triangles: edges that occur once.
+std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
+{
+  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
+  edges.reserve(3 * triangles.size());
+  for (const Triangle& tri : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = tri[k], b = tri[(k + 1) % 3];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::size_t boundary = 0;
+  for (std::size_t k = 0; k < edges.size();)
+  {
+    std::size_t same = k + 1;
+    while (same < edges.size() && edges[same] == edges[k])
+    {
+      ++same;
+    }
+    boundary += same - k == 1;
+    k = same;
+  }
+  return boundary;
+}
+
+// Intersecting pairs among the transitions' triangles: where a short
+// transition between different radii folds the wall. The device tube
+// cannot cut into itself (the bridge refuses such a bend), and the
+// untouched wall is the input's.
+vtkIdType CountTransitionIntersections(const TubularStentResult& result)
+{
+  TriangleSurface subset;
+  std::vector<vtkIdType> local(result.Points.size(), -1);
+  for (std::size_t t = 0; t < result.Triangles.size(); ++t)
+  {
+    const Triangle& tri = result.Triangles[t];
+    if (result.Region[t] != RegionValue(Region::Transition))
+    {
+      continue;
+    }
+    Triangle ids;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (local[tri[k]] < 0)
+      {
+        local[tri[k]] = static_cast<vtkIdType>(subset.Points.size());
+        subset.Points.push_back(result.Points[tri[k]]);
+      }
+      ids[k] = local[tri[k]];
+    }
+    subset.Triangles.push_back(ids);
+  }
+  return CountSelfIntersections(subset);
+}
+
+} // namespace
+
+TubularStentResult PlaceTubularStent(
+  const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters)
+{
+  auto progress = [&](double value) {
+    if (parameters.Progress)
+    {
+      parameters.Progress(value);
+    }
+  };
+  if (!parameters.ProximalPoint.allFinite() || !parameters.DistalPoint.allFinite() ||
+    !std::isfinite(parameters.StentRadius) || !std::isfinite(parameters.TransitionLength))
+  {
+    return Failure("ProximalPoint, DistalPoint, StentRadius and TransitionLength must be finite.");
+  }
+  std::string error;
+  const int pathIndex = ChoosePath(centerlines, parameters.ProximalPoint, parameters.DistalPoint, error);
+  if (pathIndex < 0)
+  {
+    return Failure(error);
+  }
+  const CenterlinePath& path = centerlines[pathIndex];
+  const std::vector<double> arc = ArcLengths(path.Points);
+  PolylineLocation proximal = ClosestPointOnPolyline(path.Points, parameters.ProximalPoint);
+  PolylineLocation distal = ClosestPointOnPolyline(path.Points, parameters.DistalPoint);
+  if (proximal.Abscissa > distal.Abscissa)
+  {
+    std::swap(proximal, distal); // the centerline's direction decides which end is upstream
+  }
+  const double radiusAtProximal = InterpolateAt(path.Radii, proximal);
+  const double radiusAtDistal = InterpolateAt(path.Radii, distal);
+  if (distal.Abscissa - proximal.Abscissa < radiusAtProximal + radiusAtDistal)
+  {
+    std::ostringstream message;
+    message << "ProximalPoint and DistalPoint are only " << distal.Abscissa - proximal.Abscissa
+            << " apart along the centerline; their cuts and transitions would overlap: place them at least "
+            << radiusAtProximal + radiusAtDistal << " apart.";
+    return Failure(message.str());
+  }
+
+  // Two cuts: upstream part | diseased segment | downstream part.
+  PlaneSplitParameters cut;
+  cut.Origin = proximal.Point;
+  cut.Normal = TangentAt(path.Points, proximal);
+  cut.RadiusHint = radiusAtProximal;
+  // A device's ends are square to its axis, and its axis is the
+  // centerline: the cuts are square to the centerline. (The least-area
+  // plane leans into a narrowing, and the tube would have to bend to meet
+  // a leaning cut square.)
+  cut.OptimizeNormal = false;
+  const PlaneSplitResult first = SplitByPlane(surface, cut);
+  if (!first.Error.empty())
+  {
+    return Failure("At ProximalPoint: " + first.Error);
+  }
+  progress(0.2);
+  const SplitSide upstream = SideOf(first, 0, {});
+  const SplitSide restSide = SideOf(first, 1, {});
+  TriangleSurface rest;
+  rest.Points = first.Points;
+  rest.Triangles = restSide.Triangles;
+  cut.Origin = distal.Point;
+  cut.Normal = TangentAt(path.Points, distal);
+  cut.RadiusHint = radiusAtDistal;
+  const PlaneSplitResult second = SplitByPlane(rest, cut);
+  if (!second.Error.empty())
+  {
+    return Failure("At DistalPoint: " + second.Error);
+  }
+  progress(0.4);
+  const SplitSide diseased = SideOf(second, 0, restSide.Source);
+  const SplitSide downstream = SideOf(second, 1, restSide.Source);
+  if (CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size())
+  {
+    return Failure("The segment between ProximalPoint and DistalPoint has another opening (a side branch, or an end "
+                   "of the vessel); a tubular stent would close it: move the points, or use a side-branch stent.");
+  }
+  // The second cut must lie wholly beyond the first.
+  for (vtkIdType v : second.Contour)
+  {
+    if (first.Normal.dot(second.Points[v] - first.PlanePoint) <= 0.0)
+    {
+      return Failure("The cuts at ProximalPoint and DistalPoint cross each other; move the points further apart.");
+    }
+  }
+
+  TubularStentResult result;
+  static_cast<TriangleSurface&>(result).Points = second.Points;
+  result.Inserted = first.Inserted;
+  result.Inserted.insert(result.Inserted.end(), second.Inserted.begin(), second.Inserted.end());
+  std::vector<Point3>& points = result.Points;
+
+  const double proximalContourRadius = MeanRadius(points, first.Contour);
+  const double distalContourRadius = MeanRadius(points, second.Contour);
+  if (parameters.StentRadius > 0.0 &&
+    (parameters.StentRadius > 2.5 * std::max(proximalContourRadius, distalContourRadius) ||
+      parameters.StentRadius < 0.25 * std::min(proximalContourRadius, distalContourRadius)))
+  {
+    std::ostringstream message;
+    message << "StentRadius " << parameters.StentRadius << " is far from the vessel's radii at the cuts ("
+            << proximalContourRadius << " and " << distalContourRadius
+            << "); the device would leave the lumen's neighbourhood: give a radius near theirs, or 0 to keep them.";
+    return Failure(message.str());
+  }
+
+  // Morph both sides, each into its own part, away from the gap.
+  TransitionParameters morph;
+  morph.Radius = parameters.StentRadius;
+  morph.Contour = first.Contour;
+  morph.Centerline = PathFrom(path.Points, proximal.Abscissa, false);
+  morph.TransitionLength = parameters.TransitionLength;
+  const TransitionResult upstreamMorph = MorphTransition(points, upstream.Triangles, morph);
+  if (!upstreamMorph.Error.empty())
+  {
+    return Failure("Upstream of the stent: " + upstreamMorph.Error);
+  }
+  morph.Contour = second.Contour;
+  morph.Centerline = PathFrom(path.Points, distal.Abscissa, true);
+  const TransitionResult downstreamMorph = MorphTransition(points, downstream.Triangles, morph);
+  if (!downstreamMorph.Error.empty())
+  {
+    return Failure("Downstream of the stent: " + downstreamMorph.Error);
+  }
+  progress(0.6);
+
+  // The device along the centerline of the removed segment.
+  BridgeParameters bridge;
+  bridge.First = OrientedLike(first.Contour, upstream.Triangles);
+  bridge.Second = OrientedLike(second.Contour, downstream.Triangles);
+  // The centerline between where it meets the two circles' centres.
+  const double axisStart = ClosestPointOnPolyline(path.Points, upstreamMorph.FirstCenter).Abscissa;
+  const double axisEnd = ClosestPointOnPolyline(path.Points, downstreamMorph.FirstCenter).Abscissa;
+  bridge.Axis = PathBetween(path.Points, axisStart, axisEnd);
+  bridge.FirstRadius = upstreamMorph.Radius;
+  bridge.SecondRadius = downstreamMorph.Radius;
+  bridge.FirstCenter = upstreamMorph.FirstCenter;
+  bridge.FirstNormal = upstreamMorph.FirstNormal;
+  bridge.SecondCenter = downstreamMorph.FirstCenter;
+  bridge.SecondNormal = downstreamMorph.FirstNormal;
+  const BridgeResult tube = BuildBridgeTube(result, bridge);
+  if (!tube.Error.empty())
+  {
+    return Failure(tube.Error);
+  }
+  progress(0.8);
+
+  // One surface: both parts, then the tube.
+  std::vector<char> moved(points.size(), 0);
+  for (const TransitionResult* side : { &upstreamMorph, &downstreamMorph })
+  {
+    for (vtkIdType v : side->Moved)
+    {
+      moved[v] = 1;
+    }
+  }
+  result.ProximalTransitionPoints = upstreamMorph.Moved;
+  result.DistalTransitionPoints = downstreamMorph.Moved;
+  auto addPart = [&](const SplitSide& part) {
+    for (std::size_t t = 0; t < part.Triangles.size(); ++t)
+    {
+      const Triangle& tri = part.Triangles[t];
+      result.Triangles.push_back(tri);
+      result.SourceTriangle.push_back(part.Source[t]);
+      result.CellDataFrom.push_back(part.Source[t]);
+      result.Region.push_back(moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? RegionValue(Region::Transition)
+                                                                      : RegionValue(Region::Untouched));
+    }
+  };
+  addPart(upstream);
+  addPart(downstream);
+  // A tube triangle takes the cell data of a wall triangle at the upstream
+  // cut: the first of the upstream transition's (which addPart put first).
+  const auto upstreamEnd = result.Region.begin() + static_cast<std::ptrdiff_t>(upstream.Triangles.size());
+  const auto atCut = std::find(result.Region.begin(), upstreamEnd, 1);
+  const vtkIdType wallAtCut = atCut != upstreamEnd ? result.SourceTriangle[atCut - result.Region.begin()]
+                                                   : (upstream.Source.empty() ? -1 : upstream.Source[0]);
+  for (const Triangle& tri : tube.Triangles)
+  {
+    result.Triangles.push_back(tri);
+    result.SourceTriangle.push_back(-1);
+    result.CellDataFrom.push_back(wallAtCut);
+    result.Region.push_back(RegionValue(Region::Device));
+  }
+  if (CountTransitionIntersections(result) > 0)
+  {
+    std::ostringstream message;
+    message << "The transitions fold the wall onto itself (transitions of length " << upstreamMorph.TransitionLength
+            << " and " << downstreamMorph.TransitionLength << " are too short to blend the vessel's radii "
+            << proximalContourRadius << " and " << distalContourRadius << " into the device's " << upstreamMorph.Radius << " and " << downstreamMorph.Radius
+            << "); lengthen TransitionLength or give a StentRadius nearer the vessel's.";
+    return Failure(message.str());
+  }
+  result.DeviceAxis = tube.Axis;
+  result.DeviceRadii = tube.Radii;
+  result.DevicePoints = tube.NewPoints;
+  result.ProximalContour = bridge.First;
+  result.DistalContour = bridge.Second;
+  result.ProximalEndPoint = upstreamMorph.SecondPoint;
+  result.ProximalEndNormal = upstreamMorph.SecondNormal;
+  result.DistalEndPoint = downstreamMorph.SecondPoint;
+  result.DistalEndNormal = downstreamMorph.SecondNormal;
+  result.ProximalRadius = upstreamMorph.Radius;
+  result.DistalRadius = downstreamMorph.Radius;
+  progress(1.0);
+  return result;
+}
+
+} // namespace vi

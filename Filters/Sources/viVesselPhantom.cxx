@@ -1,0 +1,733 @@
+#include "viVesselPhantom.h"
+
+#include "viBoundaryLoops.h"
+#include "viOpenings.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkCleanPolyData.h>
+#include <vtkClipPolyData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataConnectivityFilter.h>
+#include <vtkWindowedSincPolyDataFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace vi
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double Degree = Pi / 180.0;
+
+double Gaussian(double s, double center, double sigma)
+{
+  const double x = (s - center) / sigma;
+  return std::exp(-0.5 * x * x);
+}
+
+// Reproducible across platforms: std::mt19937's sequence is fixed by the
+// standard, unlike the standard distributions.
+class Perturbation
+{
+public:
+  explicit Perturbation(unsigned int seed)
+    : Enabled(seed != 0)
+    , Engine(seed)
+  {
+  }
+  double Uniform() // in [-1, 1], 0 when disabled
+  {
+    return Enabled ? 2.0 * (Engine() / 4294967295.0) - 1.0 : 0.0;
+  }
+  Point3 Vector() { return Point3(Uniform(), Uniform(), Uniform()); }
+
+private:
+  bool Enabled;
+  std::mt19937 Engine;
+};
+
+// How a branch is described before sampling, in millimetres.
+struct BranchSpec
+{
+  std::function<Point3(double)> Curve;   // u in [0, 1]; u = 0 is the start
+  std::function<double(double)> Radius;  // of the arc length from the start
+  int Parent = -1;
+  double ParentAbscissa = 0.0;           // where on the parent's inside part it starts
+  bool EndsAtOpening = true;
+};
+
+struct LandmarkSpec
+{
+  std::string Name;
+  int Branch;
+  double Abscissa; // along the branch's inside part
+};
+
+struct ModelSpec
+{
+  std::vector<BranchSpec> Branches;
+  std::vector<LandmarkSpec> Landmarks;
+  double ReferenceRadius;
+};
+
+// A circular arc in the x-z plane followed by a straight segment along its
+// end tangent: the shape of an aortic arch with the descending aorta.
+std::function<Point3(double)> ArchThenStraight(double arcRadius, double startAngle, double endAngle, double straight)
+{
+  const double arcLength = arcRadius * (endAngle - startAngle);
+  const double total = arcLength + straight;
+  return [=](double u) {
+    const double s = u * total;
+    if (s <= arcLength)
+    {
+      const double a = startAngle + s / arcRadius;
+      return Point3(arcRadius * std::cos(a), 0.0, arcRadius * std::sin(a));
+    }
+    const Point3 end(arcRadius * std::cos(endAngle), 0.0, arcRadius * std::sin(endAngle));
+    const Point3 tangent(-std::sin(endAngle), 0.0, std::cos(endAngle));
+    return Point3(end + (s - arcLength) * tangent);
+  };
+}
+
+// A straight segment from the origin along `direction` that bows sideways
+// by `bow` in its middle.
+std::function<Point3(double)> BowedSegment(Point3 direction, double length, Point3 bow)
+{
+  direction.normalize();
+  return [=](double u) { return Point3(u * length * direction + std::sin(Pi * u) * bow); };
+}
+
+ModelSpec SpecifyModel(PhantomModel model)
+{
+  ModelSpec spec;
+  switch (model)
+  {
+    case PhantomModel::Tube:
+    {
+      // A 4 mm radius vessel bent gently over 105 mm.
+      const double bend = 150.0;
+      spec.Branches.push_back({ [=](double u) {
+                                 const double a = 0.7 * u;
+                                 return Point3(bend * std::sin(a), 0.0, bend * (1.0 - std::cos(a)));
+                               },
+        [](double) { return 4.0; } });
+      spec.Landmarks = { { "ProximalPoint", 0, 30.0 }, { "DistalPoint", 0, 75.0 } };
+      spec.ReferenceRadius = 4.0;
+      break;
+    }
+    case PhantomModel::ThoracicAneurysm:
+    {
+      // Arch (35 mm bend, 150 degrees) and 200 mm of descending aorta with a
+      // fusiform aneurysm, 22 mm radius at its widest, 175 mm from the inlet.
+      spec.Branches.push_back({ ArchThenStraight(35.0, 30.0 * Degree, 180.0 * Degree, 200.0),
+        [](double s) { return 12.0 - 0.007 * s + 10.0 * Gaussian(s, 175.0, 13.0); } });
+      spec.Landmarks = { { "ProximalPoint", 0, 125.0 }, { "DistalPoint", 0, 225.0 },
+        { "LesionPoint", 0, 175.0 } };
+      spec.ReferenceRadius = 12.0;
+      break;
+    }
+    case PhantomModel::Coarctation:
+    {
+      // Narrowing to 40 % of the diameter at the isthmus, 105 mm from the inlet.
+      spec.Branches.push_back({ ArchThenStraight(32.0, 30.0 * Degree, 180.0 * Degree, 160.0),
+        [](double s) { return (10.0 - 0.008 * s) * (1.0 - 0.6 * Gaussian(s, 105.0, 5.0)); } });
+      spec.Landmarks = { { "ProximalPoint", 0, 75.0 }, { "DistalPoint", 0, 135.0 },
+        { "LesionPoint", 0, 105.0 } };
+      spec.ReferenceRadius = 10.0;
+      break;
+    }
+    case PhantomModel::AbdominalAneurysm:
+    {
+      // Infrarenal aorta with an aneurysm (24 mm radius) ending just above
+      // the iliac bifurcation; the iliacs leave at 17 and 20 degrees.
+      spec.Branches.push_back({ BowedSegment(Point3(0, 0, -1), 150.0, Point3(0, 4.0, 0)),
+        [](double s) { return 10.0 - 2.0 * std::max(0.0, s - 120.0) / 30.0 + 14.0 * Gaussian(s, 92.0, 15.0); },
+        -1, 0.0, false });
+      auto iliacRadius = [](double s) { return 5.5 + 2.0 * std::max(0.0, 1.0 - s / 20.0); };
+      spec.Branches.push_back({ BowedSegment(Point3(std::sin(17 * Degree), 0, -std::cos(17 * Degree)), 80.0,
+                                 Point3(2.0, 0, 0)),
+        iliacRadius, 0, 150.0 });
+      spec.Branches.push_back({ BowedSegment(Point3(-std::sin(20 * Degree), 0, -std::cos(20 * Degree)), 80.0,
+                                 Point3(-2.0, 0, 0)),
+        iliacRadius, 0, 150.0 });
+      spec.Landmarks = { { "ProximalPoint", 0, 35.0 }, { "DistalPoint1", 1, 45.0 },
+        { "DistalPoint2", 2, 45.0 }, { "LesionPoint", 0, 92.0 }, { "BifurcationPoint", 0, 150.0 } };
+      spec.ReferenceRadius = 10.0;
+      break;
+    }
+    case PhantomModel::CoronaryStenosis:
+    {
+      // A 3 mm coronary artery with a 70 % (diameter) stenosis 18 mm from
+      // its ostium and a 2 mm side branch leaving at 60 degrees 6 mm later.
+      const double bend = 60.0;
+      spec.Branches.push_back({ [=](double u) {
+                                 const double a = 0.8 * u;
+                                 return Point3(bend * std::sin(a), bend * (1.0 - std::cos(a)), 0.0);
+                               },
+        [](double s) { return (1.5 - 0.004 * s) * (1.0 - 0.7 * Gaussian(s, 18.0, 1.5)); } });
+      // The main vessel's tangent at 24 mm, turned by 60 degrees in its plane
+      // away from the centre of the bend.
+      const double a = 24.0 / bend;
+      const Point3 tangent(std::cos(a), std::sin(a), 0.0);
+      const Point3 outward(std::sin(a), -std::cos(a), 0.0);
+      const Point3 side = std::cos(60 * Degree) * tangent + std::sin(60 * Degree) * outward;
+      spec.Branches.push_back({ BowedSegment(side, 20.0, Point3(0, 0, 0.5)),
+        [](double s) { return 1.0 - 0.005 * s; }, 0, 24.0 });
+      spec.Landmarks = { { "ProximalPoint", 0, 10.0 }, { "DistalPoint", 0, 34.0 },
+        { "SideBranchPoint", 1, 8.0 }, { "LesionPoint", 0, 18.0 }, { "BifurcationPoint", 0, 24.0 } };
+      spec.ReferenceRadius = 1.5;
+      break;
+    }
+  }
+  return spec;
+}
+
+// Samples a branch densely by arc length. The wobble vanishes at both ends,
+// so that children stay attached and openings stay where specified.
+CenterlinePath SampleBranch(const BranchSpec& spec, const Point3& origin, Perturbation& perturbation,
+  double referenceRadius)
+{
+  const Point3 wobble1 = 0.3 * referenceRadius * perturbation.Vector();
+  const Point3 wobble2 = 0.15 * referenceRadius * perturbation.Vector();
+  const double radiusScale = 1.0 + 0.06 * perturbation.Uniform();
+  CenterlinePath dense;
+  const int samples = 4000;
+  const Point3 start = spec.Curve(0.0);
+  for (int i = 0; i <= samples; ++i)
+  {
+    const double u = static_cast<double>(i) / samples;
+    dense.Points.push_back(
+      origin + spec.Curve(u) - start + std::sin(Pi * u) * wobble1 + std::sin(2 * Pi * u) * wobble2);
+  }
+  // A sphere every eighth of the local radius: the scallops between
+  // neighbours are then 1/500 of the radius deep.
+  const std::vector<double> s = ArcLengths(dense.Points);
+  CenterlinePath branch;
+  double last = 0.0;
+  for (std::size_t i = 0; i < dense.Points.size(); ++i)
+  {
+    const bool isEnd = i == 0 || i + 1 == dense.Points.size();
+    if (isEnd || s[i] - last >= spec.Radius(s[i]) / 8.0)
+    {
+      branch.Points.push_back(dense.Points[i]);
+      branch.Radii.push_back(radiusScale * spec.Radius(s[i]));
+      last = s[i];
+    }
+  }
+  return branch;
+}
+
+// Straight continuation past an opening, 1.5 radii long, so that the flat
+// cut there meets a clean cylinder.
+void Extend(CenterlinePath& path, bool atStart)
+{
+  const std::vector<Point3> tangents = Tangents(path.Points);
+  const std::size_t i = atStart ? 0 : path.Points.size() - 1;
+  const Point3 direction = atStart ? Point3(-tangents.front()) : tangents.back();
+  const Point3 origin = path.Points[i];
+  const double radius = path.Radii[i];
+  const double step = (path.Points[1] - path.Points[0]).norm();
+  const int count = static_cast<int>(std::ceil(1.5 * radius / step));
+  for (int k = 1; k <= count; ++k)
+  {
+    const Point3 p = origin + (k * step) * direction;
+    if (atStart)
+    {
+      path.Points.insert(path.Points.begin(), p);
+      path.Radii.insert(path.Radii.begin(), radius);
+    }
+    else
+    {
+      path.Points.push_back(p);
+      path.Radii.push_back(radius);
+    }
+  }
+}
+
+std::size_t IndexAtAbscissa(const PhantomBranch& branch, double abscissa)
+{
+  std::size_t best = branch.FirstInside;
+  double walked = 0.0;
+  for (std::size_t i = branch.FirstInside; i < branch.LastInside; ++i)
+  {
+    const double step = (branch.Curve.Points[i + 1] - branch.Curve.Points[i]).norm();
+    if (walked + 0.5 * step > abscissa)
+    {
+      break;
+    }
+    walked += step;
+    best = i + 1;
+  }
+  return best;
+}
+
+} // namespace
+
+PhantomDescription DescribePhantom(PhantomModel model, unsigned int seed, double unitScale)
+{
+  const ModelSpec spec = SpecifyModel(model);
+  Perturbation perturbation(seed);
+  PhantomDescription description;
+  description.ReferenceRadius = spec.ReferenceRadius;
+
+  for (const BranchSpec& branchSpec : spec.Branches)
+  {
+    PhantomBranch branch;
+    branch.Parent = branchSpec.Parent;
+    branch.EndsAtOpening = branchSpec.EndsAtOpening;
+    Point3 origin = Point3::Zero();
+    if (branch.Parent >= 0)
+    {
+      const PhantomBranch& parent = description.Branches[branch.Parent];
+      branch.ParentPoint = IndexAtAbscissa(parent, branchSpec.ParentAbscissa);
+      origin = parent.Curve.Points[branch.ParentPoint];
+    }
+    branch.Curve = SampleBranch(branchSpec, origin, perturbation, spec.ReferenceRadius);
+    const std::size_t before = branch.Curve.Points.size();
+    if (branch.Parent < 0)
+    {
+      Extend(branch.Curve, true);
+    }
+    branch.FirstInside = branch.Curve.Points.size() - before;
+    branch.LastInside = branch.Curve.Points.size() - 1;
+    if (branch.EndsAtOpening)
+    {
+      Extend(branch.Curve, false);
+    }
+    description.Branches.push_back(std::move(branch));
+  }
+
+  // Openings: the root's start is the inlet, then every branch end.
+  const PhantomBranch& root = description.Branches.front();
+  const std::vector<Point3> rootTangents = Tangents(root.Curve.Points);
+  description.Openings.push_back({ root.Curve.Points[root.FirstInside], rootTangents[root.FirstInside],
+    root.Curve.Radii[root.FirstInside] });
+  for (const PhantomBranch& branch : description.Branches)
+  {
+    if (branch.EndsAtOpening)
+    {
+      const std::vector<Point3> tangents = Tangents(branch.Curve.Points);
+      description.Openings.push_back({ branch.Curve.Points[branch.LastInside],
+        Point3(-tangents[branch.LastInside]), branch.Curve.Radii[branch.LastInside] });
+    }
+  }
+  for (const LandmarkSpec& landmark : spec.Landmarks)
+  {
+    const PhantomBranch& branch = description.Branches[landmark.Branch];
+    description.Landmarks.push_back({ landmark.Name, branch.Curve.Points[IndexAtAbscissa(branch, landmark.Abscissa)] });
+  }
+
+  // Everything above is in millimetres.
+  for (PhantomBranch& branch : description.Branches)
+  {
+    for (Point3& p : branch.Curve.Points)
+    {
+      p *= unitScale;
+    }
+    for (double& r : branch.Curve.Radii)
+    {
+      r *= unitScale;
+    }
+  }
+  for (PhantomOpening& opening : description.Openings)
+  {
+    opening.Center *= unitScale;
+    opening.Radius *= unitScale;
+  }
+  for (PhantomLandmark& landmark : description.Landmarks)
+  {
+    landmark.Position *= unitScale;
+  }
+  description.ReferenceRadius *= unitScale;
+  return description;
+}
+
+double DefaultPhantomVoxelSize(const PhantomDescription& description)
+{
+  return description.ReferenceRadius / 8.0;
+}
+
+namespace
+{
+struct Ball
+{
+  Point3 Center; // relative to the ray origin
+  double Radius;
+};
+
+// How far a ray from the origin along unit `u` runs inside the union of
+// `balls` before it first leaves it.
+double ExitAlong(const std::vector<Ball>& balls, const Point3& u, std::vector<std::pair<double, double>>& spans)
+{
+  spans.clear();
+  for (const Ball& ball : balls)
+  {
+    const double along = ball.Center.dot(u);
+    const double half2 = ball.Radius * ball.Radius - (ball.Center.squaredNorm() - along * along);
+    if (half2 > 0.0)
+    {
+      const double half = std::sqrt(half2);
+      if (along + half > 0.0)
+      {
+        spans.emplace_back(along - half, along + half);
+      }
+    }
+  }
+  std::sort(spans.begin(), spans.end());
+  double exit = 0.0;
+  for (const auto& [enter, leave] : spans)
+  {
+    if (enter > exit)
+    {
+      break; // a gap: the ray has left the union
+    }
+    exit = std::max(exit, leave);
+  }
+  return exit;
+}
+
+// Distance from `p` (inside) to the boundary of the union of all branch
+// spheres: the shortest exit over 400 near-uniform directions, at most
+// 0.1 % too long from the angular sampling. Near a junction it exceeds the
+// radius of every single sphere.
+double DistanceToUnionBoundary(const std::vector<PhantomBranch>& branches, const Point3& p)
+{
+  std::vector<Ball> all;
+  for (const PhantomBranch& b : branches)
+  {
+    for (std::size_t i = 0; i < b.Curve.Points.size(); ++i)
+    {
+      all.push_back({ b.Curve.Points[i] - p, b.Curve.Radii[i] });
+    }
+  }
+  // The exits along the axes bound the distance from above; balls that do
+  // not come that near cannot change the shortest exit.
+  std::vector<std::pair<double, double>> spans;
+  double upperBound = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    upperBound = std::min(upperBound, ExitAlong(all, Point3::Unit(axis), spans));
+    upperBound = std::min(upperBound, ExitAlong(all, -Point3::Unit(axis), spans));
+  }
+  std::vector<Ball> near;
+  for (const Ball& ball : all)
+  {
+    if (ball.Center.norm() - ball.Radius < upperBound)
+    {
+      near.push_back(ball);
+    }
+  }
+  const int directions = 400;
+  const double golden = Pi * (3.0 - std::sqrt(5.0));
+  double best = upperBound;
+  for (int k = 0; k < directions; ++k)
+  {
+    const double z = 1.0 - (2.0 * k + 1.0) / directions;
+    const double ring = std::sqrt(1.0 - z * z);
+    best = std::min(best, ExitAlong(near, Point3(ring * std::cos(golden * k), ring * std::sin(golden * k), z), spans));
+  }
+  return best;
+}
+} // namespace
+
+std::vector<CenterlinePath> PhantomCenterlinePaths(const PhantomDescription& description)
+{
+  const auto& branches = description.Branches;
+
+  std::vector<CenterlinePath> paths;
+  for (std::size_t leaf = 0; leaf < branches.size(); ++leaf)
+  {
+    if (!branches[leaf].EndsAtOpening)
+    {
+      continue; // a trunk that ends at a bifurcation
+    }
+    // Walk up to the root, then lay the branches end to end.
+    std::vector<std::size_t> chain{ leaf };
+    while (branches[chain.back()].Parent >= 0)
+    {
+      chain.push_back(static_cast<std::size_t>(branches[chain.back()].Parent));
+    }
+    std::reverse(chain.begin(), chain.end());
+    CenterlinePath path;
+    for (std::size_t c = 0; c < chain.size(); ++c)
+    {
+      const PhantomBranch& b = branches[chain[c]];
+      const std::size_t first = c == 0 ? b.FirstInside : 1; // index 0 repeats the parent's point
+      const std::size_t last = c + 1 < chain.size() ? branches[chain[c + 1]].ParentPoint : b.LastInside;
+      for (std::size_t i = first; i <= last; ++i)
+      {
+        path.Points.push_back(b.Curve.Points[i]);
+      }
+    }
+    for (const Point3& p : path.Points)
+    {
+      path.Radii.push_back(DistanceToUnionBoundary(branches, p));
+    }
+    paths.push_back(std::move(path));
+  }
+  return paths;
+}
+
+namespace
+{
+// Signed distance-like field of the union of spheres: exact near the wall,
+// where flying edges reads it, and capped at `outside` elsewhere.
+vtkSmartPointer<vtkImageData> VoxelizeSpheres(const PhantomDescription& description, double voxelSize,
+  std::string& error, const std::function<void(double)>& progress)
+{
+  const double band = 2.0 * voxelSize;
+  Point3 lower = Point3::Constant(std::numeric_limits<double>::infinity());
+  Point3 upper = -lower;
+  std::size_t sphereCount = 0;
+  for (const PhantomBranch& b : description.Branches)
+  {
+    for (std::size_t i = 0; i < b.Curve.Points.size(); ++i)
+    {
+      lower = lower.cwiseMin(b.Curve.Points[i] - Point3::Constant(b.Curve.Radii[i]));
+      upper = upper.cwiseMax(b.Curve.Points[i] + Point3::Constant(b.Curve.Radii[i]));
+      ++sphereCount;
+    }
+  }
+  lower -= Point3::Constant(2.0 * band);
+  upper += Point3::Constant(2.0 * band);
+  int dims[3];
+  double voxels = 1.0;
+  for (int d = 0; d < 3; ++d)
+  {
+    dims[d] = static_cast<int>(std::ceil((upper[d] - lower[d]) / voxelSize)) + 1;
+    voxels *= dims[d];
+  }
+  if (voxels > 1.0e9)
+  {
+    error = "VoxelSize " + std::to_string(voxelSize) + " would need " + std::to_string(voxels) +
+      " voxels; use a larger VoxelSize.";
+    return nullptr;
+  }
+
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims);
+  image->SetOrigin(lower.data());
+  image->SetSpacing(voxelSize, voxelSize, voxelSize);
+  auto field = vtkSmartPointer<vtkFloatArray>::New();
+  field->SetName("Distance");
+  field->SetNumberOfValues(static_cast<vtkIdType>(voxels));
+  field->Fill(static_cast<float>(band));
+  float* values = field->GetPointer(0);
+  const std::size_t nx = dims[0];
+  const std::size_t nxy = nx * dims[1];
+
+  std::size_t done = 0;
+  for (const PhantomBranch& b : description.Branches)
+  {
+    for (std::size_t i = 0; i < b.Curve.Points.size(); ++i, ++done)
+    {
+      const Point3 c = (b.Curve.Points[i] - lower) / voxelSize; // in voxel units
+      const double r = b.Curve.Radii[i] / voxelSize;
+      const double reach = r + band / voxelSize;
+      const int k0 = std::max(0, static_cast<int>(std::ceil(c.z() - reach)));
+      const int k1 = std::min(dims[2] - 1, static_cast<int>(std::floor(c.z() + reach)));
+      for (int k = k0; k <= k1; ++k)
+      {
+        const double dz = k - c.z();
+        const double reachY = std::sqrt(std::max(0.0, reach * reach - dz * dz));
+        const int j0 = std::max(0, static_cast<int>(std::ceil(c.y() - reachY)));
+        const int j1 = std::min(dims[1] - 1, static_cast<int>(std::floor(c.y() + reachY)));
+        for (int j = j0; j <= j1; ++j)
+        {
+          const double dy = j - c.y();
+          const double reachX = std::sqrt(std::max(0.0, reach * reach - dz * dz - dy * dy));
+          const int i0 = std::max(0, static_cast<int>(std::ceil(c.x() - reachX)));
+          const int i1 = std::min(dims[0] - 1, static_cast<int>(std::floor(c.x() + reachX)));
+          float* row = values + k * nxy + j * nx;
+          const double dyz2 = dy * dy + dz * dz;
+          for (int x = i0; x <= i1; ++x)
+          {
+            const double dx = x - c.x();
+            const float value = static_cast<float>((std::sqrt(dx * dx + dyz2) - r) * voxelSize);
+            row[x] = std::min(row[x], value);
+          }
+        }
+      }
+      if (progress && done % 64 == 0)
+      {
+        progress(0.5 * done / sphereCount);
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(field);
+  return image;
+}
+
+// Cuts the closed surface open at every opening: the part behind each
+// opening's plane, near the opening, goes. Vertices very near a plane are
+// first moved onto it, so that the cut makes no slivers.
+vtkSmartPointer<vtkPolyData> CutOpenings(vtkPolyData* closed, const PhantomDescription& description, double voxelSize)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->DeepCopy(closed->GetPoints());
+  auto side = vtkSmartPointer<vtkDoubleArray>::New();
+  side->SetName("OpeningSide");
+  side->SetNumberOfValues(points->GetNumberOfPoints());
+  const double snap = 0.3 * voxelSize;
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    Point3 p;
+    points->GetPoint(i, p.data());
+    double value = std::numeric_limits<double>::max();
+    for (const PhantomOpening& opening : description.Openings)
+    {
+      // Only near the opening: elsewhere the plane may cross other parts.
+      if ((p - opening.Center).norm() < 3.0 * opening.Radius)
+      {
+        value = opening.InwardNormal.dot(p - opening.Center);
+        if (std::abs(value) < snap)
+        {
+          p -= value * opening.InwardNormal;
+          points->SetPoint(i, p.data());
+          value = 0.0;
+        }
+        break;
+      }
+    }
+    side->SetValue(i, value);
+  }
+  auto input = vtkSmartPointer<vtkPolyData>::New();
+  input->SetPoints(points);
+  input->SetPolys(closed->GetPolys());
+  input->GetPointData()->SetScalars(side);
+
+  auto clip = vtkSmartPointer<vtkClipPolyData>::New();
+  clip->SetInputData(input);
+  clip->SetValue(0.0);
+  clip->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  // Exactly coincident points (a vertex on the plane and the clip point
+  // made at it) merge; the triangles that collapse are dropped.
+  auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
+  clean->SetInputConnection(clip->GetOutputPort());
+  clean->ToleranceIsAbsoluteOn();
+  clean->SetAbsoluteTolerance(0.0);
+  clean->ConvertPolysToLinesOff();
+  clean->ConvertLinesToPointsOff();
+  clean->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  auto largest = vtkSmartPointer<vtkPolyDataConnectivityFilter>::New();
+  largest->SetInputConnection(clean->GetOutputPort());
+  largest->SetExtractionModeToLargestRegion();
+  auto compact = vtkSmartPointer<vtkCleanPolyData>::New();
+  compact->SetInputConnection(largest->GetOutputPort());
+  compact->PointMergingOff();
+  compact->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  compact->Update();
+
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(compact->GetOutput()->GetPoints());
+  result->SetPolys(compact->GetOutput()->GetPolys());
+  return result;
+}
+
+} // namespace
+
+PhantomGeometry BuildPhantom(
+  const PhantomDescription& description, double voxelSize, const std::function<void(double)>& progress)
+{
+  PhantomGeometry geometry;
+  auto report = [&progress](double fraction) {
+    if (progress)
+    {
+      progress(fraction);
+    }
+  };
+  if (!(voxelSize > 0.0) || !std::isfinite(voxelSize))
+  {
+    voxelSize = DefaultPhantomVoxelSize(description);
+  }
+  if (voxelSize > 0.5 * description.ReferenceRadius)
+  {
+    geometry.Error = "VoxelSize " + std::to_string(voxelSize) + " is more than half the vessel radius " +
+      std::to_string(description.ReferenceRadius) + "; use a smaller VoxelSize.";
+    return geometry;
+  }
+  vtkSmartPointer<vtkImageData> image = VoxelizeSpheres(description, voxelSize, geometry.Error, progress);
+  if (!image)
+  {
+    return geometry;
+  }
+
+  auto extract = vtkSmartPointer<vtkFlyingEdges3D>::New();
+  extract->SetInputData(image);
+  extract->SetValue(0, 0.0);
+  extract->ComputeNormalsOff();
+  extract->ComputeGradientsOff();
+  extract->ComputeScalarsOff();
+  auto smooth = vtkSmartPointer<vtkWindowedSincPolyDataFilter>::New();
+  smooth->SetInputConnection(extract->GetOutputPort());
+  smooth->SetNumberOfIterations(12);
+  smooth->SetPassBand(0.1);
+  smooth->BoundarySmoothingOff();
+  smooth->FeatureEdgeSmoothingOff();
+  smooth->NonManifoldSmoothingOff();
+  smooth->NormalizeCoordinatesOn();
+  smooth->Update();
+  report(0.7);
+
+  vtkSmartPointer<vtkPolyData> closed = smooth->GetOutput();
+  if (SignedVolume(closed) < 0.0)
+  {
+    // Outward normals, as VTK's surfaces have them.
+    auto flipped = vtkSmartPointer<vtkCellArray>::New();
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    vtkCellArray* polys = closed->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+    {
+      const vtkIdType reversed[3] = { pts[0], pts[2], pts[1] };
+      flipped->InsertNextCell(3, reversed);
+    }
+    closed->SetPolys(flipped);
+  }
+  geometry.Surface = CutOpenings(closed, description, voxelSize);
+  report(0.9);
+
+  // The centerline ends where the openings really are.
+  std::vector<BoundaryLoop> loops = ExtractBoundaryLoops(ToTriangleSurface(geometry.Surface));
+  if (loops.size() != description.Openings.size())
+  {
+    geometry.Error = "The phantom surface has " + std::to_string(loops.size()) + " openings instead of " +
+      std::to_string(description.Openings.size()) + "; use a smaller VoxelSize.";
+    geometry.Surface = nullptr;
+    return geometry;
+  }
+  std::vector<CenterlinePath> paths = PhantomCenterlinePaths(description);
+  auto nearestLoop = [&loops](const Point3& p) {
+    std::size_t best = 0;
+    for (std::size_t l = 1; l < loops.size(); ++l)
+    {
+      if ((loops[l].Centroid - p).norm() < (loops[best].Centroid - p).norm())
+      {
+        best = l;
+      }
+    }
+    return loops[best].Centroid;
+  };
+  for (CenterlinePath& path : paths)
+  {
+    path.Points.front() = nearestLoop(path.Points.front());
+    path.Points.back() = nearestLoop(path.Points.back());
+  }
+  geometry.Centerlines = MakeCenterlinePolyData(paths);
+  report(1.0);
+  return geometry;
+}
+
+} // namespace vi

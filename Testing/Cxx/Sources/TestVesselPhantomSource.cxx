@@ -1,0 +1,271 @@
+// vtkVesselPhantomSource: every model at three sizes is one clean open
+// 2-manifold, and its centerline is the true one.
+#include "viBoundaryLoops.h"
+#include "viCenterlineGeometry.h"
+#include "viMeshIntegrity.h"
+#include "viTestUtilities.h"
+#include "viTriangleSurface.h"
+
+#include <vtkVesselPhantomSource.h>
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkGenericCell.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStaticCellLocator.h>
+
+#include <Eigen/Geometry>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+struct ModelFacts
+{
+  int Openings;
+  std::vector<std::string> Landmarks;
+};
+
+// Indexed by vtkVesselPhantomSource::Models.
+const ModelFacts& Facts(int model)
+{
+  static const std::vector<ModelFacts> facts = {
+    { 2, { "ProximalPoint", "DistalPoint" } }, // Tube
+    { 2, { "ProximalPoint", "DistalPoint", "LesionPoint" } }, // ThoracicAneurysm
+    { 2, { "ProximalPoint", "DistalPoint", "LesionPoint" } }, // Coarctation
+    { 3, { "ProximalPoint", "DistalPoint1", "DistalPoint2", "LesionPoint", "BifurcationPoint" } }, // AbdominalAneurysm
+    { 3, { "ProximalPoint", "DistalPoint", "SideBranchPoint", "LesionPoint", "BifurcationPoint" } }, // CoronaryStenosis
+  };
+  return facts[model];
+}
+
+double ModelSize(vtkPolyData* surface)
+{
+  return surface->GetLength(); // bounding-box diagonal
+}
+
+} // namespace
+
+class PhantomAtSize : public ::testing::TestWithParam<std::tuple<int, double>>
+{
+};
+
+TEST_P(PhantomAtSize, IsOneConsistentOpenManifoldWithoutSelfIntersections)
+{
+  const auto [model, factor] = GetParam();
+  const vitest::Phantom phantom = vitest::MakePhantom(model, factor);
+  const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(vi::ToTriangleSurface(phantom.Surface));
+  EXPECT_GT(report.NumberOfTriangles, 20000 / (factor * factor)); // 5k coarse, 80k fine
+  EXPECT_EQ(report.NumberOfConnectedComponents, 1);
+  EXPECT_EQ(report.NumberOfNonManifoldEdges, 0);
+  EXPECT_EQ(report.NumberOfBoundaryLoops, Facts(model).Openings);
+  EXPECT_TRUE(report.IsConsistentlyOriented());
+  EXPECT_EQ(report.NumberOfSelfIntersections, 0);
+  EXPECT_EQ(report.NumberOfDegenerateTriangles, 0);
+  EXPECT_GT(report.MinimumAngle, 0.0);
+}
+
+TEST_P(PhantomAtSize, CenterlineIsInsideTheLumenWithTheWallDistanceAsRadius)
+{
+  const auto [model, factor] = GetParam();
+  const vitest::Phantom phantom = vitest::MakePhantom(model, factor);
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(phantom.Surface);
+  locator->BuildLocator();
+  vtkDataArray* radius = phantom.Centerlines->GetPointData()->GetArray("MaximumInscribedSphereRadius");
+  ASSERT_NE(radius, nullptr);
+  ASSERT_NE(phantom.Centerlines->GetPointData()->GetArray("Abscissa"), nullptr);
+  ASSERT_GT(phantom.Centerlines->GetNumberOfPoints(), 10);
+  int outside = 0;
+  int wrongRadius = 0;
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < phantom.Centerlines->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    phantom.Centerlines->GetPoint(i, p);
+    const auto [distance, inside] = vitest::ProbeWall(locator, phantom.Surface, p);
+    const double r = radius->GetTuple1(i);
+    const double tolerance = std::max(0.1 * r, 0.5 * phantom.VoxelSize);
+    outside += inside ? 0 : 1;
+    wrongRadius += std::abs(r - distance) <= tolerance ? 0 : 1;
+    worst = std::max(worst, std::abs(r - distance) / tolerance);
+  }
+  EXPECT_EQ(outside, 0);
+  EXPECT_EQ(wrongRadius, 0) << "worst radius error " << worst << " of the tolerance";
+}
+
+TEST_P(PhantomAtSize, CenterlinePathsRunFromTheInletToEachOutletCentroid)
+{
+  const auto [model, factor] = GetParam();
+  const vitest::Phantom phantom = vitest::MakePhantom(model, factor);
+  const std::vector<vi::BoundaryLoop> loops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(phantom.Surface));
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
+  ASSERT_EQ(paths.size(), static_cast<std::size_t>(Facts(model).Openings - 1));
+  const double size = ModelSize(phantom.Surface);
+  auto distanceToNearestCentroid = [&loops](const vi::Point3& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& loop : loops)
+    {
+      best = std::min(best, (loop.Centroid - p).norm());
+    }
+    return best;
+  };
+  std::vector<vi::Point3> outlets;
+  for (const auto& path : paths)
+  {
+    EXPECT_LT(distanceToNearestCentroid(path.Points.front()), 1e-9 * size);
+    EXPECT_LT(distanceToNearestCentroid(path.Points.back()), 1e-9 * size);
+    EXPECT_EQ(path.Points.front(), paths.front().Points.front()) << "every path starts at the inlet";
+    for (const auto& other : outlets)
+    {
+      EXPECT_GT((other - path.Points.back()).norm(), 0.0) << "two paths end at one outlet";
+    }
+    outlets.push_back(path.Points.back());
+  }
+  // Abscissa is the arc length along each path.
+  vtkDataArray* abscissa = phantom.Centerlines->GetPointData()->GetArray("Abscissa");
+  vtkIdType offset = 0;
+  for (const auto& path : paths)
+  {
+    const std::vector<double> s = vi::ArcLengths(path.Points);
+    for (std::size_t i = 0; i < s.size(); ++i)
+    {
+      EXPECT_NEAR(abscissa->GetTuple1(offset + static_cast<vtkIdType>(i)), s[i], 1e-9 * size);
+    }
+    offset += static_cast<vtkIdType>(s.size());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModels, PhantomAtSize,
+  ::testing::Combine(::testing::Range(0, 5), ::testing::Values(2.0, 1.0, 0.5)),
+  [](const ::testing::TestParamInfo<std::tuple<int, double>>& info) {
+    const double factor = std::get<1>(info.param);
+    return vitest::ModelName(std::get<0>(info.param)) +
+      (factor > 1.5 ? "Coarse" : factor > 0.75 ? "Default" : "Fine");
+  });
+
+class PhantomModel : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(PhantomModel, LandmarksLieOnTheCenterlineInsideTheLumen)
+{
+  const int model = GetParam();
+  const vitest::Phantom phantom = vitest::MakePhantom(model);
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(phantom.Surface);
+  locator->BuildLocator();
+  for (const std::string& name : Facts(model).Landmarks)
+  {
+    for (vtkPolyData* output : { phantom.Surface.Get(), phantom.Centerlines.Get() })
+    {
+      vtkDataArray* array = output->GetFieldData()->GetArray(name.c_str());
+      ASSERT_NE(array, nullptr) << name;
+      ASSERT_EQ(array->GetNumberOfComponents(), 3);
+      ASSERT_EQ(array->GetNumberOfTuples(), 1);
+    }
+    double p[3];
+    phantom.Surface->GetFieldData()->GetArray(name.c_str())->GetTuple(0, p);
+    const vi::CenterlineLocation at = vi::ProjectOntoCenterlines(paths, vi::Point3(p[0], p[1], p[2]));
+    EXPECT_LT(at.Location.Distance, 1e-9 * ModelSize(phantom.Surface)) << name;
+    EXPECT_TRUE(vitest::ProbeWall(locator, phantom.Surface, p).Inside) << name << " is outside the lumen";
+  }
+}
+
+TEST_P(PhantomModel, SeedPerturbsReproduciblyAndStaysClean)
+{
+  const int model = GetParam();
+  const vitest::Phantom a = vitest::MakePhantom(model, 1.0, 7);
+  const vitest::Phantom b = vitest::MakePhantom(model, 1.0, 7);
+  const vitest::Phantom nominal = vitest::MakePhantom(model, 1.0, 0);
+  ASSERT_EQ(a.Surface->GetNumberOfPoints(), b.Surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < a.Surface->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a.Surface->GetPoint(i, p);
+    b.Surface->GetPoint(i, q);
+    ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
+  }
+  const std::vector<vi::CenterlinePath> perturbedPaths = vi::ReadCenterlinePaths(a.Centerlines);
+  double difference = 0.0;
+  for (const vi::CenterlinePath& path : vi::ReadCenterlinePaths(nominal.Centerlines))
+  {
+    for (const vi::Point3& p : path.Points)
+    {
+      difference = std::max(difference, vi::ProjectOntoCenterlines(perturbedPaths, p).Location.Distance);
+    }
+  }
+  EXPECT_GT(difference, 2.0 * a.VoxelSize) << "seed 7 should move the centerline";
+  for (int seed : { 1, 2, 3 })
+  {
+    const vitest::Phantom perturbed = vitest::MakePhantom(model, 1.0, seed);
+    const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(vi::ToTriangleSurface(perturbed.Surface));
+    EXPECT_EQ(report.NumberOfConnectedComponents, 1) << "seed " << seed;
+    EXPECT_EQ(report.NumberOfNonManifoldEdges, 0) << "seed " << seed;
+    EXPECT_EQ(report.NumberOfBoundaryLoops, Facts(model).Openings) << "seed " << seed;
+    EXPECT_EQ(report.NumberOfSelfIntersections, 0) << "seed " << seed;
+    EXPECT_TRUE(report.IsConsistentlyOriented()) << "seed " << seed;
+  }
+}
+
+TEST_P(PhantomModel, UnitScaleScalesTheWholeModel)
+{
+  const int model = GetParam();
+  const vitest::Phantom mm = vitest::MakePhantom(model, 1.0, 0, 1.0);
+  const vitest::Phantom m = vitest::MakePhantom(model, 1.0, 0, 0.001);
+  EXPECT_NEAR(m.VoxelSize, 0.001 * mm.VoxelSize, 1e-12 * mm.VoxelSize);
+  const double ratio = m.Surface->GetLength() / mm.Surface->GetLength();
+  EXPECT_NEAR(ratio, 0.001, 1e-6);
+  const double cellRatio = static_cast<double>(m.Surface->GetNumberOfCells()) / mm.Surface->GetNumberOfCells();
+  EXPECT_NEAR(cellRatio, 1.0, 0.01);
+  EXPECT_EQ(vi::ExtractBoundaryLoops(vi::ToTriangleSurface(m.Surface)).size(), static_cast<std::size_t>(Facts(model).Openings));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModels, PhantomModel, ::testing::Range(0, 5),
+  [](const ::testing::TestParamInfo<int>& info) { return vitest::ModelName(info.param); });
+
+TEST(VesselPhantomSource, ReachesAQuarterMillionTriangles)
+{
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::THORACIC_ANEURYSM, 0.3);
+  EXPECT_GE(phantom.Surface->GetNumberOfCells(), 250000);
+  const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(vi::ToTriangleSurface(phantom.Surface));
+  EXPECT_EQ(report.NumberOfBoundaryLoops, 2);
+  EXPECT_EQ(report.NumberOfSelfIntersections, 0);
+  EXPECT_EQ(report.NumberOfNonManifoldEdges, 0);
+}
+
+TEST(VesselPhantomSource, CoarctationNarrowsToFortyPercentOfTheDiameter)
+{
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::COARCTATION);
+  vtkDataArray* radius = phantom.Centerlines->GetPointData()->GetArray("MaximumInscribedSphereRadius");
+  double range[2];
+  radius->GetRange(range);
+  EXPECT_NEAR(range[0] / range[1], 0.4, 0.05);
+}
+
+TEST(VesselPhantomSource, BadParametersGiveAnErrorAndEmptyOutputs)
+{
+  struct Case
+  {
+    double UnitScale;
+    double VoxelSize;
+  };
+  for (const Case& c : { Case{ -1.0, 0.0 }, Case{ 0.0, 0.0 }, Case{ 1.0, -0.5 }, Case{ 1.0, 100.0 },
+         Case{ 1.0, std::nan("") } })
+  {
+    vtkNew<vtkVesselPhantomSource> source;
+    vtkNew<vitest::MessageCapture> messages;
+    messages->Watch(source);
+    source->SetUnitScale(c.UnitScale);
+    source->SetVoxelSize(c.VoxelSize);
+    source->Update();
+    EXPECT_EQ(messages->Errors.size(), 1u) << c.UnitScale << " " << c.VoxelSize;
+    EXPECT_EQ(source->GetOutput(0)->GetNumberOfPoints(), 0);
+    EXPECT_EQ(source->GetOutput(1)->GetNumberOfPoints(), 0);
+  }
+}
