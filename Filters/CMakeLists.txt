@@ -5,10 +5,10 @@
 # their own (Testing/Cxx), not wrapped, not installed.
 set(vi_domains Core Centerlines Cutting Devices Sources)
 
-set(Core_classes vtkInterventionArrays vtkSurfaceIntegrity)
+set(Core_classes vtkInterventionArrays vtkSurfaceIntegrity vtkVesselEditAlgorithm)
 set(Core_cores
   viBoundaryLoops viCenterlineGeometry viConjugateGradient viFilterInput viMeshIntegrity
-  viOpenings viSurfaceInput viSurfaceMesh viTriangleSurface)
+  viMessageCapture viOpenings viSurfaceInput viSurfaceMesh viTriangleSurface)
 set(Core_headers viCgalKernel.h viConventions.h viDisjointSets.h viTypes.h)
 
 set(Centerlines_classes vtkVesselCenterline)

@@ -56,16 +56,6 @@ public:
 };
 } // namespace
 
-int FillSurfaceAndOptionalLinePorts(int port, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
-}
-
 std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPolyData* surface, vtkPolyData* centerline)
 {
   if (centerline && centerline->GetNumberOfPoints() > 0)

@@ -21,10 +21,6 @@ namespace vi
 // a warning when other polygons had to be triangulated.
 vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPolyData* input);
 
-// FillInputPortInformation of the filters that take a surface on port 0 and
-// an optional polyline (a centerline or an axis) on port 1.
-int FillSurfaceAndOptionalLinePorts(int port, vtkInformation* info);
-
 // The paths of the centerline on a filter's optional port, or, when nothing
 // is connected there, the ones vtkVesselCenterline computes for `surface`.
 // Empty after one error sentence on `filter`.

@@ -1,152 +1,94 @@
 #include "viSurfaceMesh.h"
 
-#include <vtkCellArray.h>
-#include <vtkCellData.h>
-#include <vtkIdList.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-
 #include <vector>
 
 namespace vi
 {
 
-bool PolyDataToSurfaceMesh(vtkPolyData* surface, SurfaceMesh& mesh, std::string& error)
+bool ToSurfaceMesh(const TriangleSurface& surface, SurfaceMesh& mesh, std::string& error)
 {
   mesh.clear();
-  auto pointSource = mesh.add_property_map<VertexIndex, PointSource>(PointSourceProperty).first;
-  auto cellSource = mesh.add_property_map<FaceIndex, vtkIdType>(CellSourceProperty, -1).first;
-
-  const vtkIdType numberOfPoints = surface->GetNumberOfPoints();
-  std::vector<VertexIndex> vertices(numberOfPoints);
-  for (vtkIdType i = 0; i < numberOfPoints; ++i)
+  if (surface.Triangles.empty())
   {
-    double p[3];
-    surface->GetPoint(i, p);
-    vertices[i] = mesh.add_vertex(Kernel::Point_3(p[0], p[1], p[2]));
-    pointSource[vertices[i]] = PointSource{ { { i, -1, -1 } }, { { 1.0, 0.0, 0.0 } } };
-  }
-
-  if (surface->GetNumberOfVerts() + surface->GetNumberOfLines() + surface->GetNumberOfStrips() > 0)
-  {
-    error = "The surface has vertex, line or strip cells; pass only triangles.";
+    error = "The surface has no triangles; triangulate it first (vtkTriangleFilter).";
     return false;
   }
-  vtkCellArray* polys = surface->GetPolys();
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  vtkIdType cellId = 0;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++cellId)
+  auto point = mesh.add_property_map<VertexIndex, vtkIdType>(SurfacePointProperty, -1).first;
+  mesh.add_property_map<VertexIndex, InsertedPoint>(InsertedPointProperty);
+  auto triangle = mesh.add_property_map<FaceIndex, vtkIdType>(SurfaceTriangleProperty, -1).first;
+
+  mesh.reserve(surface.Points.size(), 3 * surface.Triangles.size() / 2, surface.Triangles.size());
+  std::vector<VertexIndex> vertices(surface.Points.size());
+  for (std::size_t i = 0; i < surface.Points.size(); ++i)
   {
-    if (npts != 3)
-    {
-      error = "Cell " + std::to_string(cellId) + " is a polygon of " + std::to_string(npts) +
-        " points; triangulate the surface first (vtkTriangleFilter).";
-      return false;
-    }
-    const FaceIndex face = mesh.add_face(vertices[pts[0]], vertices[pts[1]], vertices[pts[2]]);
+    vertices[i] = mesh.add_vertex(ToCgal(surface.Points[i]));
+    point[vertices[i]] = static_cast<vtkIdType>(i);
+  }
+  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+  {
+    const Triangle& tri = surface.Triangles[t];
+    const FaceIndex face = mesh.add_face(vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]);
     if (face == SurfaceMesh::null_face())
     {
-      error = "Triangle " + std::to_string(cellId) +
+      error = "Triangle " + std::to_string(t) +
         " breaks the 2-manifold (an edge with more than two triangles, a repeated vertex or an "
         "inconsistent orientation); repair the surface first.";
+      mesh.clear();
       return false;
     }
-    cellSource[face] = cellId;
+    triangle[face] = static_cast<vtkIdType>(t);
   }
   return true;
 }
 
-vtkSmartPointer<vtkPolyData> SurfaceMeshToPolyData(const SurfaceMesh& mesh, vtkPolyData* source)
+TriangleSurface FromSurfaceMesh(const SurfaceMesh& mesh, const TriangleSurface& source)
 {
-  auto output = vtkSmartPointer<vtkPolyData>::New();
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.number_of_vertices()));
-  auto pointSource = mesh.property_map<VertexIndex, PointSource>(PointSourceProperty);
-  auto cellSource = mesh.property_map<FaceIndex, vtkIdType>(CellSourceProperty);
+  TriangleSurface result;
+  result.Points = source.Points;
+  result.Inserted = source.Inserted;
+  const auto point = mesh.property_map<VertexIndex, vtkIdType>(SurfacePointProperty);
+  const auto inserted = mesh.property_map<VertexIndex, InsertedPoint>(InsertedPointProperty);
+  const auto triangle = mesh.property_map<FaceIndex, vtkIdType>(SurfaceTriangleProperty);
 
-  vtkPointData* outPD = output->GetPointData();
-  vtkCellData* outCD = output->GetCellData();
-  vtkPointData* inPD = source ? source->GetPointData() : nullptr;
-  vtkCellData* inCD = source ? source->GetCellData() : nullptr;
-  if (inPD)
-  {
-    outPD->InterpolateAllocate(inPD, static_cast<vtkIdType>(mesh.number_of_vertices()));
-  }
-  if (inCD)
-  {
-    outCD->CopyAllocate(inCD, static_cast<vtkIdType>(mesh.number_of_faces()));
-  }
-
-  auto ids = vtkSmartPointer<vtkIdList>::New();
-  std::vector<vtkIdType> newIndex(mesh.num_vertices(), -1);
-  vtkIdType next = 0;
+  std::vector<vtkIdType> id(mesh.num_vertices(), -1);
   for (VertexIndex v : mesh.vertices())
   {
     const Kernel::Point_3& p = mesh.point(v);
-    points->SetPoint(next, p.x(), p.y(), p.z());
-    newIndex[v.idx()] = next;
-    if (inPD)
+    vtkIdType& k = id[v.idx()];
+    k = point.second ? point.first[v] : -1;
+    if (k < 0)
     {
-      const PointSource s = pointSource.second ? pointSource.first[v] : PointSource{};
-      ids->Reset();
-      double weights[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        if (s.Ids[k] >= 0)
-        {
-          weights[ids->GetNumberOfIds()] = s.Weights[k];
-          ids->InsertNextId(s.Ids[k]);
-        }
-      }
-      if (ids->GetNumberOfIds() == 1 && weights[0] == 1.0)
-      {
-        outPD->CopyData(inPD, ids->GetId(0), next);
-      }
-      else
-      {
-        outPD->InterpolatePoint(inPD, next, ids, weights);
-      }
+      k = static_cast<vtkIdType>(result.Points.size());
+      result.Points.emplace_back(p.x(), p.y(), p.z());
+      result.Inserted.push_back(inserted.second ? inserted.first[v] : InsertedPoint{});
     }
-    ++next;
+    else
+    {
+      result.Points[k] = Point3(p.x(), p.y(), p.z());
+    }
   }
 
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  polys->AllocateEstimate(static_cast<vtkIdType>(mesh.number_of_faces()), 3);
-  vtkIdType cell = 0;
+  result.Triangles.reserve(mesh.number_of_faces());
+  result.SourceTriangle.reserve(mesh.number_of_faces());
+  result.CellDataFrom.reserve(mesh.number_of_faces());
   for (FaceIndex f : mesh.faces())
   {
-    vtkIdType triangle[3];
+    Triangle tri{};
     int k = 0;
     for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
     {
       if (k < 3)
       {
-        triangle[k] = newIndex[v.idx()];
+        tri[k] = id[v.idx()];
       }
       ++k;
     }
-    polys->InsertNextCell(3, triangle);
-    if (inCD)
-    {
-      const vtkIdType from = cellSource.second ? cellSource.first[f] : -1;
-      if (from >= 0)
-      {
-        outCD->CopyData(inCD, from, cell);
-      }
-      else
-      {
-        ids->Reset();
-        outCD->InterpolatePoint(inCD, cell, ids, nullptr);
-      }
-    }
-    ++cell;
+    result.Triangles.push_back(tri);
+    const vtkIdType from = triangle.second ? triangle.first[f] : -1;
+    result.SourceTriangle.push_back(from >= 0 ? source.SourceOf(from) : -1);
+    result.CellDataFrom.push_back(from >= 0 ? source.CellDataSourceOf(from) : -1);
   }
-  output->SetPoints(points);
-  output->SetPolys(polys);
-  return output;
+  return result;
 }
 
 } // namespace vi

@@ -1,23 +1,19 @@
-// The bridge between vtkPolyData and CGAL::Surface_mesh. Every vertex and
-// face remembers where it came from, so that point and cell data survive a
-// round trip through CGAL routines: original elements copy their data, new
-// ones interpolate it from the sources the routine recorded.
+// The one bridge between the suite's mesh model (TriangleSurface) and
+// CGAL::Surface_mesh, for the places where a CGAL algorithm runs. Vertices
+// and faces remember which surface point and triangle they are, and a new
+// vertex the weighted points it stands between, so that the surface that
+// comes back carries provenance the way every edit does: MakeSurfacePart
+// then gives the input's point and cell data to the result.
 #ifndef viSurfaceMesh_h
 #define viSurfaceMesh_h
 
 #include "VirtualInterventionFiltersModule.h"
-
-#include <vtkSmartPointer.h>
-#include <vtkType.h>
-
 #include "viCgalKernel.h"
+#include "viTriangleSurface.h"
 
 #include <CGAL/Surface_mesh.h>
 
-#include <array>
 #include <string>
-
-class vtkPolyData;
 
 namespace vi
 {
@@ -26,30 +22,28 @@ using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using VertexIndex = SurfaceMesh::Vertex_index;
 using FaceIndex = SurfaceMesh::Face_index;
 
-// A vertex's point data is the weighted sum of up to three input points
-// (an input vertex: itself with weight 1; a point on an edge: two).
-struct PointSource
-{
-  std::array<vtkIdType, 3> Ids{ { -1, -1, -1 } };
-  std::array<double, 3> Weights{ { 0.0, 0.0, 0.0 } };
-};
+// Property maps. Vertex: the surface point it is (-1: made by a CGAL
+// routine) and, for a made one, what it interpolates. Face: the surface
+// triangle it is or lies in (-1: new).
+constexpr const char* SurfacePointProperty = "v:vi_surface_point";
+constexpr const char* InsertedPointProperty = "v:vi_inserted_point";
+constexpr const char* SurfaceTriangleProperty = "f:vi_surface_triangle";
 
-// Property map names.
-constexpr const char* PointSourceProperty = "v:vi_point_source";
-constexpr const char* CellSourceProperty = "f:vi_cell_source";
+// Fills `mesh` with every point of `surface` (vertex i is point i, used or
+// not, so that ids agree) and its triangles. Fails, with a sentence in
+// `error`, when there are no triangles or a triangle cannot be added
+// without breaking the 2-manifold (an edge of three triangles, a pinched
+// vertex, a repeated vertex, an inconsistent orientation).
+VIRTUALINTERVENTIONFILTERS_EXPORT bool ToSurfaceMesh(
+  const TriangleSurface& surface, SurfaceMesh& mesh, std::string& error);
 
-// Fills `mesh` with the points and triangles of `surface`. Fails, with a
-// sentence in `error`, when a triangle cannot be added without breaking the
-// 2-manifold (an edge of three triangles, a pinched vertex, an inconsistent
-// orientation) or when a cell is not a triangle.
-VIRTUALINTERVENTIONFILTERS_EXPORT bool PolyDataToSurfaceMesh(
-  vtkPolyData* surface, SurfaceMesh& mesh, std::string& error);
-
-// The polydata of `mesh` (removed elements skipped), with point and cell
-// data taken from `source` through the source property maps; elements
-// without a recorded source get zero data.
-VIRTUALINTERVENTIONFILTERS_EXPORT vtkSmartPointer<vtkPolyData> SurfaceMeshToPolyData(
-  const SurfaceMesh& mesh, vtkPolyData* source);
+// `mesh` back in `source`'s index space: source points keep their ids (with
+// the mesh's coordinates, bit for bit where a routine left them), vertices
+// a routine made are appended as inserted points, faces become triangles
+// whose SourceTriangle and CellDataFrom follow `source`'s (-1 for new
+// faces). Removed mesh elements are skipped.
+VIRTUALINTERVENTIONFILTERS_EXPORT TriangleSurface FromSurfaceMesh(
+  const SurfaceMesh& mesh, const TriangleSurface& source);
 
 } // namespace vi
 

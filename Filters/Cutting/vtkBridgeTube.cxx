@@ -16,9 +16,8 @@
 vtkStandardNewMacro(vtkBridgeTube);
 
 vtkBridgeTube::vtkBridgeTube()
+  : vtkVesselEditAlgorithm(1)
 {
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(1);
 }
 
 void vtkBridgeTube::SetAxisConnection(vtkAlgorithmOutput* output)
@@ -29,11 +28,6 @@ void vtkBridgeTube::SetAxisConnection(vtkAlgorithmOutput* output)
 void vtkBridgeTube::SetAxisData(vtkPolyData* axis)
 {
   this->SetInputData(1, axis);
-}
-
-int vtkBridgeTube::FillInputPortInformation(int port, vtkInformation* info)
-{
-  return vi::FillSurfaceAndOptionalLinePorts(port, info);
 }
 
 int vtkBridgeTube::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)

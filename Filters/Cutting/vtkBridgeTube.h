@@ -23,13 +23,13 @@
 
 #include "VirtualInterventionFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkVesselEditAlgorithm.h"
 
-class VIRTUALINTERVENTIONFILTERS_EXPORT vtkBridgeTube : public vtkPolyDataAlgorithm
+class VIRTUALINTERVENTIONFILTERS_EXPORT vtkBridgeTube : public vtkVesselEditAlgorithm
 {
 public:
   static vtkBridgeTube* New();
-  vtkTypeMacro(vtkBridgeTube, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkBridgeTube, vtkVesselEditAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -53,7 +53,6 @@ protected:
   vtkBridgeTube();
   ~vtkBridgeTube() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double FirstRadius = 0.0;

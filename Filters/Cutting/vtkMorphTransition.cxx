@@ -61,24 +61,8 @@ std::vector<vi::Point3> CenterlineIntoPart(const std::vector<vi::CenterlinePath>
 } // namespace
 
 vtkMorphTransition::vtkMorphTransition()
+  : vtkVesselEditAlgorithm(1)
 {
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(1);
-}
-
-void vtkMorphTransition::SetCenterlineConnection(vtkAlgorithmOutput* output)
-{
-  this->SetInputConnection(1, output);
-}
-
-void vtkMorphTransition::SetCenterlineData(vtkPolyData* centerline)
-{
-  this->SetInputData(1, centerline);
-}
-
-int vtkMorphTransition::FillInputPortInformation(int port, vtkInformation* info)
-{
-  return vi::FillSurfaceAndOptionalLinePorts(port, info);
 }
 
 int vtkMorphTransition::RequestData(
@@ -172,5 +156,7 @@ void vtkMorphTransition::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TransitionLength: " << this->TransitionLength << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "ContourPoint: " << this->ContourPoint[0] << ", " << this->ContourPoint[1] << ", "
+     << this->ContourPoint[2] << "\n";
   os << indent << "UseContourPoint: " << this->UseContourPoint << "\n";
 }

@@ -23,13 +23,13 @@
 
 #include "VirtualInterventionFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkVesselEditAlgorithm.h"
 
-class VIRTUALINTERVENTIONFILTERS_EXPORT vtkMorphTransition : public vtkPolyDataAlgorithm
+class VIRTUALINTERVENTIONFILTERS_EXPORT vtkMorphTransition : public vtkVesselEditAlgorithm
 {
 public:
   static vtkMorphTransition* New();
-  vtkTypeMacro(vtkMorphTransition, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMorphTransition, vtkVesselEditAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -62,17 +62,11 @@ public:
   vtkBooleanMacro(UseContourPoint, bool);
   ///@}
 
-  /**
-   * An optional centerline on port 1.
-   */
-  void SetCenterlineConnection(vtkAlgorithmOutput* output);
-  void SetCenterlineData(vtkPolyData* centerline);
 
 protected:
   vtkMorphTransition();
   ~vtkMorphTransition() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double TransitionLength = 0.0;

@@ -78,24 +78,8 @@ vtkSmartPointer<vtkPolyData> MakeContourPolyline(const vi::PlaneSplitResult& spl
 } // namespace
 
 vtkSplitByPlane::vtkSplitByPlane()
+  : vtkVesselEditAlgorithm(3)
 {
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(3);
-}
-
-void vtkSplitByPlane::SetCenterlineConnection(vtkAlgorithmOutput* output)
-{
-  this->SetInputConnection(1, output);
-}
-
-void vtkSplitByPlane::SetCenterlineData(vtkPolyData* centerline)
-{
-  this->SetInputData(1, centerline);
-}
-
-int vtkSplitByPlane::FillInputPortInformation(int port, vtkInformation* info)
-{
-  return vi::FillSurfaceAndOptionalLinePorts(port, info);
 }
 
 int vtkSplitByPlane::RequestData(
@@ -181,5 +165,12 @@ void vtkSplitByPlane::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OptimizeNormal: " << this->OptimizeNormal << "\n";
   os << indent << "NormalUsed: " << this->NormalUsed[0] << ", " << this->NormalUsed[1] << ", " << this->NormalUsed[2]
      << "\n";
+  os << indent << "PlanePoint: " << this->PlanePoint[0] << ", " << this->PlanePoint[1] << ", " << this->PlanePoint[2]
+     << "\n";
   os << indent << "CrossSectionArea: " << this->CrossSectionArea << "\n";
+  os << indent << "InitialCrossSectionArea: " << this->InitialCrossSectionArea << "\n";
+  os << indent << "NumberOfMovedVertices: " << this->NumberOfMovedVertices << "\n";
+  os << indent << "NumberOfSplitEdges: " << this->NumberOfSplitEdges << "\n";
+  os << indent << "NumberOfSplitEdgesForFolds: " << this->NumberOfSplitEdgesForFolds << "\n";
+  os << indent << "NumberOfFlippedEdges: " << this->NumberOfFlippedEdges << "\n";
 }

@@ -37,13 +37,13 @@
 
 #include "VirtualInterventionFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkVesselEditAlgorithm.h"
 
-class VIRTUALINTERVENTIONFILTERS_EXPORT vtkSplitByPlane : public vtkPolyDataAlgorithm
+class VIRTUALINTERVENTIONFILTERS_EXPORT vtkSplitByPlane : public vtkVesselEditAlgorithm
 {
 public:
   static vtkSplitByPlane* New();
-  vtkTypeMacro(vtkSplitByPlane, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkSplitByPlane, vtkVesselEditAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -73,11 +73,6 @@ public:
   vtkBooleanMacro(OptimizeNormal, bool);
   ///@}
 
-  /**
-   * An optional centerline (polylines; VMTK's are fine) on port 1.
-   */
-  void SetCenterlineConnection(vtkAlgorithmOutput* output);
-  void SetCenterlineData(vtkPolyData* centerline);
 
   ///@{
   /**
@@ -101,7 +96,6 @@ protected:
   vtkSplitByPlane();
   ~vtkSplitByPlane() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Origin[3] = { 0.0, 0.0, 0.0 };

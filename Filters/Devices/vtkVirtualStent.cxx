@@ -12,24 +12,8 @@
 vtkStandardNewMacro(vtkVirtualStent);
 
 vtkVirtualStent::vtkVirtualStent()
+  : vtkVesselEditAlgorithm(1)
 {
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(1);
-}
-
-void vtkVirtualStent::SetCenterlineConnection(vtkAlgorithmOutput* output)
-{
-  this->SetInputConnection(1, output);
-}
-
-void vtkVirtualStent::SetCenterlineData(vtkPolyData* centerline)
-{
-  this->SetInputData(1, centerline);
-}
-
-int vtkVirtualStent::FillInputPortInformation(int port, vtkInformation* info)
-{
-  return vi::FillSurfaceAndOptionalLinePorts(port, info);
 }
 
 int vtkVirtualStent::RequestData(

@@ -36,13 +36,13 @@
 
 #include "VirtualInterventionFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkVesselEditAlgorithm.h"
 
-class VIRTUALINTERVENTIONFILTERS_EXPORT vtkVirtualStent : public vtkPolyDataAlgorithm
+class VIRTUALINTERVENTIONFILTERS_EXPORT vtkVirtualStent : public vtkVesselEditAlgorithm
 {
 public:
   static vtkVirtualStent* New();
-  vtkTypeMacro(vtkVirtualStent, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkVirtualStent, vtkVesselEditAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -72,17 +72,11 @@ public:
   vtkGetMacro(TransitionLength, double);
   ///@}
 
-  /**
-   * An optional centerline on port 1.
-   */
-  void SetCenterlineConnection(vtkAlgorithmOutput* output);
-  void SetCenterlineData(vtkPolyData* centerline);
 
 protected:
   vtkVirtualStent();
   ~vtkVirtualStent() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double ProximalPoint[3] = { 0.0, 0.0, 0.0 };

@@ -92,4 +92,5 @@ void vtkVesselPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "UnitScale: " << this->UnitScale << "\n";
+  os << indent << "VoxelSizeUsed: " << this->VoxelSizeUsed << "\n";
 }

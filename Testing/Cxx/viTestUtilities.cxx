@@ -77,16 +77,4 @@ WallProbe ProbeWall(vtkStaticCellLocator* locator, vtkPolyData* surface, const d
   return { std::sqrt(distance2), facing * toPoint.dot((b - a).cross(c - a)) < 0.0 };
 }
 
-void MessageCapture::Execute(vtkObject*, unsigned long event, void* data)
-{
-  const std::string message = data ? static_cast<const char*>(data) : "";
-  (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(message);
-}
-
-void MessageCapture::Watch(vtkObject* object)
-{
-  object->AddObserver(vtkCommand::ErrorEvent, this);
-  object->AddObserver(vtkCommand::WarningEvent, this);
-}
-
 } // namespace vitest

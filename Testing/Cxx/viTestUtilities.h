@@ -2,7 +2,8 @@
 #ifndef viTestUtilities_h
 #define viTestUtilities_h
 
-#include <vtkCommand.h>
+#include "viMessageCapture.h"
+
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -41,16 +42,8 @@ struct WallProbe
 WallProbe ProbeWall(vtkStaticCellLocator* locator, vtkPolyData* surface, const double p[3], double facing = 1.0);
 
 // Records the error and warning messages an algorithm emits, instead of
-// printing them.
-class MessageCapture : public vtkCommand
-{
-public:
-  static MessageCapture* New() { return new MessageCapture; }
-  void Execute(vtkObject*, unsigned long event, void* data) override;
-  void Watch(vtkObject* object);
-  std::vector<std::string> Errors;
-  std::vector<std::string> Warnings;
-};
+// printing them: the suite's own capture.
+using MessageCapture = vi::MessageCapture;
 
 } // namespace vitest
 

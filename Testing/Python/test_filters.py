@@ -30,9 +30,37 @@ def field(data, name):
 
 def test_import_names_every_public_class():
     for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane",
-                 "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent"):
+                 "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent", "vtkInterventionArrays",
+                 "vtkVesselEditAlgorithm"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
+    for name in ("vtkSplitByPlane", "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent"):
+        assert isinstance(getattr(vi, name)(), vi.vtkVesselEditAlgorithm), name
+
+
+ARRAYS = vi.vtkInterventionArrays
+
+
+def test_the_shared_array_names_and_region_values_are_public():
+    assert ARRAYS.CutContourArrayName() == "CutContour"
+    assert ARRAYS.InterventionRegionArrayName() == "InterventionRegion"
+    assert ARRAYS.OriginalPointIdsArrayName() == "vtkOriginalPointIds"
+    assert ARRAYS.OriginalCellIdsArrayName() == "vtkOriginalCellIds"
+    assert ARRAYS.MaximumInscribedSphereRadiusArrayName() == "MaximumInscribedSphereRadius"
+    assert ARRAYS.AbscissaArrayName() == "Abscissa"
+    assert ARRAYS.CenterlineIdsArrayName() == "CenterlineIds"
+    assert ARRAYS.ModelFaceIDArrayName() == "ModelFaceID"
+    values = (ARRAYS.UNTOUCHED, ARRAYS.TRANSITION, ARRAYS.DEVICE, ARRAYS.GRAFT, ARRAYS.JUNCTION)
+    assert values == (0, 1, 2, 3, 4)
+    assert [ARRAYS.GetRegionName(v) for v in values] == ["Untouched", "Transition", "Device", "Graft", "Junction"]
+    assert ARRAYS.GetRegionName(5) is None
+    # The phantom's centerline carries the names the class publishes.
+    phantom = vi.vtkVesselPhantomSource()
+    phantom.Update()
+    centerline = phantom.GetOutput(1)
+    assert centerline.GetPointData().GetArray(ARRAYS.MaximumInscribedSphereRadiusArrayName()) is not None
+    assert centerline.GetPointData().GetArray(ARRAYS.AbscissaArrayName()) is not None
+    assert centerline.GetCellData().GetArray(ARRAYS.CenterlineIdsArrayName()) is not None
 
 
 @pytest.mark.parametrize("model,openings", MODELS.items())
@@ -169,9 +197,9 @@ def test_split_by_plane_cuts_the_vessel_in_two_along_one_contour():
     assert behind.GetNumberOfCells() + front.GetNumberOfCells() >= surface.GetNumberOfCells()
     assert contour.GetNumberOfLines() == 1
     for part in (behind, front):
-        assert part.GetPointData().GetArray("vtkOriginalPointIds") is not None
-        assert part.GetCellData().GetArray("vtkOriginalCellIds") is not None
-        marks = part.GetPointData().GetArray("CutContour")
+        assert part.GetPointData().GetArray(ARRAYS.OriginalPointIdsArrayName()) is not None
+        assert part.GetCellData().GetArray(ARRAYS.OriginalCellIdsArrayName()) is not None
+        marks = part.GetPointData().GetArray(ARRAYS.CutContourArrayName())
         on_contour = sum(marks.GetValue(i) for i in range(part.GetNumberOfPoints()))
         assert on_contour == contour.GetNumberOfPoints()
         integrity = vi.vtkSurfaceIntegrity()
@@ -202,7 +230,7 @@ def test_split_by_plane_rejects_a_zero_normal_and_a_plane_that_misses(messages):
 
 
 def region_values(data):
-    regions = data.GetCellData().GetArray("InterventionRegion")
+    regions = data.GetCellData().GetArray(ARRAYS.InterventionRegionArrayName())
     assert regions is not None
     return {int(regions.GetValue(i)) for i in range(regions.GetNumberOfTuples())}
 
@@ -215,7 +243,7 @@ def check_watertight_stent(data, openings):
     assert integrity.GetNumberOfNonManifoldEdges() == 0
     assert integrity.GetNumberOfSelfIntersections() == 0
     assert integrity.GetNumberOfConnectedComponents() == 1
-    assert region_values(data) == {0, 1, 2}
+    assert region_values(data) == {ARRAYS.UNTOUCHED, ARRAYS.TRANSITION, ARRAYS.DEVICE}
 
 
 def test_virtual_stent_in_one_filter():

@@ -73,7 +73,7 @@ static void BM_CGAL_does_self_intersect(benchmark::State& state)
 {
   vi::SurfaceMesh mesh;
   std::string error;
-  vi::PolyDataToSurfaceMesh(Surface(), mesh, error);
+  vi::ToSurfaceMesh(vi::ToTriangleSurface(Surface()), mesh, error);
   for (auto _ : state)
   {
     benchmark::DoNotOptimize(CGAL::Polygon_mesh_processing::does_self_intersect(mesh));

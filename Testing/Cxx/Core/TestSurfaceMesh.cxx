@@ -1,6 +1,8 @@
-// The vtkPolyData / CGAL Surface_mesh bridge keeps geometry bit for bit and
-// carries point and cell data, copied or interpolated.
+// The TriangleSurface / CGAL Surface_mesh bridge keeps geometry bit for bit
+// and provenance, so that point and cell data are copied or interpolated
+// when the result goes back to vtkPolyData.
 #include "viSurfaceMesh.h"
+#include "viTriangleSurface.h"
 #include "viTestUtilities.h"
 
 #include <vtkVesselPhantomSource.h>
@@ -46,11 +48,14 @@ vtkSmartPointer<vtkPolyData> TubeWithData()
 TEST(SurfaceMesh, RoundTripKeepsPointsCellsAndData)
 {
   vtkSmartPointer<vtkPolyData> surface = TubeWithData();
+  const vi::TriangleSurface triangles = vi::ToTriangleSurface(surface);
   vi::SurfaceMesh mesh;
   std::string error;
-  ASSERT_TRUE(vi::PolyDataToSurfaceMesh(surface, mesh, error)) << error;
+  ASSERT_TRUE(vi::ToSurfaceMesh(triangles, mesh, error)) << error;
   EXPECT_EQ(static_cast<vtkIdType>(mesh.number_of_faces()), surface->GetNumberOfCells());
-  vtkSmartPointer<vtkPolyData> back = vi::SurfaceMeshToPolyData(mesh, surface);
+  const vi::TriangleSurface edited = vi::FromSurfaceMesh(mesh, triangles);
+  vtkSmartPointer<vtkPolyData> back =
+    vi::MakeSurfacePart(surface, edited, std::vector<char>(edited.Triangles.size(), 1));
   ASSERT_EQ(back->GetNumberOfPoints(), surface->GetNumberOfPoints());
   ASSERT_EQ(back->GetNumberOfCells(), surface->GetNumberOfCells());
   for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
@@ -75,14 +80,32 @@ TEST(SurfaceMesh, RoundTripKeepsPointsCellsAndData)
 TEST(SurfaceMesh, NewElementsInterpolateFromTheirSources)
 {
   vtkSmartPointer<vtkPolyData> surface = TubeWithData();
+  const vi::TriangleSurface triangles = vi::ToTriangleSurface(surface);
   vi::SurfaceMesh mesh;
   std::string error;
-  ASSERT_TRUE(vi::PolyDataToSurfaceMesh(surface, mesh, error)) << error;
-  auto sources = mesh.property_map<vi::VertexIndex, vi::PointSource>(vi::PointSourceProperty).first;
-  // A vertex halfway between input points 4 and 10, on a face made from cell 7.
+  ASSERT_TRUE(vi::ToSurfaceMesh(triangles, mesh, error)) << error;
+  auto sources = mesh.property_map<vi::VertexIndex, vi::InsertedPoint>(vi::InsertedPointProperty).first;
+  auto faces = mesh.property_map<vi::FaceIndex, vtkIdType>(vi::SurfaceTriangleProperty).first;
+  // A vertex halfway between input points 4 and 10, on a face made from
+  // cell 7 against an opening's edge (a face, so that the part keeps it).
   const vi::VertexIndex v = mesh.add_vertex(vi::Kernel::Point_3(100, 100, 100));
-  sources[v] = vi::PointSource{ { { 4, 10, -1 } }, { { 0.5, 0.5, 0.0 } } };
-  vtkSmartPointer<vtkPolyData> back = vi::SurfaceMeshToPolyData(mesh, surface);
+  sources[v] = vi::InsertedPoint{ { 4, 10 }, { 0.5, 0.5 } };
+  vi::SurfaceMesh::Halfedge_index border;
+  for (vi::SurfaceMesh::Halfedge_index h : mesh.halfedges())
+  {
+    if (mesh.is_border(h))
+    {
+      border = h;
+      break;
+    }
+  }
+  const vi::FaceIndex face = mesh.add_face(mesh.source(border), mesh.target(border), v);
+  ASSERT_NE(face, vi::SurfaceMesh::null_face());
+  faces[face] = 7;
+  const vi::TriangleSurface edited = vi::FromSurfaceMesh(mesh, triangles);
+  EXPECT_EQ(edited.SourceTriangle.back(), 7);
+  vtkSmartPointer<vtkPolyData> back =
+    vi::MakeSurfacePart(surface, edited, std::vector<char>(edited.Triangles.size(), 1));
   const vtkIdType last = back->GetNumberOfPoints() - 1;
   EXPECT_DOUBLE_EQ(back->GetPointData()->GetArray("PointValue")->GetComponent(last, 0), 7.0);
   EXPECT_DOUBLE_EQ(back->GetPointData()->GetArray("PointValue")->GetComponent(last, 1), -14.0);
@@ -106,13 +129,14 @@ TEST(SurfaceMesh, RejectsNonManifoldAndNonTriangleInput)
   fin->SetPolys(polys);
   vi::SurfaceMesh mesh;
   std::string error;
-  EXPECT_FALSE(vi::PolyDataToSurfaceMesh(fin, mesh, error));
+  EXPECT_FALSE(vi::ToSurfaceMesh(vi::ToTriangleSurface(fin), mesh, error));
   EXPECT_NE(error.find("2-manifold"), std::string::npos) << error;
 
+  // Quads are no triangles: what reaches the bridge has none.
   vtkNew<vtkPlaneSource> quads;
   quads->Update();
   error.clear();
-  EXPECT_FALSE(vi::PolyDataToSurfaceMesh(quads->GetOutput(), mesh, error));
+  EXPECT_FALSE(vi::ToSurfaceMesh(vi::ToTriangleSurface(quads->GetOutput()), mesh, error));
   EXPECT_NE(error.find("triangulate"), std::string::npos) << error;
 }
 
@@ -123,7 +147,7 @@ TEST(SurfaceMesh, RealMeshesConvert)
     vtkSmartPointer<vtkPolyData> surface = vitest::ReadTestSurface(file);
     vi::SurfaceMesh mesh;
     std::string error;
-    ASSERT_TRUE(vi::PolyDataToSurfaceMesh(surface, mesh, error)) << file << ": " << error;
+    ASSERT_TRUE(vi::ToSurfaceMesh(vi::ToTriangleSurface(surface), mesh, error)) << file << ": " << error;
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh)) << file;
     EXPECT_EQ(static_cast<vtkIdType>(mesh.number_of_faces()), surface->GetNumberOfCells()) << file;
   }

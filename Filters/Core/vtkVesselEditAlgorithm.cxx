@@ -1,0 +1,37 @@
+#include "vtkVesselEditAlgorithm.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkInformation.h>
+#include <vtkPolyData.h>
+
+vtkVesselEditAlgorithm::vtkVesselEditAlgorithm(int numberOfOutputPorts)
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(numberOfOutputPorts);
+}
+
+void vtkVesselEditAlgorithm::SetCenterlineConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkVesselEditAlgorithm::SetCenterlineData(vtkPolyData* centerline)
+{
+  this->SetInputData(1, centerline);
+}
+
+int vtkVesselEditAlgorithm::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+void vtkVesselEditAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Centerline connected: " << (this->GetNumberOfInputConnections(1) > 0 ? "yes" : "no") << "\n";
+}
