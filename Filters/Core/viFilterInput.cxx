@@ -93,7 +93,7 @@ std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPoly
   return paths;
 }
 
-std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface)
+std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface, const TriangleSurface& triangles)
 {
   std::vector<std::vector<vtkIdType>> contours;
   vtkDataArray* marks = surface->GetPointData()->GetArray(CutContourArray);
@@ -101,7 +101,7 @@ std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface)
   {
     return contours;
   }
-  for (const BoundaryLoop& loop : ExtractBoundaryLoops(ToTriangleSurface(surface)))
+  for (const BoundaryLoop& loop : ExtractBoundaryLoops(triangles))
   {
     bool marked = !loop.PointIds.empty();
     for (vtkIdType v : loop.PointIds)

@@ -5,6 +5,7 @@
 #define viFilterInput_h
 
 #include "viCenterlineGeometry.h"
+#include "viTriangleSurface.h"
 
 #include <vtkSmartPointer.h>
 
@@ -26,10 +27,11 @@ vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPol
 // Empty after one error sentence on `filter`.
 std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPolyData* surface, vtkPolyData* centerline);
 
-// The boundary loops of `surface` whose vertices the point array
-// `CutContour` marks (the cuts vtkSplitByPlane made), each ordered as its
-// triangles run (they use the directed edges loop[k] -> loop[k + 1]).
-std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface);
+// The boundary loops of `triangles` (`surface` read by ToTriangleSurface)
+// whose vertices the point array CutContour marks (the cuts
+// vtkSplitByPlane made), each ordered as its triangles run (they use the
+// directed edges loop[k] -> loop[k + 1]).
+std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface, const TriangleSurface& triangles);
 
 // Sets the cell array `InterventionRegion` of `surface` to `region` where
 // that is not 0, keeping values the array had (passed through from an

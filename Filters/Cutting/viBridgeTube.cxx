@@ -1,4 +1,6 @@
 #include "viBridgeTube.h"
+
+#include "viConventions.h"
 #include "viCenterlineGeometry.h"
 
 #include "viRingStitch.h"
@@ -396,6 +398,52 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
     result.Triangles.insert(result.Triangles.end(), band.begin(), band.end());
   }
   result.Rings = segments + 1;
+  return result;
+}
+
+BridgedSurface BridgeCutContours(const TriangleSurface& surface, BridgeParameters parameters)
+{
+  BridgedSurface result;
+  if (parameters.Axis.size() >= 2)
+  {
+    Point3 firstCenter = Point3::Zero();
+    for (vtkIdType v : parameters.First)
+    {
+      firstCenter += surface.Points[v];
+    }
+    firstCenter /= static_cast<double>(parameters.First.size());
+    if ((parameters.Axis.back() - firstCenter).norm() < (parameters.Axis.front() - firstCenter).norm())
+    {
+      std::reverse(parameters.Axis.begin(), parameters.Axis.end());
+    }
+  }
+  static_cast<TriangleSurface&>(result) = surface;
+  result.MakeSourcesExplicit();
+  result.CellDataFrom = result.SourceTriangle;
+  result.Tube = BuildBridgeTube(result, parameters);
+  if (!result.Tube.Error.empty())
+  {
+    BridgedSurface failure;
+    failure.Error = result.Tube.Error;
+    return failure;
+  }
+  vtkIdType wall = 0;
+  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+  {
+    if (std::find(parameters.First.begin(), parameters.First.end(), surface.Triangles[t][0]) != parameters.First.end())
+    {
+      wall = static_cast<vtkIdType>(t);
+      break;
+    }
+  }
+  result.Region.assign(surface.Triangles.size(), RegionValue(Region::Untouched));
+  for (const Triangle& tri : result.Tube.Triangles)
+  {
+    result.Triangles.push_back(tri);
+    result.SourceTriangle.push_back(-1);
+    result.CellDataFrom.push_back(wall);
+    result.Region.push_back(RegionValue(Region::Device));
+  }
   return result;
 }
 

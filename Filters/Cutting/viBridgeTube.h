@@ -57,6 +57,21 @@ struct BridgeResult
 VIRTUALINTERVENTIONFILTERS_EXPORT BridgeResult BuildBridgeTube(
   TriangleSurface& surface, const BridgeParameters& parameters);
 
+// A surface with a tube stitched in between its two cut contours: the
+// input's triangles, then the tube's (InterventionRegion Device, taking
+// the cell data of a wall triangle at the first contour).
+struct BridgedSurface : TriangleSurface
+{
+  std::string Error;
+  std::vector<unsigned char> Region;
+  BridgeResult Tube;
+};
+
+// BuildBridgeTube on a surface read from the input (no provenance yet); the
+// axis, when given, is first run from the first contour to the second.
+VIRTUALINTERVENTIONFILTERS_EXPORT BridgedSurface BridgeCutContours(
+  const TriangleSurface& surface, BridgeParameters parameters);
+
 } // namespace vi
 
 #endif

@@ -1,10 +1,13 @@
 #include "viTransitionMorph.h"
+
+#include "viConventions.h"
 #include "viCenterlineGeometry.h"
 
 #include "viPlaneSplit.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace vi
@@ -233,6 +236,98 @@ TransitionResult MorphTransition(
   result.SecondNormal = secondNormal;
   result.Moved = contour;
   result.Moved.insert(result.Moved.end(), transition.begin(), transition.end());
+  return result;
+}
+
+std::size_t NearestContour(
+  const std::vector<Point3>& points, const std::vector<std::vector<vtkIdType>>& contours, const Point3& point)
+{
+  std::size_t best = 0;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < contours.size(); ++c)
+  {
+    for (vtkIdType v : contours[c])
+    {
+      const double distance = (points[v] - point).norm();
+      if (distance < bestDistance)
+      {
+        bestDistance = distance;
+        best = c;
+      }
+    }
+  }
+  return best;
+}
+
+std::vector<Point3> CenterlineIntoPart(
+  const std::vector<CenterlinePath>& paths, const TriangleSurface& part, const std::vector<vtkIdType>& contour)
+{
+  Point3 center = Point3::Zero();
+  for (vtkIdType v : contour)
+  {
+    center += part.Points[v];
+  }
+  center /= static_cast<double>(contour.size());
+  const CenterlineLocation at = ProjectOntoCenterlines(paths, center);
+  const std::vector<Point3>& points = paths[at.Path].Points;
+  // The part's side: where the vertices next to the contour are.
+  std::vector<char> onContour(part.Points.size(), 0);
+  for (vtkIdType v : contour)
+  {
+    onContour[v] = 1;
+  }
+  Point3 beside = Point3::Zero();
+  int count = 0;
+  for (const Triangle& tri : part.Triangles)
+  {
+    if (onContour[tri[0]] || onContour[tri[1]] || onContour[tri[2]])
+    {
+      for (vtkIdType v : tri)
+      {
+        if (!onContour[v])
+        {
+          beside += part.Points[v];
+          ++count;
+        }
+      }
+    }
+  }
+  beside /= std::max(1, count);
+  const std::size_t s = std::min(at.Location.Segment, points.size() - 2);
+  const Point3 tangent = points[s + 1] - points[s];
+  return PathFrom(points, at.Location.Abscissa, tangent.dot(beside - center) > 0.0);
+}
+
+MorphedPart MorphCutContour(const TriangleSurface& part, const std::vector<CenterlinePath>& paths,
+  const std::vector<vtkIdType>& contour, double radius, double transitionLength)
+{
+  TransitionParameters parameters;
+  parameters.Contour = contour;
+  parameters.Centerline = CenterlineIntoPart(paths, part, contour);
+  parameters.Radius = radius;
+  parameters.TransitionLength = transitionLength;
+  MorphedPart result;
+  result.Points = part.Points;
+  result.Triangles = part.Triangles;
+  result.Transition = MorphTransition(result.Points, result.Triangles, parameters);
+  if (!result.Transition.Error.empty())
+  {
+    MorphedPart failure;
+    failure.Error = result.Transition.Error;
+    return failure;
+  }
+  std::vector<char> moved(result.Points.size(), 0);
+  for (vtkIdType v : result.Transition.Moved)
+  {
+    moved[v] = 1;
+  }
+  result.Region.resize(result.Triangles.size());
+  for (std::size_t t = 0; t < result.Triangles.size(); ++t)
+  {
+    const Triangle& tri = result.Triangles[t];
+    result.Region[t] = moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? RegionValue(Region::Transition)
+                                                                       : RegionValue(Region::Untouched);
+  }
   return result;
 }
 

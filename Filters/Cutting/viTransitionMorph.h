@@ -5,6 +5,7 @@
 #define viTransitionMorph_h
 
 #include "VirtualInterventionFiltersModule.h"
+#include "viCenterlineGeometry.h"
 #include "viTriangleSurface.h"
 
 #include <string>
@@ -39,6 +40,28 @@ struct TransitionResult
 // the contour before plane 2; no other vertex changes.
 VIRTUALINTERVENTIONFILTERS_EXPORT TransitionResult MorphTransition(
   std::vector<Point3>& points, const std::vector<Triangle>& triangles, const TransitionParameters& parameters);
+
+// The contour of `contours` that has the vertex nearest to `point`.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::size_t NearestContour(const std::vector<Point3>& points,
+  const std::vector<std::vector<vtkIdType>>& contours, const Point3& point);
+
+// The centerline from the contour into the part: the path nearest to the
+// contour's centre, run in the direction in which the part lies.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> CenterlineIntoPart(
+  const std::vector<CenterlinePath>& paths, const TriangleSurface& part, const std::vector<vtkIdType>& contour);
+
+// A part of a split with its cut contour morphed (MorphTransition along
+// CenterlineIntoPart): every triangle with a moved vertex is in the
+// Transition region, the others Untouched.
+struct MorphedPart : TriangleSurface
+{
+  std::string Error;
+  std::vector<unsigned char> Region;
+  TransitionResult Transition;
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT MorphedPart MorphCutContour(const TriangleSurface& part,
+  const std::vector<CenterlinePath>& paths, const std::vector<vtkIdType>& contour, double radius,
+  double transitionLength);
 
 } // namespace vi
 

@@ -1,5 +1,4 @@
 #include "vtkBridgeTube.h"
-#include "viConventions.h"
 #include "viCenterlineGeometry.h"
 
 #include "viBridgeTube.h"
@@ -11,7 +10,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-#include <numeric>
 
 vtkStandardNewMacro(vtkBridgeTube);
 
@@ -42,7 +40,8 @@ int vtkBridgeTube::RequestData(vtkInformation*, vtkInformationVector** inputVect
   {
     return 1;
   }
-  const std::vector<std::vector<vtkIdType>> contours = vi::MarkedContours(triangles);
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(triangles);
+  const std::vector<std::vector<vtkIdType>> contours = vi::MarkedContours(triangles, surface);
   if (contours.size() != 2)
   {
     vtkErrorMacro("The surface has " << contours.size()
@@ -55,7 +54,6 @@ int vtkBridgeTube::RequestData(vtkInformation*, vtkInformationVector** inputVect
     vtkErrorMacro("FirstRadius and SecondRadius must be finite (0: from the contours).");
     return 1;
   }
-  const vi::TriangleSurface flat = vi::ToTriangleSurface(triangles);
   vi::BridgeParameters parameters;
   parameters.First = contours[0];
   parameters.Second = contours[1];
@@ -71,50 +69,16 @@ int vtkBridgeTube::RequestData(vtkInformation*, vtkInformationVector** inputVect
       return 1;
     }
     parameters.Axis = paths[0].Points;
-    // Run the axis from the first contour to the second.
-    vi::Point3 firstCenter = vi::Point3::Zero();
-    for (vtkIdType v : parameters.First)
-    {
-      firstCenter += flat.Points[v];
-    }
-    firstCenter /= static_cast<double>(parameters.First.size());
-    if ((parameters.Axis.back() - firstCenter).norm() < (parameters.Axis.front() - firstCenter).norm())
-    {
-      std::reverse(parameters.Axis.begin(), parameters.Axis.end());
-    }
   }
-
-  vi::TriangleSurface surface = flat;
-  surface.MakeSourcesExplicit();
-  surface.CellDataFrom = surface.SourceTriangle;
-  const vi::BridgeResult tube = vi::BuildBridgeTube(surface, parameters);
-  if (!tube.Error.empty())
+  const vi::BridgedSurface bridged = vi::BridgeCutContours(surface, parameters);
+  if (!bridged.Error.empty())
   {
-    vtkErrorMacro(<< tube.Error);
+    vtkErrorMacro(<< bridged.Error);
     return 1;
   }
-  // Tube cells take the cell data of a wall triangle at the first contour.
-  vtkIdType wall = 0;
-  for (std::size_t t = 0; t < flat.Triangles.size(); ++t)
-  {
-    const vi::Triangle& tri = flat.Triangles[t];
-    if (std::find(parameters.First.begin(), parameters.First.end(), tri[0]) != parameters.First.end())
-    {
-      wall = static_cast<vtkIdType>(t);
-      break;
-    }
-  }
-  std::vector<unsigned char> region(surface.Triangles.size(), 0);
-  for (const vi::Triangle& tri : tube.Triangles)
-  {
-    surface.Triangles.push_back(tri);
-    surface.SourceTriangle.push_back(-1);
-    surface.CellDataFrom.push_back(wall);
-    region.push_back(vi::RegionValue(vi::Region::Device));
-  }
   vtkSmartPointer<vtkPolyData> result =
-    vi::MakeSurfacePart(triangles, surface, std::vector<char>(surface.Triangles.size(), 1));
-  vi::MarkInterventionRegion(result, region);
+    vi::MakeSurfacePart(triangles, bridged, std::vector<char>(bridged.Triangles.size(), 1));
+  vi::MarkInterventionRegion(result, bridged.Region);
   output->ShallowCopy(result);
   this->UpdateProgress(1.0);
   return 1;

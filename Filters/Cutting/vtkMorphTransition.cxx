@@ -1,5 +1,4 @@
 #include "vtkMorphTransition.h"
-#include "viConventions.h"
 #include "viCenterlineGeometry.h"
 
 #include "viFilterInput.h"
@@ -11,54 +10,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-#include <algorithm>
-#include <numeric>
-
 vtkStandardNewMacro(vtkMorphTransition);
-
-namespace
-{
-// The centerline from the contour into the part: the path nearest to the
-// contour's centre, run in the direction in which the part lies.
-std::vector<vi::Point3> CenterlineIntoPart(const std::vector<vi::CenterlinePath>& paths,
-  const vi::TriangleSurface& part, const std::vector<vtkIdType>& contour)
-{
-  vi::Point3 center = vi::Point3::Zero();
-  for (vtkIdType v : contour)
-  {
-    center += part.Points[v];
-  }
-  center /= static_cast<double>(contour.size());
-  const vi::CenterlineLocation at = vi::ProjectOntoCenterlines(paths, center);
-  const std::vector<vi::Point3>& points = paths[at.Path].Points;
-  // The part's side: where the vertices next to the contour are.
-  std::vector<char> onContour(part.Points.size(), 0);
-  for (vtkIdType v : contour)
-  {
-    onContour[v] = 1;
-  }
-  vi::Point3 beside = vi::Point3::Zero();
-  int count = 0;
-  for (const vi::Triangle& tri : part.Triangles)
-  {
-    if (onContour[tri[0]] || onContour[tri[1]] || onContour[tri[2]])
-    {
-      for (vtkIdType v : tri)
-      {
-        if (!onContour[v])
-        {
-          beside += part.Points[v];
-          ++count;
-        }
-      }
-    }
-  }
-  beside /= std::max(1, count);
-  const std::size_t s = std::min(at.Location.Segment, points.size() - 2);
-  const vi::Point3 tangent = points[s + 1] - points[s];
-  return vi::PathFrom(points, at.Location.Abscissa, tangent.dot(beside - center) > 0.0);
-}
-} // namespace
 
 vtkMorphTransition::vtkMorphTransition()
   : vtkVesselEditAlgorithm(1)
@@ -78,24 +30,13 @@ int vtkMorphTransition::RequestData(
   {
     return 1;
   }
-  std::vector<std::vector<vtkIdType>> contours = vi::MarkedContours(triangles);
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(triangles);
+  std::vector<std::vector<vtkIdType>> contours = vi::MarkedContours(triangles, surface);
   if (contours.size() > 1 && this->UseContourPoint)
   {
     // Keep the contour with the vertex nearest to ContourPoint.
     const vi::Point3 point(this->ContourPoint[0], this->ContourPoint[1], this->ContourPoint[2]);
-    auto distance = [&](const std::vector<vtkIdType>& loop) {
-      double nearest = VTK_DOUBLE_MAX;
-      for (vtkIdType v : loop)
-      {
-        double p[3];
-        triangles->GetPoint(v, p);
-        nearest = std::min(nearest, (vi::Point3(p[0], p[1], p[2]) - point).norm());
-      }
-      return nearest;
-    };
-    std::sort(contours.begin(), contours.end(),
-      [&](const std::vector<vtkIdType>& a, const std::vector<vtkIdType>& b) { return distance(a) < distance(b); });
-    contours.resize(1);
+    contours = { contours[vi::NearestContour(surface.Points, contours, point)] };
   }
   if (contours.size() != 1)
   {
@@ -117,35 +58,16 @@ int vtkMorphTransition::RequestData(
   }
   this->UpdateProgress(0.3);
 
-  vi::TriangleSurface flat = vi::ToTriangleSurface(triangles);
-  vi::TransitionParameters parameters;
-  parameters.Contour = contours[0];
-  parameters.Centerline = CenterlineIntoPart(paths, flat, contours[0]);
-  parameters.Radius = this->Radius;
-  parameters.TransitionLength = this->TransitionLength;
-  vi::TriangleSurface part;
-  part.Points = std::move(flat.Points);
-  part.Triangles = std::move(flat.Triangles);
-  const vi::TransitionResult morph = vi::MorphTransition(part.Points, part.Triangles, parameters);
-  if (!morph.Error.empty())
+  const vi::MorphedPart part =
+    vi::MorphCutContour(surface, paths, contours[0], this->Radius, this->TransitionLength);
+  if (!part.Error.empty())
   {
-    vtkErrorMacro(<< morph.Error);
+    vtkErrorMacro(<< part.Error);
     return 1;
   }
-  std::vector<char> moved(part.Points.size(), 0);
-  for (vtkIdType v : morph.Moved)
-  {
-    moved[v] = 1;
-  }
-  std::vector<unsigned char> region(part.Triangles.size(), 0);
-  for (std::size_t t = 0; t < part.Triangles.size(); ++t)
-  {
-    const vi::Triangle& tri = part.Triangles[t];
-    region[t] = moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? vi::RegionValue(vi::Region::Transition)
-                                                                : vi::RegionValue(vi::Region::Untouched);
-  }
-  vtkSmartPointer<vtkPolyData> result = vi::MakeSurfacePart(triangles, part, std::vector<char>(region.size(), 1));
-  vi::MarkInterventionRegion(result, region);
+  vtkSmartPointer<vtkPolyData> result =
+    vi::MakeSurfacePart(triangles, part, std::vector<char>(part.Triangles.size(), 1));
+  vi::MarkInterventionRegion(result, part.Region);
   output->ShallowCopy(result);
   this->UpdateProgress(1.0);
   return 1;
