@@ -116,6 +116,15 @@ std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface, const T
   return contours;
 }
 
+vtkSmartPointer<vtkPolyData> MakeEditedSurface(
+  vtkPolyData* input, const TriangleSurface& surface, const std::vector<unsigned char>& region)
+{
+  vtkSmartPointer<vtkPolyData> result =
+    MakeSurfacePart(input, surface, std::vector<char>(surface.Triangles.size(), 1));
+  MarkInterventionRegion(result, region);
+  return result;
+}
+
 void MarkInterventionRegion(vtkPolyData* surface, const std::vector<unsigned char>& region)
 {
   vtkCellData* cells = surface->GetCellData();

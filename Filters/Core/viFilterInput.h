@@ -33,6 +33,11 @@ std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPoly
 // directed edges loop[k] -> loop[k + 1]).
 std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface, const TriangleSurface& triangles);
 
+// The whole edited surface as vtkPolyData (MakeSurfacePart of every
+// triangle), its cells marked with `region` by MarkInterventionRegion.
+vtkSmartPointer<vtkPolyData> MakeEditedSurface(
+  vtkPolyData* input, const TriangleSurface& surface, const std::vector<unsigned char>& region);
+
 // Sets the cell array `InterventionRegion` of `surface` to `region` where
 // that is not 0, keeping values the array had (passed through from an
 // earlier filter) elsewhere, and creating it when absent.

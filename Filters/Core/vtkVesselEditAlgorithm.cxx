@@ -1,7 +1,10 @@
 #include "vtkVesselEditAlgorithm.h"
 
+#include "viFilterInput.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkInformation.h>
+#include <vtkInformationVector.h>
 #include <vtkPolyData.h>
 
 vtkVesselEditAlgorithm::vtkVesselEditAlgorithm(int numberOfOutputPorts)
@@ -26,6 +29,22 @@ int vtkVesselEditAlgorithm::FillInputPortInformation(int port, vtkInformation* i
   if (port == 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkVesselEditAlgorithm::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+  {
+    vtkPolyData::GetData(outputVector, port)->Initialize();
+  }
+  this->ClearResults();
+  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, vtkPolyData::GetData(inputVector[0], 0));
+  if (triangles)
+  {
+    this->EditSurface(triangles, vtkPolyData::GetData(inputVector[1], 0), outputVector);
   }
   return 1;
 }

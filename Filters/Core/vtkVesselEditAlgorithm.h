@@ -9,6 +9,11 @@
  * core of vtkVesselCenterline). The ports are ports rather than a
  * SetCenterlines() member, so that ParaView and any pipeline can connect
  * them.
+ *
+ * RequestData is written once, here: it empties every output, checks the
+ * surface (vtkErrorMacro and empty outputs on an empty input, one without
+ * polygons, or non-finite points; other polygons are triangulated with a
+ * warning) and hands the triangles to the subclass's EditSurface.
  */
 #ifndef vtkVesselEditAlgorithm_h
 #define vtkVesselEditAlgorithm_h
@@ -37,6 +42,20 @@ protected:
 
   // Port 0: a vtkPolyData surface; port 1: an optional vtkPolyData line.
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) final;
+
+  /**
+   * The subclass's work: `triangles` is the checked input (triangles only),
+   * `line` the polyline on port 1 or null, and the outputs are empty. On
+   * bad input report one vtkErrorMacro sentence and leave them empty.
+   */
+  virtual void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) = 0;
+
+  /**
+   * Resets what the getters report about the last update, before the
+   * input is checked (default: nothing).
+   */
+  virtual void ClearResults() {}
 
 private:
   vtkVesselEditAlgorithm(const vtkVesselEditAlgorithm&) = delete;

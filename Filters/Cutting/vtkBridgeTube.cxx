@@ -28,18 +28,8 @@ void vtkBridgeTube::SetAxisData(vtkPolyData* axis)
   this->SetInputData(1, axis);
 }
 
-int vtkBridgeTube::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkBridgeTube::EditSurface(vtkPolyData* triangles, vtkPolyData* axisInput, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* axisInput = vtkPolyData::GetData(inputVector[1], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
-
-  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
-  if (!triangles)
-  {
-    return 1;
-  }
   const vi::TriangleSurface surface = vi::ToTriangleSurface(triangles);
   const std::vector<std::vector<vtkIdType>> contours = vi::MarkedContours(triangles, surface);
   if (contours.size() != 2)
@@ -47,12 +37,12 @@ int vtkBridgeTube::RequestData(vtkInformation*, vtkInformationVector** inputVect
     vtkErrorMacro("The surface has " << contours.size()
                                      << " cut contours (open loops marked by the point array CutContour); a bridge "
                                         "needs exactly two, for example both sides of a removed segment.");
-    return 1;
+    return;
   }
   if (!std::isfinite(this->FirstRadius) || !std::isfinite(this->SecondRadius))
   {
     vtkErrorMacro("FirstRadius and SecondRadius must be finite (0: from the contours).");
-    return 1;
+    return;
   }
   vi::BridgeParameters parameters;
   parameters.First = contours[0];
@@ -66,7 +56,7 @@ int vtkBridgeTube::RequestData(vtkInformation*, vtkInformationVector** inputVect
     {
       vtkErrorMacro("The axis on port 1 has no polyline of two or more points; connect one, or disconnect port 1 "
                     "for a straight tube.");
-      return 1;
+      return;
     }
     parameters.Axis = paths[0].Points;
   }
@@ -74,14 +64,10 @@ int vtkBridgeTube::RequestData(vtkInformation*, vtkInformationVector** inputVect
   if (!bridged.Error.empty())
   {
     vtkErrorMacro(<< bridged.Error);
-    return 1;
+    return;
   }
-  vtkSmartPointer<vtkPolyData> result =
-    vi::MakeSurfacePart(triangles, bridged, std::vector<char>(bridged.Triangles.size(), 1));
-  vi::MarkInterventionRegion(result, bridged.Region);
-  output->ShallowCopy(result);
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(vi::MakeEditedSurface(triangles, bridged, bridged.Region));
   this->UpdateProgress(1.0);
-  return 1;
 }
 
 void vtkBridgeTube::PrintSelf(ostream& os, vtkIndent indent)

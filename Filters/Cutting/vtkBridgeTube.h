@@ -53,7 +53,7 @@ protected:
   vtkBridgeTube();
   ~vtkBridgeTube() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) override;
 
   double FirstRadius = 0.0;
   double SecondRadius = 0.0;

@@ -17,19 +17,9 @@ vtkMorphTransition::vtkMorphTransition()
 {
 }
 
-int vtkMorphTransition::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkMorphTransition::EditSurface(
+  vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
-
-  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
-  if (!triangles)
-  {
-    return 1;
-  }
   const vi::TriangleSurface surface = vi::ToTriangleSurface(triangles);
   std::vector<std::vector<vtkIdType>> contours = vi::MarkedContours(triangles, surface);
   if (contours.size() > 1 && this->UseContourPoint)
@@ -44,17 +34,17 @@ int vtkMorphTransition::RequestData(
                                   << " cut contours (open loops marked by the point array CutContour); connect one "
                                      "part of vtkSplitByPlane, which has exactly one, or choose one with "
                                      "ContourPoint and UseContourPoint.");
-    return 1;
+    return;
   }
   if (!std::isfinite(this->TransitionLength) || this->TransitionLength < 0.0 || !std::isfinite(this->Radius))
   {
     vtkErrorMacro("TransitionLength must be 0 (one vessel diameter) or positive, and Radius finite.");
-    return 1;
+    return;
   }
   const std::vector<vi::CenterlinePath> paths = vi::CenterlinePathsOrError(this, triangles, centerline);
   if (paths.empty())
   {
-    return 1;
+    return;
   }
   this->UpdateProgress(0.3);
 
@@ -63,14 +53,10 @@ int vtkMorphTransition::RequestData(
   if (!part.Error.empty())
   {
     vtkErrorMacro(<< part.Error);
-    return 1;
+    return;
   }
-  vtkSmartPointer<vtkPolyData> result =
-    vi::MakeSurfacePart(triangles, part, std::vector<char>(part.Triangles.size(), 1));
-  vi::MarkInterventionRegion(result, part.Region);
-  output->ShallowCopy(result);
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(vi::MakeEditedSurface(triangles, part, part.Region));
   this->UpdateProgress(1.0);
-  return 1;
 }
 
 void vtkMorphTransition::PrintSelf(ostream& os, vtkIndent indent)

@@ -67,7 +67,7 @@ protected:
   vtkMorphTransition();
   ~vtkMorphTransition() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) override;
 
   double TransitionLength = 0.0;
   double Radius = 0.0;

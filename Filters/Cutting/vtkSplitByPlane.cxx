@@ -82,26 +82,15 @@ vtkSplitByPlane::vtkSplitByPlane()
 {
 }
 
-int vtkSplitByPlane::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkSplitByPlane::ClearResults()
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1], 0);
-  vtkPolyData* behind = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* front = vtkPolyData::GetData(outputVector, 1);
-  vtkPolyData* contour = vtkPolyData::GetData(outputVector, 2);
-  behind->Initialize();
-  front->Initialize();
-  contour->Initialize();
   this->CrossSectionArea = this->InitialCrossSectionArea = 0.0;
   this->NumberOfMovedVertices = this->NumberOfSplitEdges = this->NumberOfSplitEdgesForFolds = 0;
   this->NumberOfFlippedEdges = 0;
+}
 
-  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
-  if (!triangles)
-  {
-    return 1;
-  }
+void vtkSplitByPlane::EditSurface(vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
+{
   vi::PlaneSplitParameters parameters;
   parameters.Origin = vi::Point3(this->Origin[0], this->Origin[1], this->Origin[2]);
   parameters.Normal = vi::Point3(this->Normal[0], this->Normal[1], this->Normal[2]);
@@ -109,14 +98,14 @@ int vtkSplitByPlane::RequestData(
   if (!parameters.Origin.allFinite())
   {
     vtkErrorMacro("Origin is not finite; place it on the vessel.");
-    return 1;
+    return;
   }
   if (centerline && centerline->GetNumberOfPoints() > 0 &&
     !CenterlineTangentAt(centerline, parameters.Origin, parameters.Normal, parameters.RadiusHint))
   {
     vtkErrorMacro("The centerline on port 1 has no polyline of two or more points; connect a centerline or "
                   "disconnect port 1 to use Normal.");
-    return 1;
+    return;
   }
   parameters.Progress = [this](double progress) { this->UpdateProgress(progress); };
 
@@ -124,11 +113,11 @@ int vtkSplitByPlane::RequestData(
   if (!split.Error.empty())
   {
     vtkErrorMacro(<< split.Error);
-    return 1;
+    return;
   }
 
   std::vector<char> keep(split.Triangles.size());
-  vtkPolyData* parts[2] = { behind, front };
+  vtkPolyData* parts[2] = { vtkPolyData::GetData(outputVector, 0), vtkPolyData::GetData(outputVector, 1) };
   for (unsigned char side = 0; side < 2; ++side)
   {
     for (std::size_t t = 0; t < keep.size(); ++t)
@@ -140,7 +129,7 @@ int vtkSplitByPlane::RequestData(
     AddContourMarks(part, split.Contour, idInPart);
     parts[side]->ShallowCopy(part);
   }
-  contour->ShallowCopy(MakeContourPolyline(split, triangles->GetNumberOfPoints()));
+  vtkPolyData::GetData(outputVector, 2)->ShallowCopy(MakeContourPolyline(split, triangles->GetNumberOfPoints()));
 
   for (int k = 0; k < 3; ++k)
   {
@@ -154,7 +143,6 @@ int vtkSplitByPlane::RequestData(
   this->NumberOfSplitEdgesForFolds = static_cast<vtkIdType>(split.SplitEdgesForFolds);
   this->NumberOfFlippedEdges = static_cast<vtkIdType>(split.FlippedEdges);
   this->UpdateProgress(1.0);
-  return 1;
 }
 
 void vtkSplitByPlane::PrintSelf(ostream& os, vtkIndent indent)

@@ -96,7 +96,8 @@ protected:
   vtkSplitByPlane();
   ~vtkSplitByPlane() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ClearResults() override;
+  void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) override;
 
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double Normal[3] = { 0.0, 0.0, 1.0 };

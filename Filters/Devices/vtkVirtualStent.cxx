@@ -16,23 +16,12 @@ vtkVirtualStent::vtkVirtualStent()
 {
 }
 
-int vtkVirtualStent::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkVirtualStent::EditSurface(vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
-
-  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
-  if (!triangles)
-  {
-    return 1;
-  }
   const std::vector<vi::CenterlinePath> paths = vi::CenterlinePathsOrError(this, triangles, centerline);
   if (paths.empty())
   {
-    return 1;
+    return;
   }
   this->UpdateProgress(0.2);
   vi::TubularStentParameters parameters;
@@ -45,15 +34,10 @@ int vtkVirtualStent::RequestData(
   if (!stent.Error.empty())
   {
     vtkErrorMacro(<< stent.Error);
-    return 1;
+    return;
   }
-
-  vtkSmartPointer<vtkPolyData> surface =
-    vi::MakeSurfacePart(triangles, stent, std::vector<char>(stent.Triangles.size(), 1));
-  vi::MarkInterventionRegion(surface, stent.Region);
-  output->ShallowCopy(surface);
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(vi::MakeEditedSurface(triangles, stent, stent.Region));
   this->UpdateProgress(1.0);
-  return 1;
 }
 
 void vtkVirtualStent::PrintSelf(ostream& os, vtkIndent indent)

@@ -77,7 +77,7 @@ protected:
   vtkVirtualStent();
   ~vtkVirtualStent() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) override;
 
   double ProximalPoint[3] = { 0.0, 0.0, 0.0 };
   double DistalPoint[3] = { 0.0, 0.0, 0.0 };
