@@ -105,6 +105,42 @@ TriangleSurface ToTriangleSurface(vtkPolyData* triangles)
   return surface;
 }
 
+vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleSurface& surface)
+{
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(surface.Points.size()));
+  double* xyz = coordinates->GetPointer(0);
+  for (const Point3& p : surface.Points)
+  {
+    *xyz++ = p.x();
+    *xyz++ = p.y();
+    *xyz++ = p.z();
+  }
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  const vtkIdType count = static_cast<vtkIdType>(surface.Triangles.size());
+  offsets->SetNumberOfTuples(count + 1);
+  connectivity->SetNumberOfTuples(3 * count);
+  for (vtkIdType t = 0; t < count; ++t)
+  {
+    offsets->SetValue(t, 3 * t);
+    for (int k = 0; k < 3; ++k)
+    {
+      connectivity->SetValue(3 * t + k, surface.Triangles[t][k]);
+    }
+  }
+  offsets->SetValue(count, 3 * count);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, connectivity);
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(points);
+  result->SetPolys(polys);
+  return result;
+}
+
 vtkSmartPointer<vtkPolyData> MakeSurfacePart(vtkPolyData* input, const TriangleSurface& surface,
   const std::vector<char>& keep, std::vector<vtkIdType>* pointIdInPart)
 {

@@ -72,6 +72,10 @@ VIRTUALINTERVENTIONFILTERS_EXPORT double MeanEdgeLength(const TriangleSurface& s
 // PrepareSurface); other cells are ignored.
 VIRTUALINTERVENTIONFILTERS_EXPORT TriangleSurface ToTriangleSurface(vtkPolyData* triangles);
 
+// The points (double precision) and triangles of `surface` as vtkPolyData,
+// without data: for surfaces a core made from nothing (the phantoms).
+VIRTUALINTERVENTIONFILTERS_EXPORT vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleSurface& surface);
+
 // The triangles for which keep[t] is true, with only the points they use
 // (double precision, so that moved points stay exactly where the edit put
 // them), `input`'s point and cell data, vtkOriginalPointIds (-1 on inserted
