@@ -58,7 +58,7 @@ endfunction()
 
 vi_add_tests(Core CGAL
   SOURCES Core/TestBoundaryLoops.cxx Core/TestCenterlineGeometry.cxx Core/TestSurfaceIntegrity.cxx
-          Core/TestSurfaceMesh.cxx
+          Core/TestSurfaceMesh.cxx Core/TestConjugateGradient.cxx
   REAL_DATA "*Real*")
 vi_add_tests(Centerlines
   SOURCES Centerlines/TestVesselCenterline.cxx

@@ -2,11 +2,10 @@
 // real meshes, each checked for what the split promises (manifold parts that
 // share the contour, untouched cells and vertices bit for bit, contour
 // vertices on the plane, no folds, no self-intersections, no larger area);
-// the optimizer against the Tube's true tangent; the Hager-Zhang core on its
-// own; bad input.
+// the optimizer against the Tube's true tangent; bad input. (The Hager-Zhang
+// core has its own test, Core/TestConjugateGradient.cxx.)
 #include "viBoundaryLoops.h"
 #include "viCenterlineGeometry.h"
-#include "viConjugateGradient.h"
 #include "viMeshIntegrity.h"
 #include "viTestUtilities.h"
 #include "viTriangleSurface.h"
@@ -426,37 +425,6 @@ TEST(SplitByPlane, PartsCarryTheInputsPointAndCellData)
       EXPECT_EQ(cells->GetTuple1(c), 7.0 * static_cast<double>(cellIds->GetValue(c)));
     }
   }
-}
-
-TEST(HagerZhang, MinimizesTheRosenbrockFunction)
-{
-  auto rosenbrock = [](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
-    g.resize(2);
-    g[0] = -400.0 * x[0] * (x[1] - x[0] * x[0]) - 2.0 * (1.0 - x[0]);
-    g[1] = 200.0 * (x[1] - x[0] * x[0]);
-    return 100.0 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1.0 - x[0], 2);
-  };
-  vi::ConjugateGradientOptions options;
-  options.MaximumIterations = 500;
-  const vi::ConjugateGradientResult result = vi::MinimizeHagerZhang(rosenbrock, Eigen::Vector2d(-1.2, 1.0), options);
-  EXPECT_TRUE(result.Converged);
-  EXPECT_NEAR(result.X[0], 1.0, 1e-6);
-  EXPECT_NEAR(result.X[1], 1.0, 1e-6);
-  EXPECT_LT(result.Value, result.InitialValue);
-}
-
-TEST(HagerZhang, BacksOffWhereTheFunctionIsUndefined)
-{
-  // A quadratic bowl at (3, 0), undefined beyond x = 2: the minimum is found
-  // at the edge of where it is defined, never past it.
-  auto bowl = [](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
-    g = 2.0 * (x - Eigen::Vector2d(3.0, 0.0));
-    return x[0] > 2.0 ? std::numeric_limits<double>::infinity() : (x - Eigen::Vector2d(3.0, 0.0)).squaredNorm();
-  };
-  const vi::ConjugateGradientResult result = vi::MinimizeHagerZhang(bowl, Eigen::Vector2d(0.0, 1.0));
-  EXPECT_LE(result.X[0], 2.0);
-  EXPECT_GT(result.X[0], 1.5);
-  EXPECT_LT(result.Value, result.InitialValue);
 }
 
 namespace
