@@ -64,7 +64,7 @@ vi_add_tests(Centerlines
   SOURCES Centerlines/TestVesselCenterline.cxx
   REAL_DATA "*Real*:*Abdominal*:*Vmtk*")
 vi_add_tests(Cutting
-  SOURCES Cutting/TestSplitByPlane.cxx Cutting/TestMorphTransition.cxx Cutting/TestRingStitch.cxx
+  SOURCES Cutting/TestSplitByPlane.cxx Cutting/TestMorphTransition.cxx Cutting/TestBridgeTube.cxx Cutting/TestRingStitch.cxx
   SLOW "*ThreeHundredRandomCuts*"
   REAL_DATA "*Real*")
 vi_add_tests(Devices

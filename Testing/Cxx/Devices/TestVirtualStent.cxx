@@ -1,11 +1,10 @@
-// vtkVirtualStent and its cores (morph, bridge) on the ThoracicAneurysm,
+// vtkVirtualStent and its core (viTubularStent) on the ThoracicAneurysm,
 // Coarctation and CoronaryStenosis phantoms and on both real meshes: one
 // watertight manifold without self-intersections, openings and every vertex
 // outside the transitions bit for bit, circles on the cut planes, a round
 // device of good triangles, a TetGen volume mesh; the coarctation opened to
 // the device's area; bad input.
 #include "viBoundaryLoops.h"
-#include "viBridgeTube.h"
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
 #include "viOpenings.h"
@@ -492,38 +491,4 @@ TEST(VirtualStent, BadInputGivesOneErrorAndAnEmptyOutput)
   narrow.StentRadius = 3.2;
   narrow.TransitionLength = 2.0;
   ExpectStentError(narrow, "fold the wall");
-}
-
-TEST(BridgeTube, RefusesARadiusThatMakesTheTubeCutIntoItself)
-{
-  // Two circles of 32 vertices facing up at x = 0 and x = 20, joined by an
-  // axis that rises, turns over with a bend radius of 10 and comes down.
-  auto bridgeWithRadius = [](double radius) {
-    vi::TriangleSurface surface;
-    vi::BridgeParameters parameters;
-    for (int end = 0; end < 2; ++end)
-    {
-      std::vector<vtkIdType>& loop = end == 0 ? parameters.First : parameters.Second;
-      for (int k = 0; k < 32; ++k)
-      {
-        // Both ends run the same way seen from above: along the axis, which
-        // turns over, that is opposite senses, as for one oriented surface.
-        const double angle = 2.0 * Pi * k / 32.0;
-        loop.push_back(static_cast<vtkIdType>(surface.Points.size()));
-        surface.Points.emplace_back(20.0 * end + radius * std::cos(angle), radius * std::sin(angle), 0.0);
-      }
-    }
-    parameters.Axis.emplace_back(0.0, 0.0, 0.0);
-    for (int k = 0; k <= 40; ++k)
-    {
-      const double a = Pi * k / 40.0;
-      parameters.Axis.emplace_back(10.0 - 10.0 * std::cos(a), 0.0, 10.0 + 10.0 * std::sin(a));
-    }
-    parameters.Axis.emplace_back(20.0, 0.0, 0.0);
-    return vi::BuildBridgeTube(surface, parameters);
-  };
-  EXPECT_TRUE(bridgeWithRadius(4.0).Error.empty()) << bridgeWithRadius(4.0).Error;
-  const vi::BridgeResult tooWide = bridgeWithRadius(12.0);
-  EXPECT_NE(tooWide.Error.find("cut into itself"), std::string::npos) << tooWide.Error;
-  EXPECT_TRUE(tooWide.Triangles.empty());
 }
