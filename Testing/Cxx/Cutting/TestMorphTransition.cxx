@@ -7,7 +7,7 @@
 // TransitionLength along the centerline, everything on and beyond it bit
 // for bit, InterventionRegion 1 exactly on the triangles that moved, the
 // input's data passed through, and a manifold without self-intersections.
-// Bad input: no cut contour, or two.
+// Bad input: no cut contour, or two; transitions that cannot be made.
 #include "viBoundaryLoops.h"
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
@@ -570,4 +570,35 @@ TEST(MorphTransition, TwoCutContoursGetOneErrorUnlessOneIsChosen)
     }
   }
   EXPECT_GT(movedDownstream, 0);
+}
+
+TEST(MorphTransition, ImpossibleTransitionsGetOneErrorAndAnEmptyOutput)
+{
+  const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
+  const SplitParts split = SplitAt(tube.Surface, tube.Centerlines, Landmark(tube.Surface, "ProximalPoint"));
+  struct BadParameters
+  {
+    double TransitionLength;
+    double Radius;
+    std::string Mentions;
+  };
+  // Longer than the vessel beyond the cut, negative, or not finite.
+  const std::vector<BadParameters> cases = { { 1000.0, 0.0, "reaches an opening of the vessel" },
+    { -1.0, 0.0, "TransitionLength must be 0" }, { 0.0, std::nan(""), "Radius finite" } };
+  for (const BadParameters& bad : cases)
+  {
+    SCOPED_TRACE(bad.Mentions);
+    vtkNew<vtkMorphTransition> morph;
+    vtkNew<vitest::MessageCapture> messages;
+    messages->Watch(morph);
+    morph->SetInputData(split.Parts[1]);
+    morph->SetCenterlineData(tube.Centerlines);
+    morph->SetTransitionLength(bad.TransitionLength);
+    morph->SetRadius(bad.Radius);
+    morph->Update();
+    ASSERT_EQ(messages->Errors.size(), 1u);
+    EXPECT_NE(messages->Errors[0].find(bad.Mentions), std::string::npos) << messages->Errors[0];
+    EXPECT_EQ(morph->GetOutput()->GetNumberOfPoints(), 0);
+    EXPECT_EQ(morph->GetOutput()->GetNumberOfCells(), 0);
+  }
 }

@@ -5,6 +5,7 @@
 // rule keeping each triangle within a step of each ring, for equal and
 // unequal counts, even and jittered spacing, and rings turned against each
 // other.
+#include "viMeshIntegrity.h"
 #include "viRingStitch.h"
 
 #include <gtest/gtest.h>
@@ -279,4 +280,39 @@ TEST(RingStitch, ArbitraryVertexIdsAreOnlyCarriedThrough)
     }
   }
   ExpectAWellFormedBand(renamedFrom, renamedTo, renamed);
+}
+
+TEST(RingStitch, StackedBandsMakeAConsistentTube)
+{
+  // The header's orientation is what lets bands be stacked: the next band
+  // runs each shared ring against the way the last one did. Five rings of
+  // different counts and turns, on a tube that narrows, must give one
+  // consistently oriented manifold whose only boundary is the two end rings.
+  const std::vector<std::size_t> counts = { 12, 17, 9, 30, 30, 5 };
+  std::vector<vi::Ring> rings;
+  vi::TriangleSurface tube;
+  vtkIdType next = 0;
+  for (std::size_t i = 0; i < counts.size(); ++i)
+  {
+    const double step = TwoPi / static_cast<double>(counts[i]);
+    rings.push_back(MakeRing(next, counts[i], (i % 2 == 1 ? 0.5 : 0.0) * step - 0.2, 0.3, 7u + static_cast<unsigned>(i)));
+    next += static_cast<vtkIdType>(counts[i]);
+    const double radius = 1.0 - 0.1 * static_cast<double>(i);
+    for (double angle : rings.back().Angles)
+    {
+      tube.Points.emplace_back(radius * std::cos(angle), radius * std::sin(angle), 0.6 * static_cast<double>(i));
+    }
+  }
+  for (std::size_t i = 0; i + 1 < rings.size(); ++i)
+  {
+    const std::vector<vi::Triangle> band = vi::StitchRings(rings[i], rings[i + 1]);
+    tube.Triangles.insert(tube.Triangles.end(), band.begin(), band.end());
+  }
+  const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(tube);
+  EXPECT_EQ(report.NumberOfNonManifoldEdges, 0);
+  EXPECT_TRUE(report.IsConsistentlyOriented()) << report.NumberOfInconsistentEdges << " inconsistent edges";
+  EXPECT_EQ(report.NumberOfBoundaryLoops, 2);
+  EXPECT_EQ(report.NumberOfConnectedComponents, 1);
+  EXPECT_EQ(report.NumberOfDegenerateTriangles, 0);
+  EXPECT_EQ(report.NumberOfSelfIntersections, 0);
 }
