@@ -6,11 +6,15 @@
 // that path into the part behind and the part in front of the plane. The
 // plane's normal can first be tilted to minimize the section's area.
 //
-// Pure geometry on flat arrays; vtkSplitByPlane is the pipeline side.
+// Pure geometry on flat arrays; vtkSplitByPlane is the pipeline side. The
+// pieces live in their own files: the patch and its undo log
+// (viSurfacePatch), the section walk (viSectionTrace), the area and its
+// optimizer (viSectionArea), the cut along a section (viSectionCutter).
 #ifndef viPlaneSplit_h
 #define viPlaneSplit_h
 
 #include "VirtualInterventionFiltersModule.h"
+#include "viSectionArea.h" // SectionArea and MinimizeSectionArea, which the split's users also call
 #include "viTriangleSurface.h"
 
 #include <vtkType.h>
@@ -64,27 +68,6 @@ struct PlaneSplitResult : TriangleSurface
 // empty result, never a partial one.
 VIRTUALINTERVENTIONFILTERS_EXPORT PlaneSplitResult SplitByPlane(
   const TriangleSurface& surface, const PlaneSplitParameters& parameters);
-
-// The area of the plane section through the vertex `planePoint` with the
-// given normal, traced from that vertex; +infinity when the section is not a
-// closed loop around the vessel. Exposed for the tests and for the morph's
-// second plane (section 5.2).
-VIRTUALINTERVENTIONFILTERS_EXPORT double SectionArea(
-  const TriangleSurface& surface, vtkIdType planePoint, const Point3& normal);
-
-// The normal of least section area through the vertex `planePoint`, by the
-// Hager-Zhang conjugate gradient method started at `normal` and tilted from
-// it by at most `maximumTilt` radians.
-struct SectionNormal
-{
-  Point3 Normal = Point3::UnitZ();
-  double InitialArea = 0.0;
-  double Area = 0.0;
-  int Iterations = 0;
-};
-VIRTUALINTERVENTIONFILTERS_EXPORT SectionNormal MinimizeSectionArea(const std::vector<Point3>& points,
-  const std::vector<Triangle>& triangles, vtkIdType planePoint, const Point3& normal,
-  double maximumTilt = 1.5707963267948966);
 
 } // namespace vi
 
