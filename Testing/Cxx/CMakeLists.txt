@@ -59,12 +59,14 @@ endfunction()
 vi_add_tests(Core CGAL
   SOURCES Core/TestBoundaryLoops.cxx Core/TestCenterlineGeometry.cxx Core/TestSurfaceIntegrity.cxx
           Core/TestSurfaceMesh.cxx
+          Core/TestDisjointSets.cxx
   REAL_DATA "*Real*")
 vi_add_tests(Centerlines
   SOURCES Centerlines/TestVesselCenterline.cxx
   REAL_DATA "*Real*:*Abdominal*:*Vmtk*")
 vi_add_tests(Cutting
   SOURCES Cutting/TestSplitByPlane.cxx
+          Cutting/TestSectionTrace.cxx Cutting/TestSurfacePatch.cxx
   SLOW "*ThreeHundredRandomCuts*"
   REAL_DATA "*Real*")
 vi_add_tests(Devices
