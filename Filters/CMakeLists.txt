@@ -16,7 +16,7 @@ set(Centerlines_cores viCenterlineExtraction)
 set(Centerlines_headers)
 
 set(Cutting_classes vtkBridgeTube vtkMorphTransition vtkSplitByPlane)
-set(Cutting_cores viBridgeTube viPlaneSplit viRingStitch viSectionArea viSectionCutter viSectionTrace viSurfacePatch viTransitionMorph)
+set(Cutting_cores viBridgeTube viExactPlane viPlaneSplit viRingStitch viSectionArea viSectionCutter viSectionTrace viSurfacePatch viTransitionMorph)
 set(Cutting_headers)
 
 set(Devices_classes vtkVirtualStent)

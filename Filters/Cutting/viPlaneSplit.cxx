@@ -1,6 +1,7 @@
 #include "viPlaneSplit.h"
 
 #include "viDisjointSets.h"
+#include "viExactPlane.h"
 #include "viSectionArea.h"
 #include "viSectionCutter.h"
 #include "viSectionTrace.h"

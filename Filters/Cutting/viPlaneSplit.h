@@ -8,8 +8,9 @@
 //
 // Pure geometry on flat arrays; vtkSplitByPlane is the pipeline side. The
 // pieces live in their own files: the patch and its undo log
-// (viSurfacePatch), the section walk (viSectionTrace), the area and its
-// optimizer (viSectionArea), the cut along a section (viSectionCutter).
+// (viSurfacePatch), the section walk (viSectionTrace) and the exact side
+// test (viExactPlane), the area and its optimizer (viSectionArea), the cut
+// along a section (viSectionCutter).
 #ifndef viPlaneSplit_h
 #define viPlaneSplit_h
 

@@ -43,8 +43,6 @@ VIRTUALINTERVENTIONFILTERS_EXPORT SectionNormal MinimizeSectionArea(const std::v
   const std::vector<Triangle>& triangles, vtkIdType planePoint, const Point3& normal,
   double maximumTilt = 1.5707963267948966);
 
-// The same two on a patch the caller already has (the split's).
-//
 // The section's area as a function of two tilts u of the normal, with its
 // gradient, for the conjugate gradient method: the plane through p_Pi with
 // normal n(u) = normalize(n0 + u0 e0 + u1 e1). +infinity where the section
@@ -77,6 +75,9 @@ private:
   mutable std::vector<Point3> Offsets;
 };
 
+// MinimizeSectionArea on a patch the caller already has (the split's), which
+// must hold the starting section with room to tilt: trial sections that
+// leave it count as infinitely large.
 VIRTUALINTERVENTIONFILTERS_EXPORT SectionNormal OptimizeSectionNormal(
   const SurfacePatch& patch, vtkIdType planePoint, const Point3& start, double maximumTilt = 1.5707963267948966);
 

@@ -10,6 +10,7 @@
 #define viSectionCutter_h
 
 #include "VirtualInterventionFiltersModule.h"
+#include "viExactPlane.h"
 #include "viSectionTrace.h"
 #include "viSurfacePatch.h"
 #include "viTriangleSurface.h"

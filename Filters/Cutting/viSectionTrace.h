@@ -3,7 +3,8 @@
 // meets a plane in several loops (other vessels, the far side of an arch),
 // and only the loop through p_Pi is the cut. The walk decides sides by a
 // predicate the caller gives, so that one walk serves both the optimizer
-// (rounded, thousands of trial planes) and the cut (exact, once).
+// (rounded, thousands of trial planes) and the cut (exact, once: see
+// viExactPlane).
 #ifndef viSectionTrace_h
 #define viSectionTrace_h
 
@@ -154,27 +155,6 @@ inline Point3 CutPoint(const std::vector<Point3>& points, const CutEdge& edge, d
 {
   return points[edge.Behind] + t * (points[edge.Front] - points[edge.Behind]);
 }
-
-// The plane of the cut itself, whose side test is exact (CGAL's orientation
-// predicate on three points that span it), so that the cut's sides cannot
-// contradict each other where rounding would: a vertex on the plane, or one
-// an ulp off it. On the plane counts as in front. CGAL stays in the .cxx,
-// out of every file that includes this.
-class VIRTUALINTERVENTIONFILTERS_EXPORT ExactPlane
-{
-public:
-  // `size` only scales the spanning points (about the section's extent).
-  ExactPlane(const Point3& origin, const Point3& normal, double size);
-
-  const Point3& Origin() const { return this->PlaneOrigin; }
-  const Point3& Normal() const { return this->UnitNormal; } // normalized
-  bool InFront(const Point3& p) const;
-
-private:
-  Point3 PlaneOrigin;
-  Point3 UnitNormal;
-  Point3 Span[3]; // three points of the plane, counter-clockwise seen from the front
-};
 
 } // namespace vi
 

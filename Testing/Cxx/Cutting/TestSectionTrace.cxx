@@ -7,6 +7,7 @@
 // give their status; the exact plane's test is exact where rounding is not.
 #include "SyntheticTube.h"
 
+#include "viExactPlane.h"
 #include "viSectionArea.h"
 #include "viSectionTrace.h"
 #include "viSurfacePatch.h"
