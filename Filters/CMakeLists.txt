@@ -7,12 +7,14 @@ set(vi_domains Core Centerlines Cutting Devices Sources)
 
 set(Core_classes vtkInterventionArrays vtkSurfaceIntegrity)
 set(Core_cores
-  viBoundaryLoops viCenterlineGeometry viConjugateGradient viFilterInput viMeshIntegrity
+  viBoundaryLoops viCenterlineGeometry viClosestTriangleSearch viConjugateGradient viFilterInput viMeshIntegrity
   viOpenings viSurfaceInput viSurfaceMesh viTriangleSurface)
-set(Core_headers viCgalKernel.h viConventions.h viDisjointSets.h viTypes.h)
+set(Core_headers viCgalKernel.h viConventions.h viDisjointSets.h viIndexedHeap.h viTypes.h)
 
 set(Centerlines_classes vtkVesselCenterline)
-set(Centerlines_cores viCenterlineExtraction)
+set(Centerlines_cores
+  viCenterlineExtraction viCenterlinePaths viCenterlines viCubicBSpline viDistanceTransform viFastMarching
+  viVoxelModel)
 set(Centerlines_headers)
 
 set(Cutting_classes vtkBridgeTube vtkMorphTransition vtkSplitByPlane)

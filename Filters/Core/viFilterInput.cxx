@@ -3,9 +3,10 @@
 
 #include "viSurfaceInput.h"
 
-#include "vtkVesselCenterline.h"
-
 #include "viBoundaryLoops.h"
+#include "viCenterlines.h"
+#include "viOpenings.h"
+#include "viTriangleSurface.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellData.h>
@@ -13,8 +14,6 @@
 #include <vtkInformation.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkCommand.h>
-#include <vtkNew.h>
 #include <vtkPolyData.h>
 
 #include <string>
@@ -36,25 +35,6 @@ vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPol
   }
   return surface.Triangles;
 }
-
-namespace
-{
-// Keeps the computing filter's error for our own sentence instead of
-// letting it print.
-class ErrorKeeper : public vtkCommand
-{
-public:
-  static ErrorKeeper* New() { return new ErrorKeeper; }
-  void Execute(vtkObject*, unsigned long, void* data) override
-  {
-    if (data && this->Message.empty())
-    {
-      this->Message = static_cast<const char*>(data);
-    }
-  }
-  std::string Message;
-};
-} // namespace
 
 int FillSurfaceAndOptionalLinePorts(int port, vtkInformation* info)
 {
@@ -79,28 +59,17 @@ std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPoly
     }
     return paths;
   }
-  vtkNew<vtkVesselCenterline> compute;
-  vtkNew<ErrorKeeper> keeper;
-  compute->AddObserver(vtkCommand::ErrorEvent, keeper);
-  compute->SetInputData(surface);
-  compute->Update();
-  std::vector<CenterlinePath> paths = ReadCenterlinePaths(compute->GetOutput());
-  if (paths.empty())
+  const std::optional<std::vector<int>> faceIds = ReadModelFaceIds(surface);
+  CenterlineOptions options;
+  options.ModelFaceIds = faceIds ? &*faceIds : nullptr;
+  Centerlines computed = ComputeCenterlines(ToTriangleSurface(surface), options);
+  if (computed.Paths.empty())
   {
-    std::string reason = keeper->Message;
-    const std::size_t colon = reason.find("): ");
-    if (colon != std::string::npos)
-    {
-      reason = reason.substr(colon + 3);
-    }
-    while (!reason.empty() && (reason.back() == '\n' || reason.back() == ' '))
-    {
-      reason.pop_back();
-    }
-    vtkErrorWithObjectMacro(filter, "No centerline is connected on port 1, and none could be computed: " << reason);
+    vtkErrorWithObjectMacro(
+      filter, "No centerline is connected on port 1, and none could be computed: " << computed.Error);
     return {};
   }
-  return paths;
+  return std::move(computed.Paths);
 }
 
 std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface)

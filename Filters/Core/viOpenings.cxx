@@ -1,32 +1,23 @@
 #include "viOpenings.h"
 #include "viConventions.h"
 
-#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkIdList.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 
 namespace vi
 {
 namespace
 {
-Point3 TriangleNormal(vtkPolyData* surface, vtkIdType cell, double* area = nullptr)
+// The unit normal of triangle t (zero when degenerate), and its area.
+Point3 UnitNormal(const TriangleSurface& surface, std::size_t t, double* area = nullptr)
 {
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  surface->GetCellPoints(cell, npts, pts);
-  Point3 a, b, c;
-  surface->GetPoint(pts[0], a.data());
-  surface->GetPoint(pts[1], b.data());
-  surface->GetPoint(pts[2], c.data());
-  const Point3 n = (b - a).cross(c - a);
+  const Triangle& tri = surface.Triangles[t];
+  const Point3 n = TriangleNormal(surface.Points[tri[0]], surface.Points[tri[1]], surface.Points[tri[2]]);
   if (area)
   {
     *area = 0.5 * n.norm();
@@ -34,21 +25,41 @@ Point3 TriangleNormal(vtkPolyData* surface, vtkIdType cell, double* area = nullp
   return n.norm() > 0.0 ? Point3(n.normalized()) : Point3::Zero();
 }
 
-// The border of a set of cells, as a loop, or empty when it is not one loop.
-BoundaryLoop BorderOf(vtkPolyData* surface, const std::vector<vtkIdType>& cells)
+bool HasVertex(const Triangle& tri, vtkIdType v)
+{
+  return tri[0] == v || tri[1] == v || tri[2] == v;
+}
+
+// Calls visit(other) for every triangle other than t that has the edge a-b,
+// in increasing order (as often as it lists a).
+template <typename Visit>
+void EachEdgeNeighbour(const TriangleSurface& surface, const VertexStars& stars, vtkIdType t, vtkIdType a,
+  vtkIdType b, Visit&& visit)
+{
+  for (vtkIdType s = stars.Offsets[a]; s < stars.Offsets[a + 1]; ++s)
+  {
+    const vtkIdType other = stars.Triangles[s];
+    if (other != t && HasVertex(surface.Triangles[other], b))
+    {
+      visit(other);
+    }
+  }
+}
+
+// The border of a set of triangles, as a loop, or empty when it is not one
+// loop.
+BoundaryLoop BorderOf(const TriangleSurface& surface, const std::vector<vtkIdType>& cells)
 {
   auto key = [](vtkIdType a, vtkIdType b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
   std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
   std::vector<std::pair<vtkIdType, vtkIdType>> halfEdges;
   for (vtkIdType cell : cells)
   {
-    vtkIdType npts = 0;
-    const vtkIdType* pts = nullptr;
-    surface->GetCellPoints(cell, npts, pts);
-    for (vtkIdType k = 0; k < npts; ++k)
+    const Triangle& tri = surface.Triangles[cell];
+    for (int k = 0; k < 3; ++k)
     {
-      halfEdges.emplace_back(pts[k], pts[(k + 1) % npts]);
-      ++uses[key(pts[k], pts[(k + 1) % npts])];
+      halfEdges.emplace_back(tri[k], tri[(k + 1) % 3]);
+      ++uses[key(tri[k], tri[(k + 1) % 3])];
     }
   }
   std::map<vtkIdType, vtkIdType> next;
@@ -81,46 +92,42 @@ BoundaryLoop BorderOf(vtkPolyData* surface, const std::vector<vtkIdType>& cells)
   {
     return BoundaryLoop{}; // several loops: not a cap
   }
-  MeasureLoop(ToTriangleSurface(surface).Points, loop);
+  MeasureLoop(surface.Points, loop);
   return loop;
 }
 
-// Groups of edge-connected cells: by ModelFaceID when present, otherwise
-// planar regions (neighbour normals within a fraction of a degree).
-std::vector<std::vector<vtkIdType>> CapCandidates(vtkPolyData* surface)
+// The triangles of each face label but the wall's (the label with the most
+// triangles), by increasing label.
+std::vector<std::vector<vtkIdType>> LabelledCaps(const std::vector<int>& labels)
 {
+  std::map<long long, std::vector<vtkIdType>> byId;
+  for (std::size_t c = 0; c < labels.size(); ++c)
+  {
+    byId[labels[c]].push_back(static_cast<vtkIdType>(c));
+  }
+  auto wall = std::max_element(
+    byId.begin(), byId.end(), [](const auto& x, const auto& y) { return x.second.size() < y.second.size(); });
   std::vector<std::vector<vtkIdType>> groups;
-  const vtkIdType numberOfCells = surface->GetNumberOfCells();
-  vtkDataArray* faceIds = surface->GetCellData()->GetArray(ModelFaceIDArray);
-  if (faceIds)
+  for (auto& [id, cells] : byId)
   {
-    std::map<long long, std::vector<vtkIdType>> byId;
-    for (vtkIdType c = 0; c < numberOfCells; ++c)
+    if (id != wall->first)
     {
-      byId[static_cast<long long>(faceIds->GetTuple1(c))].push_back(c);
+      groups.push_back(std::move(cells));
     }
-    auto wall = std::max_element(byId.begin(), byId.end(),
-      [](const auto& x, const auto& y) { return x.second.size() < y.second.size(); });
-    for (auto& [id, cells] : byId)
-    {
-      if (id != wall->first)
-      {
-        groups.push_back(std::move(cells));
-      }
-    }
-    return groups;
   }
+  return groups;
+}
 
-  surface->BuildLinks();
-  std::vector<Point3> normals(numberOfCells);
-  for (vtkIdType c = 0; c < numberOfCells; ++c)
-  {
-    normals[c] = TriangleNormal(surface, c);
-  }
+// Edge-connected regions of triangles whose normals are within half a
+// degree of their seed's; `region` receives each triangle's region.
+std::vector<std::vector<vtkIdType>> PlanarRegions(const TriangleSurface& surface, const VertexStars& stars,
+  const std::vector<Point3>& normals, std::vector<int>& region)
+{
+  const vtkIdType count = static_cast<vtkIdType>(surface.Triangles.size());
   const double flat = std::cos(0.5 * M_PI / 180.0);
-  std::vector<int> region(numberOfCells, -1);
-  auto neighbours = vtkSmartPointer<vtkIdList>::New();
-  for (vtkIdType seed = 0; seed < numberOfCells; ++seed)
+  std::vector<std::vector<vtkIdType>> groups;
+  region.assign(count, -1);
+  for (vtkIdType seed = 0; seed < count; ++seed)
   {
     if (region[seed] >= 0)
     {
@@ -130,30 +137,38 @@ std::vector<std::vector<vtkIdType>> CapCandidates(vtkPolyData* surface)
     region[seed] = static_cast<int>(groups.size());
     for (std::size_t i = 0; i < members.size(); ++i)
     {
-      vtkIdType npts = 0;
-      const vtkIdType* pts = nullptr;
-      surface->GetCellPoints(members[i], npts, pts);
-      for (vtkIdType k = 0; k < npts; ++k)
+      const Triangle& tri = surface.Triangles[members[i]];
+      for (int k = 0; k < 3; ++k)
       {
-        surface->GetCellEdgeNeighbors(members[i], pts[k], pts[(k + 1) % npts], neighbours);
-        for (vtkIdType n = 0; n < neighbours->GetNumberOfIds(); ++n)
-        {
-          const vtkIdType other = neighbours->GetId(n);
+        EachEdgeNeighbour(surface, stars, members[i], tri[k], tri[(k + 1) % 3], [&](vtkIdType other) {
           if (region[other] < 0 && normals[other].dot(normals[seed]) > flat)
           {
             region[other] = region[seed];
             members.push_back(other);
           }
-        }
+        });
       }
     }
     groups.push_back(std::move(members));
   }
-  // A cap meets the wall at a crease; a flat patch of the wall runs on
-  // smoothly. Keep the regions whose border creases by more than 45
-  // degrees on average.
+  return groups;
+}
+
+// Planar regions that meet the rest at a crease: a cap meets the wall at a
+// crease, a flat patch of the wall runs on smoothly. Keeps the regions of
+// three or more triangles whose border creases by more than 45 degrees on
+// average.
+std::vector<std::vector<vtkIdType>> PlanarCaps(const TriangleSurface& surface)
+{
+  const VertexStars stars = BuildVertexStars(surface.Points.size(), surface.Triangles);
+  std::vector<Point3> normals(surface.Triangles.size());
+  for (std::size_t c = 0; c < normals.size(); ++c)
+  {
+    normals[c] = UnitNormal(surface, c);
+  }
+  std::vector<int> region;
   std::vector<std::vector<vtkIdType>> caps;
-  for (auto& g : groups)
+  for (auto& g : PlanarRegions(surface, stars, normals, region))
   {
     if (g.size() < 3)
     {
@@ -164,20 +179,16 @@ std::vector<std::vector<vtkIdType>> CapCandidates(vtkPolyData* surface)
     int borderEdges = 0;
     for (vtkIdType c : g)
     {
-      vtkIdType npts = 0;
-      const vtkIdType* pts = nullptr;
-      surface->GetCellPoints(c, npts, pts);
-      for (vtkIdType k = 0; k < npts; ++k)
+      const Triangle& tri = surface.Triangles[c];
+      for (int k = 0; k < 3; ++k)
       {
-        surface->GetCellEdgeNeighbors(c, pts[k], pts[(k + 1) % npts], neighbours);
-        for (vtkIdType n = 0; n < neighbours->GetNumberOfIds(); ++n)
-        {
-          if (region[neighbours->GetId(n)] != id)
+        EachEdgeNeighbour(surface, stars, c, tri[k], tri[(k + 1) % 3], [&](vtkIdType other) {
+          if (region[other] != id)
           {
-            crease += std::acos(std::clamp(normals[c].dot(normals[neighbours->GetId(n)]), -1.0, 1.0));
+            crease += std::acos(std::clamp(normals[c].dot(normals[other]), -1.0, 1.0));
             ++borderEdges;
           }
-        }
+        });
       }
     }
     if (borderEdges > 0 && crease / borderEdges > 0.25 * M_PI)
@@ -187,12 +198,47 @@ std::vector<std::vector<vtkIdType>> CapCandidates(vtkPolyData* surface)
   }
   return caps;
 }
+
+// The caps of a closed surface, as openings.
+void AddCaps(const TriangleSurface& surface, const std::vector<int>* labels, OpeningsResult& result)
+{
+  result.Capped = true;
+  for (std::vector<vtkIdType>& cells : labels ? LabelledCaps(*labels) : PlanarCaps(surface))
+  {
+    BoundaryLoop rim = BorderOf(surface, cells);
+    if (rim.PointIds.size() < 3)
+    {
+      continue;
+    }
+    Opening opening;
+    Point3 areaNormal = Point3::Zero();
+    for (vtkIdType c : cells)
+    {
+      double area = 0.0;
+      const Point3 n = UnitNormal(surface, c, &area);
+      areaNormal += area * n;
+    }
+    opening.OutwardNormal = areaNormal.normalized();
+    opening.Rim = std::move(rim);
+    opening.CapCells = std::move(cells);
+    result.Openings.push_back(std::move(opening));
+  }
+  if (result.Openings.empty())
+  {
+    result.Error = "The surface is closed and has no caps (no ModelFaceID array and no planar faces); "
+                   "open it at its inlet and outlets, or cap them flat.";
+  }
+}
 } // namespace
 
-OpeningsResult FindOpenings(vtkPolyData* surface)
+OpeningsResult FindOpenings(const TriangleSurface& surface, const std::vector<int>* modelFaceIds)
 {
+  if (modelFaceIds && modelFaceIds->size() != surface.Triangles.size())
+  {
+    modelFaceIds = nullptr; // not a label per triangle: no labels
+  }
   OpeningsResult result;
-  for (BoundaryLoop& loop : ExtractBoundaryLoops(ToTriangleSurface(surface)))
+  for (BoundaryLoop& loop : ExtractBoundaryLoops(surface))
   {
     Opening opening;
     // Loops run with their triangles, so their normal points inward.
@@ -202,32 +248,7 @@ OpeningsResult FindOpenings(vtkPolyData* surface)
   }
   if (result.Openings.empty())
   {
-    result.Capped = true;
-    for (std::vector<vtkIdType>& cells : CapCandidates(surface))
-    {
-      BoundaryLoop rim = BorderOf(surface, cells);
-      if (rim.PointIds.size() < 3)
-      {
-        continue;
-      }
-      Opening opening;
-      Point3 areaNormal = Point3::Zero();
-      for (vtkIdType c : cells)
-      {
-        double area = 0.0;
-        const Point3 n = TriangleNormal(surface, c, &area);
-        areaNormal += area * n;
-      }
-      opening.OutwardNormal = areaNormal.normalized();
-      opening.Rim = std::move(rim);
-      opening.CapCells = std::move(cells);
-      result.Openings.push_back(std::move(opening));
-    }
-    if (result.Openings.empty())
-    {
-      result.Error = "The surface is closed and has no caps (no ModelFaceID array and no planar faces); "
-                     "open it at its inlet and outlets, or cap them flat.";
-    }
+    AddCaps(surface, modelFaceIds, result);
   }
   std::sort(result.Openings.begin(), result.Openings.end(),
     [](const Opening& a, const Opening& b) { return a.Rim.Area > b.Rim.Area; });
@@ -245,55 +266,83 @@ OpeningsResult FindOpenings(vtkPolyData* surface)
   return result;
 }
 
-double SignedVolume(vtkPolyData* closed)
+double SignedVolume(const TriangleSurface& closed)
 {
-  double volume = 0.0;
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  vtkCellArray* polys = closed->GetPolys();
-  Point3 origin;
-  closed->GetPoint(0, origin.data());
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  if (closed.Points.empty())
   {
-    Point3 a, b, c;
-    closed->GetPoint(pts[0], a.data());
-    for (vtkIdType k = 1; k + 1 < npts; ++k)
-    {
-      closed->GetPoint(pts[k], b.data());
-      closed->GetPoint(pts[k + 1], c.data());
-      volume += (a - origin).dot((b - origin).cross(c - origin)) / 6.0;
-    }
+    return 0.0;
+  }
+  double volume = 0.0;
+  const Point3& origin = closed.Points[0];
+  for (const Triangle& tri : closed.Triangles)
+  {
+    const Point3& a = closed.Points[tri[0]];
+    const Point3& b = closed.Points[tri[1]];
+    const Point3& c = closed.Points[tri[2]];
+    volume += (a - origin).dot((b - origin).cross(c - origin)) / 6.0;
   }
   return volume;
 }
 
-vtkSmartPointer<vtkPolyData> CloseOpenings(vtkPolyData* surface, const OpeningsResult& openings)
+TriangleSurface CloseOpenings(const TriangleSurface& surface, const OpeningsResult& openings)
 {
-  auto closed = vtkSmartPointer<vtkPolyData>::New();
+  TriangleSurface closed = surface;
   if (openings.Capped)
   {
-    closed->ShallowCopy(surface);
     return closed;
   }
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  points->DeepCopy(surface->GetPoints());
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  polys->DeepCopy(surface->GetPolys());
+  closed.MakeSourcesExplicit();
   for (const Opening& opening : openings.Openings)
   {
-    const vtkIdType centre = points->InsertNextPoint(opening.Rim.Centroid.data());
     const std::vector<vtkIdType>& rim = opening.Rim.PointIds;
+    // The centroid weighs each rim point by half its two edges, as
+    // MeasureLoop does.
+    InsertedPoint centroid;
+    centroid.From = rim;
+    centroid.Weights.assign(rim.size(), 0.0);
+    double perimeter = 0.0;
+    for (std::size_t i = 0; i < rim.size(); ++i)
+    {
+      const double length = (surface.Points[rim[(i + 1) % rim.size()]] - surface.Points[rim[i]]).norm();
+      perimeter += length;
+      centroid.Weights[i] += 0.5 * length;
+      centroid.Weights[(i + 1) % rim.size()] += 0.5 * length;
+    }
+    for (double& w : centroid.Weights)
+    {
+      w = perimeter > 0.0 ? w / perimeter : 1.0 / static_cast<double>(rim.size());
+    }
+    const vtkIdType centre = static_cast<vtkIdType>(closed.Points.size());
+    closed.Points.push_back(opening.Rim.Centroid);
+    closed.Inserted.push_back(std::move(centroid));
     for (std::size_t i = 0; i < rim.size(); ++i)
     {
       // The rim runs with the wall's triangles; the cap runs against it.
-      const vtkIdType triangle[3] = { rim[(i + 1) % rim.size()], rim[i], centre };
-      polys->InsertNextCell(3, triangle);
+      closed.Triangles.push_back({ rim[(i + 1) % rim.size()], rim[i], centre });
+      closed.SourceTriangle.push_back(-1);
+      if (!closed.CellDataFrom.empty())
+      {
+        closed.CellDataFrom.push_back(-1);
+      }
     }
   }
-  closed->SetPoints(points);
-  closed->SetPolys(polys);
   return closed;
+}
+
+std::optional<std::vector<int>> ReadModelFaceIds(vtkPolyData* surface)
+{
+  vtkDataArray* array = surface->GetCellData()->GetArray(ModelFaceIDArray);
+  const vtkIdType cells = surface->GetNumberOfCells();
+  if (!array || array->GetNumberOfTuples() != cells)
+  {
+    return std::nullopt;
+  }
+  std::vector<int> labels(cells);
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    labels[c] = static_cast<int>(static_cast<long long>(array->GetTuple1(c)));
+  }
+  return labels;
 }
 
 } // namespace vi

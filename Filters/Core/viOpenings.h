@@ -1,6 +1,6 @@
 // The openings of a vessel surface (inlets and outlets): its boundary loops
-// when it is open, or its caps when it is closed. Caps are recognized by a
-// `ModelFaceID` cell array (SimVascular's convention: the wall is the face
+// when it is open, or its caps when it is closed. Caps are recognized by
+// `ModelFaceID` cell labels (SimVascular's convention: the wall is the face
 // with the most cells) or, failing that, as planar regions. Shared by every
 // filter that needs to know where the vessel opens.
 #ifndef viOpenings_h
@@ -10,9 +10,9 @@
 
 #include "viBoundaryLoops.h"
 #include "viCenterlineGeometry.h"
+#include "viTriangleSurface.h"
 
-#include <vtkSmartPointer.h>
-
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +25,7 @@ struct Opening
 {
   // The rim: a boundary loop of the open surface, or the border of a cap.
   BoundaryLoop Rim;
-  // Cells of the cap, when the surface came capped (empty when open).
+  // Triangles of the cap, when the surface came capped (empty when open).
   std::vector<vtkIdType> CapCells;
   // Unit normal pointing out of the vessel.
   Point3 OutwardNormal = Point3::UnitZ();
@@ -39,17 +39,26 @@ struct OpeningsResult
   std::string Error;
 };
 
-// The openings of a triangle surface, largest area first.
-VIRTUALINTERVENTIONFILTERS_EXPORT OpeningsResult FindOpenings(vtkPolyData* surface);
+// The openings of a triangle surface, largest area first. `modelFaceIds`:
+// a face label per triangle (the ModelFaceID cell array), or null; read
+// only when the surface is closed.
+VIRTUALINTERVENTIONFILTERS_EXPORT OpeningsResult FindOpenings(
+  const TriangleSurface& surface, const std::vector<int>* modelFaceIds);
 
 // The volume enclosed by a closed surface, negative when its triangles
 // face inward.
-VIRTUALINTERVENTIONFILTERS_EXPORT double SignedVolume(vtkPolyData* closed);
+VIRTUALINTERVENTIONFILTERS_EXPORT double SignedVolume(const TriangleSurface& closed);
 
 // The surface closed: open rims get a fan of triangles around their
-// centroid, oriented with the surface; capped surfaces come back as they are.
-VIRTUALINTERVENTIONFILTERS_EXPORT vtkSmartPointer<vtkPolyData> CloseOpenings(
-  vtkPolyData* surface, const OpeningsResult& openings);
+// centroid (a point inserted from the rim's points, new triangles with no
+// source), oriented with the surface; capped surfaces come back as they are.
+VIRTUALINTERVENTIONFILTERS_EXPORT TriangleSurface CloseOpenings(
+  const TriangleSurface& surface, const OpeningsResult& openings);
+
+// At the filter boundary: the ModelFaceID cell array of `surface` (a
+// triangle surface, as PrepareSurface gives it) as one label per triangle;
+// unset when it has none, or not one value per cell.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<std::vector<int>> ReadModelFaceIds(vtkPolyData* surface);
 
 } // namespace vi
 

@@ -682,7 +682,7 @@ PhantomGeometry BuildPhantom(
   report(0.7);
 
   vtkSmartPointer<vtkPolyData> closed = smooth->GetOutput();
-  if (SignedVolume(closed) < 0.0)
+  if (SignedVolume(ToTriangleSurface(closed)) < 0.0)
   {
     // Outward normals, as VTK's surfaces have them.
     auto flipped = vtkSmartPointer<vtkCellArray>::New();

@@ -57,8 +57,8 @@ function(vi_add_tests domain)
 endfunction()
 
 vi_add_tests(Core CGAL
-  SOURCES Core/TestBoundaryLoops.cxx Core/TestCenterlineGeometry.cxx Core/TestSurfaceIntegrity.cxx
-          Core/TestSurfaceMesh.cxx
+  SOURCES Core/TestBoundaryLoops.cxx Core/TestCenterlineGeometry.cxx Core/TestClosestTriangleSearch.cxx
+          Core/TestIndexedHeap.cxx Core/TestSurfaceIntegrity.cxx Core/TestSurfaceMesh.cxx
   REAL_DATA "*Real*")
 vi_add_tests(Centerlines
   SOURCES Centerlines/TestVesselCenterline.cxx

@@ -158,7 +158,7 @@ TEST(VesselCenterline, RealMeshesGiveOnePathPerOutletInsideTheLumen)
     vtkNew<vtkStaticCellLocator> locator;
     locator->SetDataSet(surface);
     locator->BuildLocator();
-    const double facing = vi::FindOpenings(surface).InwardOriented ? -1.0 : 1.0;
+    const double facing = vi::FindOpenings(vi::ToTriangleSurface(surface), nullptr).InwardOriented ? -1.0 : 1.0;
     int outside = 0;
     for (const auto& path : paths)
     {
@@ -248,7 +248,7 @@ TEST(VesselCenterline, MatchesVmtkOnTheThoracicAorta)
   vtkNew<vtkStaticCellLocator> locator;
   locator->SetDataSet(surface);
   locator->BuildLocator();
-  const vi::OpeningsResult openings = vi::FindOpenings(surface);
+  const vi::OpeningsResult openings = vi::FindOpenings(vi::ToTriangleSurface(surface), nullptr);
   const double facing = openings.InwardOriented ? -1.0 : 1.0;
   double sum = 0.0, worst = 0.0;
   std::size_t count = 0;
@@ -388,8 +388,11 @@ TEST(VesselCenterline, PhantomsMadeInOtherUnitsGiveTheSameCenterline)
 TEST(VesselCenterline, CappedSurfacesWork)
 {
   const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM);
-  const vi::OpeningsResult openings = vi::FindOpenings(phantom.Surface);
-  vtkSmartPointer<vtkPolyData> capped = vi::CloseOpenings(phantom.Surface, openings);
+  const vi::TriangleSurface triangles = vi::ToTriangleSurface(phantom.Surface);
+  const vi::OpeningsResult openings = vi::FindOpenings(triangles, nullptr);
+  const vi::TriangleSurface closed = vi::CloseOpenings(triangles, openings);
+  vtkSmartPointer<vtkPolyData> capped =
+    vi::MakeSurfacePart(phantom.Surface, closed, std::vector<char>(closed.Triangles.size(), 1));
   const std::vector<vi::CenterlinePath> open = vi::ReadCenterlinePaths(Centerline(phantom.Surface));
   // Planar caps, then the same caps marked with SimVascular's ModelFaceID.
   for (bool withFaceIds : { false, true })
