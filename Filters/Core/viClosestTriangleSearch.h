@@ -31,8 +31,9 @@ public:
   static constexpr double Unbounded = std::numeric_limits<double>::infinity();
 
   // `triangles` index `points` (fewer than 2^32 of each). The cells of side
-  // `cellSize` tile the box from `low` to `high`, which should hold the
-  // triangles (others go into the border cells, and are still found).
+  // `cellSize` tile the box from `low` to `high`, which must hold the
+  // triangles, so that a cell's box bounds the distance to its triangles;
+  // queries may lie anywhere.
   ClosestTriangleSearch(std::vector<Point3> points, const std::vector<Triangle>& triangles, const Point3& low,
     const Point3& high, double cellSize);
 
