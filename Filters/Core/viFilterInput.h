@@ -23,7 +23,8 @@ namespace vi
 vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPolyData* input);
 
 // The paths of the centerline on a filter's optional port, or, when nothing
-// is connected there, the ones vtkVesselCenterline computes for `surface`.
+// is connected there, the ones ComputeCenterlines (the core behind
+// vtkVesselCenterline) computes for `surface`.
 // Empty after one error sentence on `filter`.
 std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPolyData* surface, vtkPolyData* centerline);
 
