@@ -58,7 +58,7 @@ void ToWorld(const VoxelModel& model, const Point3& inlet, const Point3& outlet,
 } // namespace
 
 CenterlineExtraction ExtractCenterlines(const TriangleSurface& surface, const OpeningsResult& openings,
-  std::size_t inlet, double voxelSize, const std::function<void(double)>& progress)
+  std::size_t inlet, double voxelSize, const ProgressCallback& progress)
 {
   auto report = [&progress](double f) {
     if (progress)

@@ -33,7 +33,7 @@ struct CenterlineExtraction
 // `progress` (optional) is called with a fraction in [0, 1].
 VIRTUALINTERVENTIONFILTERS_EXPORT CenterlineExtraction ExtractCenterlines(const TriangleSurface& surface,
   const OpeningsResult& openings, std::size_t inlet, double voxelSize,
-  const std::function<void(double)>& progress = {});
+  const ProgressCallback& progress = {});
 
 } // namespace vi
 

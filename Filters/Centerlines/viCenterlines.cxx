@@ -59,7 +59,8 @@ std::size_t ChooseInlet(const OpeningsResult& openings, const std::optional<Poin
 }
 } // namespace
 
-Centerlines ComputeCenterlines(const TriangleSurface& surface, const CenterlineOptions& options)
+Centerlines ComputeCenterlines(
+  const TriangleSurface& surface, const CenterlineOptions& options, const ProgressCallback& progress)
 {
   Centerlines result;
   result.Error = CheckInput(surface, options);
@@ -85,7 +86,7 @@ Centerlines ComputeCenterlines(const TriangleSurface& surface, const CenterlineO
   }
   const double voxelSize = options.VoxelSize > 0.0 ? options.VoxelSize : MeanEdgeLength(surface);
   result.VoxelSizeUsed = voxelSize;
-  CenterlineExtraction extraction = ExtractCenterlines(surface, openings, inlet, voxelSize, options.Progress);
+  CenterlineExtraction extraction = ExtractCenterlines(surface, openings, inlet, voxelSize, progress);
   result.Paths = std::move(extraction.Paths);
   result.Error = std::move(extraction.Error);
   return result;

@@ -30,7 +30,6 @@ struct CenterlineOptions
   // FindOpenings); null when the surface has none.
   const std::vector<int>* ModelFaceIds = nullptr;
   // Called with a fraction in [0, 1] while the extraction runs; optional.
-  std::function<void(double)> Progress;
 };
 
 struct Centerlines
@@ -45,7 +44,7 @@ struct Centerlines
 // FindOpenings), a single one, an InletPoint far from every opening, or a
 // voxel size the grid cannot take.
 VIRTUALINTERVENTIONFILTERS_EXPORT Centerlines ComputeCenterlines(
-  const TriangleSurface& surface, const CenterlineOptions& options);
+  const TriangleSurface& surface, const CenterlineOptions& options, const ProgressCallback& progress = {});
 
 } // namespace vi
 

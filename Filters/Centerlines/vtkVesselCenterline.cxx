@@ -38,8 +38,8 @@ int vtkVesselCenterline::RequestData(
   }
   options.VoxelSize = this->VoxelSize;
   options.ModelFaceIds = faceIds ? &*faceIds : nullptr;
-  options.Progress = [this](double f) { this->UpdateProgress(f); };
-  const vi::Centerlines centerlines = vi::ComputeCenterlines(vi::ToTriangleSurface(triangles), options);
+  const vi::Centerlines centerlines = vi::ComputeCenterlines(
+    vi::ToTriangleSurface(triangles), options, [this](double f) { this->UpdateProgress(f); });
   if (centerlines.VoxelSizeUsed)
   {
     this->VoxelSizeUsed = *centerlines.VoxelSizeUsed;
@@ -60,4 +60,5 @@ void vtkVesselCenterline::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "UseInletPoint: " << this->UseInletPoint << "\n";
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
+  os << indent << "VoxelSizeUsed: " << this->VoxelSizeUsed << "\n";
 }

@@ -217,7 +217,7 @@ vtkIdType CountSelfIntersections(const TriangleSurface& surface)
   return CountIntersectingPairs(soup, degenerate);
 }
 
-IntegrityReport CheckSurfaceIntegrity(const TriangleSurface& surface, const std::function<void(double)>& progress)
+IntegrityReport CheckSurfaceIntegrity(const TriangleSurface& surface, const ProgressCallback& progress)
 {
   auto report = [&progress](double fraction) {
     if (progress)

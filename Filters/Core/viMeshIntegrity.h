@@ -29,7 +29,7 @@ struct IntegrityReport
 // Measures the triangles of `surface`. `progress`
 // (optional) is called with a fraction in [0, 1].
 VIRTUALINTERVENTIONFILTERS_EXPORT IntegrityReport CheckSurfaceIntegrity(
-  const TriangleSurface& surface, const std::function<void(double)>& progress = {});
+  const TriangleSurface& surface, const ProgressCallback& progress = {});
 
 // Number of intersecting pairs among the triangles of `surface`; pairs that
 // share vertices count only when they meet beyond what they share.

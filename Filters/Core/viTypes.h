@@ -11,12 +11,25 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <functional>
 
 namespace vi
 {
 
 using Point3 = Eigen::Vector3d;
 using Triangle = std::array<vtkIdType, 3>;
+
+// Reports the fraction (0..1) of a core's work done. Every core entry point
+// that can run long takes one as its last argument; an empty one is ignored.
+using ProgressCallback = std::function<void(double)>;
+
+inline void ReportProgress(const ProgressCallback& progress, double fraction)
+{
+  if (progress)
+  {
+    progress(fraction);
+  }
+}
 
 // Twice the area, along the normal of a triangle oriented a -> b -> c.
 inline Point3 TriangleNormal(const Point3& a, const Point3& b, const Point3& c)

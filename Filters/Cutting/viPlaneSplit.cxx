@@ -375,9 +375,11 @@ struct PatchTry
 class PlaneSplitter
 {
 public:
-  PlaneSplitter(const TriangleSurface& surface, const PlaneSplitParameters& parameters, const SurfaceScan& scan)
+  PlaneSplitter(const TriangleSurface& surface, const PlaneSplitParameters& parameters, const SurfaceScan& scan,
+    const ProgressCallback& progress)
     : Surface(surface)
     , Parameters(parameters)
+    , ProgressReport(progress)
     , StartNormal(parameters.Normal.normalized())
     , Scan(scan)
     , Radius(std::max({ 3.5 * std::sqrt(scan.NearestDistance2), 3.0 * parameters.RadiusHint,
@@ -424,13 +426,7 @@ private:
     Stop
   };
 
-  void Progress(double value) const
-  {
-    if (this->Parameters.Progress)
-    {
-      this->Parameters.Progress(value);
-    }
-  }
+  void Progress(double value) const { ReportProgress(this->ProgressReport, value); }
   Next Grow()
   {
     this->Radius *= 2.0;
@@ -451,6 +447,7 @@ private:
 
   const TriangleSurface& Surface;
   const PlaneSplitParameters& Parameters;
+  const ProgressCallback& ProgressReport;
   const Point3 StartNormal;
   const SurfaceScan Scan;
   double Radius; // of the patch
@@ -729,7 +726,8 @@ PlaneSplitter::Next PlaneSplitter::AssignSides(PatchTry& attempt) const
 
 } // namespace
 
-PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitParameters& parameters)
+PlaneSplitResult SplitByPlane(
+  const TriangleSurface& surface, const PlaneSplitParameters& parameters, const ProgressCallback& progress)
 {
   const std::string error = CheckInput(surface, parameters);
   if (!error.empty())
@@ -741,11 +739,8 @@ PlaneSplitResult SplitByPlane(const TriangleSurface& surface, const PlaneSplitPa
   {
     return Failure("The plane through Origin misses the surface; move Origin onto the vessel or turn Normal.");
   }
-  if (parameters.Progress)
-  {
-    parameters.Progress(0.1);
-  }
-  return PlaneSplitter(surface, parameters, scan).Run();
+  ReportProgress(progress, 0.1);
+  return PlaneSplitter(surface, parameters, scan, progress).Run();
 }
 
 } // namespace vi

@@ -39,7 +39,6 @@ struct PlaneSplitParameters
   // The vessel radius near Origin when a centerline tells it (0: unknown);
   // only sizes the region searched first.
   double RadiusHint = 0.0;
-  std::function<void(double)> Progress; // 0..1, may be empty
 };
 
 struct PlaneSplitResult : TriangleSurface
@@ -68,7 +67,7 @@ struct PlaneSplitResult : TriangleSurface
 // Requires a triangle surface; every failure is reported in Error with an
 // empty result, never a partial one.
 VIRTUALINTERVENTIONFILTERS_EXPORT PlaneSplitResult SplitByPlane(
-  const TriangleSurface& surface, const PlaneSplitParameters& parameters);
+  const TriangleSurface& surface, const PlaneSplitParameters& parameters, const ProgressCallback& progress = {});
 
 } // namespace vi
 

@@ -107,9 +107,9 @@ void vtkSplitByPlane::EditSurface(vtkPolyData* triangles, vtkPolyData* centerlin
                   "disconnect port 1 to use Normal.");
     return;
   }
-  parameters.Progress = [this](double progress) { this->UpdateProgress(progress); };
 
-  const vi::PlaneSplitResult split = vi::SplitByPlane(vi::ToTriangleSurface(triangles), parameters);
+  const vi::PlaneSplitResult split = vi::SplitByPlane(
+    vi::ToTriangleSurface(triangles), parameters, [this](double progress) { this->UpdateProgress(progress); });
   if (!split.Error.empty())
   {
     vtkErrorMacro(<< split.Error);

@@ -189,14 +189,10 @@ vtkIdType CountTransitionIntersections(const TubularStentResult& result)
 } // namespace
 
 TubularStentResult PlaceTubularStent(
-  const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters)
+  const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters,
+  const ProgressCallback& progressReport)
 {
-  auto progress = [&](double value) {
-    if (parameters.Progress)
-    {
-      parameters.Progress(value);
-    }
-  };
+  auto progress = [&](double value) { ReportProgress(progressReport, value); };
   if (!parameters.ProximalPoint.allFinite() || !parameters.DistalPoint.allFinite() ||
     !std::isfinite(parameters.StentRadius) || !std::isfinite(parameters.TransitionLength))
   {

@@ -22,7 +22,6 @@ struct TubularStentParameters
   Point3 DistalPoint = Point3::Zero(); // either order: the centerline decides which is upstream
   double StentRadius = 0.0;      // <= 0: each end keeps its contour's radius, linear in between
   double TransitionLength = 0.0; // <= 0: one vessel diameter at each end
-  std::function<void(double)> Progress;
 };
 
 // The post-operative surface in the input's index space (see
@@ -47,7 +46,8 @@ struct TubularStentResult : TriangleSurface
 
 // Requires a triangle surface and its centerline paths (inlet to outlets).
 VIRTUALINTERVENTIONFILTERS_EXPORT TubularStentResult PlaceTubularStent(const TriangleSurface& surface,
-  const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters);
+  const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters,
+  const ProgressCallback& progress = {});
 
 } // namespace vi
 

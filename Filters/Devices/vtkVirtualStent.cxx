@@ -29,8 +29,8 @@ void vtkVirtualStent::EditSurface(vtkPolyData* triangles, vtkPolyData* centerlin
   parameters.DistalPoint = vi::Point3(this->DistalPoint[0], this->DistalPoint[1], this->DistalPoint[2]);
   parameters.StentRadius = this->StentRadius;
   parameters.TransitionLength = this->TransitionLength;
-  parameters.Progress = [this](double progress) { this->UpdateProgress(0.2 + 0.7 * progress); };
-  const vi::TubularStentResult stent = vi::PlaceTubularStent(vi::ToTriangleSurface(triangles), paths, parameters);
+  const vi::TubularStentResult stent = vi::PlaceTubularStent(vi::ToTriangleSurface(triangles), paths, parameters,
+    [this](double progress) { this->UpdateProgress(0.2 + 0.7 * progress); });
   if (!stent.Error.empty())
   {
     vtkErrorMacro(<< stent.Error);

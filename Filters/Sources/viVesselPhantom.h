@@ -1,8 +1,6 @@
-// Synthetic vessels as a segmentation gives them: a union of spheres swept
-// along centerline curves, voxelized, extracted with flying edges, lightly
-// smoothed and cut open flat, perpendicular to the centerline, at its ends.
-// The description (curves, radii, openings, landmarks) is separate from the
-// surface construction so that each can be tested on its own.
+// Synthetic vessels as a segmentation gives them: the description (curves,
+// radii, openings, landmarks) of each model, pure geometry. The surface is
+// built from it in viPhantomSurface, so that each can be tested on its own.
 #ifndef viVesselPhantom_h
 #define viVesselPhantom_h
 
@@ -10,13 +8,9 @@
 
 #include "viCenterlineGeometry.h"
 
-#include <vtkSmartPointer.h>
-
 #include <functional>
 #include <string>
 #include <vector>
-
-class vtkPolyData;
 
 namespace vi
 {
@@ -78,18 +72,6 @@ VIRTUALINTERVENTIONFILTERS_EXPORT double DefaultPhantomVoxelSize(const PhantomDe
 // of the largest sphere of the swept union centred at each point.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<CenterlinePath> PhantomCenterlinePaths(
   const PhantomDescription& description);
-
-struct PhantomGeometry
-{
-  vtkSmartPointer<vtkPolyData> Surface;
-  vtkSmartPointer<vtkPolyData> Centerlines;
-  std::string Error; // set, with null outputs, when the surface is not as promised
-};
-
-// Builds the surface and its centerlines; the centerline endpoints are moved
-// onto the centroids of the surface's openings.
-VIRTUALINTERVENTIONFILTERS_EXPORT PhantomGeometry BuildPhantom(const PhantomDescription& description,
-  double voxelSize, const std::function<void(double)>& progress = {});
 
 } // namespace vi
 

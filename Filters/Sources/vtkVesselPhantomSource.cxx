@@ -1,5 +1,6 @@
 #include "vtkVesselPhantomSource.h"
 
+#include "viPhantomSurface.h"
 #include "viVesselPhantom.h"
 
 #include <vtkDoubleArray.h>
@@ -67,8 +68,8 @@ int vtkVesselPhantomSource::RequestData(
     return 1;
   }
 
-  surface->ShallowCopy(geometry.Surface);
-  centerlines->ShallowCopy(geometry.Centerlines);
+  surface->ShallowCopy(vi::ToPolyData(geometry.Surface));
+  centerlines->ShallowCopy(vi::MakeCenterlinePolyData(geometry.Centerlines));
   for (const vi::PhantomLandmark& landmark : description.Landmarks)
   {
     auto array = vtkSmartPointer<vtkDoubleArray>::New();
