@@ -12,6 +12,7 @@ import sys
 import vtk
 
 import virtualintervention as vi
+from pictures import add_caption, add_tube, save_window
 
 
 def render(surface, centerline, path, title):
@@ -44,24 +45,9 @@ def render(surface, centerline, path, title):
     surface_actor.GetProperty().SetOpacity(0.6)
     renderer.AddActor(surface_actor)
 
-    tube = vtk.vtkTubeFilter()
-    tube.SetInputData(centerline)
-    tube.SetRadius(0.004 * surface.GetLength())
-    tube.SetNumberOfSides(12)
-    line_mapper = vtk.vtkPolyDataMapper()
-    line_mapper.SetInputConnection(tube.GetOutputPort())
-    line_mapper.ScalarVisibilityOff()
-    line_actor = vtk.vtkActor()
-    line_actor.SetMapper(line_mapper)
-    line_actor.GetProperty().SetColor(0.1, 0.2, 0.7)
-    renderer.AddActor(line_actor)
+    add_tube(renderer, centerline, 0.004 * surface.GetLength(), (0.1, 0.2, 0.7), sides=12)
 
-    text = vtk.vtkTextActor()
-    text.SetInput(title)
-    text.GetTextProperty().SetFontSize(18)
-    text.GetTextProperty().SetColor(0.1, 0.1, 0.1)
-    text.SetPosition(10, 10)
-    renderer.AddActor2D(text)
+    add_caption(renderer, title)
 
     window = vtk.vtkRenderWindow()
     window.SetOffScreenRendering(1)
@@ -71,14 +57,7 @@ def render(surface, centerline, path, title):
     renderer.GetActiveCamera().Elevation(-60)
     renderer.GetActiveCamera().Zoom(1.1)
     renderer.ResetCameraClippingRange()
-    window.Render()
-    grab = vtk.vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    writer = vtk.vtkPNGWriter()
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.SetFileName(path)
-    writer.Write()
+    save_window(window, path)
 
 
 def check(surface):

@@ -11,6 +11,7 @@ import sys
 import vtk
 
 import virtualintervention as vi
+from pictures import add_caption, add_tube, save_window
 
 
 def read(path):
@@ -40,20 +41,6 @@ def add_surface(renderer, data, color, edges):
     if edges:
         actor.GetProperty().EdgeVisibilityOn()
         actor.GetProperty().SetEdgeColor(0.15, 0.15, 0.15)
-    renderer.AddActor(actor)
-
-
-def add_tube(renderer, line, radius, color):
-    tube = vtk.vtkTubeFilter()
-    tube.SetInputData(line)
-    tube.SetRadius(radius)
-    tube.SetNumberOfSides(10)
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputConnection(tube.GetOutputPort())
-    mapper.ScalarVisibilityOff()
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(color)
     renderer.AddActor(actor)
 
 
@@ -117,21 +104,8 @@ def main():
     closeup.ResetCameraClippingRange()
     for renderer, label in ((overview, "the two parts, pulled apart along the normal"),
                             (closeup, "the contour: vertices moved onto the plane")):
-        text = vtk.vtkTextActor()
-        text.SetInput(label)
-        text.GetTextProperty().SetFontSize(18)
-        text.GetTextProperty().SetColor(0.1, 0.1, 0.1)
-        text.SetPosition(10, 10)
-        renderer.AddActor2D(text)
-
-    window.Render()
-    grab = vtk.vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    writer = vtk.vtkPNGWriter()
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.SetFileName(picture)
-    writer.Write()
+        add_caption(renderer, label)
+    save_window(window, picture)
     print("wrote", picture, "; center", center)
     return 0
 

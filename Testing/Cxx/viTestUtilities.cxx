@@ -1,5 +1,13 @@
 #include "viTestUtilities.h"
 
+#include "viTriangleSurface.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+
 #include <vtkVesselPhantomSource.h>
 
 #include <vtkGenericCell.h>
@@ -75,6 +83,44 @@ WallProbe ProbeWall(vtkStaticCellLocator* locator, vtkPolyData* surface, const d
   const Eigen::Vector3d toPoint =
     Eigen::Vector3d(p[0], p[1], p[2]) - Eigen::Vector3d(closest[0], closest[1], closest[2]);
   return { std::sqrt(distance2), facing * toPoint.dot((b - a).cross(c - a)) < 0.0 };
+}
+
+vi::Point3 PointOf(vtkPolyData* data, vtkIdType id)
+{
+  double p[3];
+  data->GetPoint(id, p);
+  return vi::Point3(p[0], p[1], p[2]);
+}
+
+bool SameBits(const vi::Point3& a, const vi::Point3& b)
+{
+  return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
+}
+
+vi::Point3 Landmark(vtkPolyData* surface, const char* name)
+{
+  double p[3];
+  surface->GetFieldData()->GetArray(name)->GetTuple(0, p);
+  return vi::Point3(p[0], p[1], p[2]);
+}
+
+std::array<vtkIdType, 3> CellPoints(vtkPolyData* data, vtkIdType cell)
+{
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  data->GetPolys()->GetCellAtId(cell, count, ids);
+  return { ids[0], ids[1], ids[2] };
+}
+
+vi::IntegrityReport ExpectOneCleanManifold(vtkPolyData* surface)
+{
+  const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(vi::ToTriangleSurface(surface));
+  EXPECT_EQ(report.NumberOfNonManifoldEdges, 0);
+  EXPECT_EQ(report.NumberOfSelfIntersections, 0);
+  EXPECT_EQ(report.NumberOfDegenerateTriangles, 0);
+  EXPECT_EQ(report.NumberOfConnectedComponents, 1);
+  EXPECT_TRUE(report.IsConsistentlyOriented());
+  return report;
 }
 
 } // namespace vitest

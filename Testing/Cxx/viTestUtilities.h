@@ -2,10 +2,13 @@
 #ifndef viTestUtilities_h
 #define viTestUtilities_h
 
+#include "viMeshIntegrity.h"
 #include "viMessageCapture.h"
+#include "viTypes.h"
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,23 @@ class vtkStaticCellLocator;
 
 namespace vitest
 {
+
+// A point of `data`, as the cores' point type.
+vi::Point3 PointOf(vtkPolyData* data, vtkIdType id);
+
+// Equal to the last bit (untouched vertices keep their coordinates exactly).
+bool SameBits(const vi::Point3& a, const vi::Point3& b);
+
+// A phantom's landmark: the field-data array `name` (ProximalPoint, ...).
+vi::Point3 Landmark(vtkPolyData* surface, const char* name);
+
+// The three point ids of triangle `cell` of `data`'s polygons.
+std::array<vtkIdType, 3> CellPoints(vtkPolyData* data, vtkIdType cell);
+
+// The integrity measures of `surface`, after expecting one connected,
+// consistently oriented 2-manifold without degenerate triangles or
+// self-intersections (openings are the caller's to check).
+vi::IntegrityReport ExpectOneCleanManifold(vtkPolyData* surface);
 
 // A surface from Testing/Data (.vtp or .stl).
 vtkSmartPointer<vtkPolyData> ReadTestSurface(const std::string& fileName);

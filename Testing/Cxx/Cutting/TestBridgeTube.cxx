@@ -43,41 +43,19 @@
 
 namespace
 {
+using vitest::PointOf;
+using vitest::SameBits;
+using vitest::Landmark;
+using vitest::CellPoints;
+
 
 constexpr double Pi = 3.14159265358979323846;
-
-vi::Point3 PointOf(vtkPolyData* data, vtkIdType id)
-{
-  double p[3];
-  data->GetPoint(id, p);
-  return vi::Point3(p[0], p[1], p[2]);
-}
-
-bool SameBits(const vi::Point3& a, const vi::Point3& b)
-{
-  return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
-}
-
-vi::Point3 Landmark(vtkPolyData* surface, const char* name)
-{
-  double p[3];
-  surface->GetFieldData()->GetArray(name)->GetTuple(0, p);
-  return vi::Point3(p[0], p[1], p[2]);
-}
 
 vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* data)
 {
   auto copy = vtkSmartPointer<vtkPolyData>::New();
   copy->DeepCopy(data);
   return copy;
-}
-
-std::array<vtkIdType, 3> CellPoints(vtkPolyData* data, vtkIdType cell)
-{
-  vtkIdType count = 0;
-  const vtkIdType* ids = nullptr;
-  data->GetPolys()->GetCellAtId(cell, count, ids);
-  return { ids[0], ids[1], ids[2] };
 }
 
 vtkSmartPointer<vtkPolyData> Split(vtkPolyData* surface, vtkPolyData* centerlines, const vi::Point3& origin, int part)
@@ -342,12 +320,7 @@ void CheckBridge(const RemovedSegment& removed, vtkPolyData* axis, double endRad
 
   // Watertight: a connected manifold whose only openings are the input's,
   // bit for bit; consistently oriented; no self-intersections.
-  const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(vi::ToTriangleSurface(output));
-  EXPECT_EQ(report.NumberOfNonManifoldEdges, 0);
-  EXPECT_EQ(report.NumberOfSelfIntersections, 0);
-  EXPECT_EQ(report.NumberOfDegenerateTriangles, 0);
-  EXPECT_EQ(report.NumberOfConnectedComponents, 1);
-  EXPECT_TRUE(report.IsConsistentlyOriented());
+  vitest::ExpectOneCleanManifold(output);
   std::set<std::set<vtkIdType>> openings;
   for (const vi::BoundaryLoop& loop : vi::ExtractBoundaryLoops(vi::ToTriangleSurface(input)))
   {

@@ -44,30 +44,15 @@
 
 namespace
 {
+using vitest::PointOf;
+using vitest::SameBits;
+using vitest::Landmark;
+
 
 constexpr double Pi = 3.14159265358979323846;
 // The morph tilts its second plane at most this far from square to the
 // centerline (viTransitionMorph.cxx).
 constexpr double MaximumSecondPlaneTilt = 20.0 * Pi / 180.0;
-
-vi::Point3 PointOf(vtkPolyData* data, vtkIdType id)
-{
-  double p[3];
-  data->GetPoint(id, p);
-  return vi::Point3(p[0], p[1], p[2]);
-}
-
-bool SameBits(const vi::Point3& a, const vi::Point3& b)
-{
-  return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
-}
-
-vi::Point3 Landmark(vtkPolyData* surface, const char* name)
-{
-  double p[3];
-  surface->GetFieldData()->GetArray(name)->GetTuple(0, p);
-  return vi::Point3(p[0], p[1], p[2]);
-}
 
 // The surface with a point and a cell array whose values say which input
 // element they belong to, so that a pass-through can be checked exactly.

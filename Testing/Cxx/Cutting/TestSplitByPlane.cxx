@@ -37,23 +37,11 @@
 
 namespace
 {
+using vitest::PointOf;
+using vitest::CellPoints;
+
 
 constexpr double Pi = 3.14159265358979323846;
-
-vi::Point3 PointOf(vtkPolyData* data, vtkIdType id)
-{
-  double p[3];
-  data->GetPoint(id, p);
-  return vi::Point3(p[0], p[1], p[2]);
-}
-
-std::array<vtkIdType, 3> CellPoints(vtkPolyData* data, vtkIdType cell)
-{
-  vtkIdType count = 0;
-  const vtkIdType* ids = nullptr;
-  data->GetPolys()->GetCellAtId(cell, count, ids);
-  return { ids[0], ids[1], ids[2] };
-}
 
 vi::Point3 CellNormal(vtkPolyData* data, const std::array<vtkIdType, 3>& ids)
 {

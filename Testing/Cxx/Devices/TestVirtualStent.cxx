@@ -36,6 +36,10 @@
 
 namespace
 {
+using vitest::PointOf;
+using vitest::SameBits;
+using vitest::Landmark;
+
 
 constexpr double Pi = 3.14159265358979323846;
 
@@ -48,13 +52,6 @@ struct StentCase
   double StentRadius = 0.0;
   double TransitionLength = 0.0;
 };
-
-vi::Point3 Landmark(vtkPolyData* surface, const char* name)
-{
-  double p[3];
-  surface->GetFieldData()->GetArray(name)->GetTuple(0, p);
-  return vi::Point3(p[0], p[1], p[2]);
-}
 
 StentCase PhantomCase(int model, double stentRadius = 0.0)
 {
@@ -120,18 +117,6 @@ StentCase RealCase(const std::string& name)
   c.Distal = vi::LocateAbscissa(paths[0].Points, arc, to * parting).Point;
   std::cout << name << ": paths part at " << parting << " of " << arc.back() << "\n";
   return c;
-}
-
-vi::Point3 PointOf(vtkPolyData* data, vtkIdType id)
-{
-  double p[3];
-  data->GetPoint(id, p);
-  return vi::Point3(p[0], p[1], p[2]);
-}
-
-bool SameBits(const vi::Point3& a, const vi::Point3& b)
-{
-  return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
 }
 
 double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& c)
@@ -208,12 +193,7 @@ Checked RunAndCheck(const StentCase& c)
   checked.Output = output;
 
   // One connected, watertight-where-the-input-was manifold.
-  const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(vi::ToTriangleSurface(output));
-  EXPECT_EQ(report.NumberOfNonManifoldEdges, 0);
-  EXPECT_EQ(report.NumberOfSelfIntersections, 0);
-  EXPECT_EQ(report.NumberOfDegenerateTriangles, 0);
-  EXPECT_EQ(report.NumberOfConnectedComponents, 1);
-  EXPECT_TRUE(report.IsConsistentlyOriented());
+  vitest::ExpectOneCleanManifold(output);
   const std::vector<vi::BoundaryLoop> inputLoops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(c.Surface));
   const std::vector<vi::BoundaryLoop> outputLoops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(output));
   EXPECT_EQ(outputLoops.size(), inputLoops.size());
