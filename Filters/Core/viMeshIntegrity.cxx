@@ -19,21 +19,21 @@ namespace
 {
 using Point = Kernel::Point_3;
 
+// The surface's triangles (not copied) over its points as CGAL's.
 struct TriangleSoup
 {
   std::vector<Point> Points;
-  std::vector<Triangle> Triangles;
+  const std::vector<Triangle>& Triangles;
 };
 
 TriangleSoup ReadTriangles(const TriangleSurface& surface)
 {
-  TriangleSoup soup;
+  TriangleSoup soup{ {}, surface.Triangles };
   soup.Points.reserve(surface.Points.size());
   for (const Point3& p : surface.Points)
   {
     soup.Points.push_back(ToCgal(p));
   }
-  soup.Triangles = surface.Triangles;
   return soup;
 }
 
