@@ -13,8 +13,8 @@ set(Core_headers viCgalKernel.h viConventions.h viDisjointSets.h viIndexedHeap.h
 
 set(Centerlines_classes vtkVesselCenterline)
 set(Centerlines_cores
-  viCenterlineExtraction viCenterlinePaths viCenterlines viCubicBSpline viDistanceTransform viFastMarching
-  viVoxelModel)
+  viCenterlineExtraction viCenterlineInput viCenterlinePaths viCenterlines viCubicBSpline viDistanceTransform
+  viFastMarching viVoxelModel)
 set(Centerlines_headers)
 
 set(Cutting_classes vtkBridgeTube vtkMorphTransition vtkSplitByPlane)

@@ -22,12 +22,6 @@ namespace vi
 // a warning when other polygons had to be triangulated.
 vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPolyData* input);
 
-// The paths of the centerline on a filter's optional port, or, when nothing
-// is connected there, the ones ComputeCenterlines (the core behind
-// vtkVesselCenterline) computes for `surface`.
-// Empty after one error sentence on `filter`.
-std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPolyData* surface, vtkPolyData* centerline);
-
 // The boundary loops of `triangles` (`surface` read by ToTriangleSurface)
 // whose vertices the point array CutContour marks (the cuts
 // vtkSplitByPlane made), each ordered as its triangles run (they use the

@@ -1,6 +1,7 @@
 #include "vtkMorphTransition.h"
 #include "viCenterlineGeometry.h"
 
+#include "viCenterlineInput.h"
 #include "viFilterInput.h"
 #include "viTransitionMorph.h"
 #include "viTriangleSurface.h"

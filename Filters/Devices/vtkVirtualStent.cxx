@@ -1,5 +1,6 @@
 #include "vtkVirtualStent.h"
 
+#include "viCenterlineInput.h"
 #include "viFilterInput.h"
 #include "viTubularStent.h"
 
