@@ -142,21 +142,89 @@ TransitionResult MorphTransition(
       }
     }
   }
-  if (nearest < 0)
+  SectionNormal second;
+  second.Area = std::numeric_limits<double>::infinity();
+  if (nearest >= 0)
   {
-    return Failure("The part has no wall where the transition should end; change TransitionLength.");
+    second = MinimizeSectionArea(points, triangles, nearest, tangent, MaximumSecondPlaneTilt);
   }
-  const SectionNormal second = MinimizeSectionArea(points, triangles, nearest, tangent, MaximumSecondPlaneTilt);
+  // A lofted mesh (rings of vertices along the vessel, several contour
+  // edges apart) may have no vertex that close to the plane, or only the
+  // cut contour's, through which no section crosses the vessel: the plane
+  // at c2 crosses only the long edges between two rings. Then the search
+  // starts from a vertex of a crossed triangle off the boundary, the one
+  // nearest to c2, and the plane it finds is moved back along its normal to
+  // pass through c2: the morph needs a plane, not a vertex on it.
+  const bool throughSection = !std::isfinite(second.Area);
+  if (throughSection)
+  {
+    nearest = -1;
+    nearest2 = std::numeric_limits<double>::infinity();
+    for (const Triangle& tri : triangles)
+    {
+      double below = std::numeric_limits<double>::infinity(), above = -below;
+      for (vtkIdType v : tri)
+      {
+        const double height = tangent.dot(points[v] - atSecond.Point);
+        below = std::min(below, height);
+        above = std::max(above, height);
+      }
+      if (!(below < 0.0 && above >= 0.0))
+      {
+        continue;
+      }
+      for (vtkIdType v : tri)
+      {
+        const double d2 = (points[v] - atSecond.Point).squaredNorm();
+        if (d2 < nearest2 && !OnBoundary(v, stars, triangles))
+        {
+          nearest2 = d2;
+          nearest = v;
+        }
+      }
+    }
+    if (nearest < 0)
+    {
+      std::ostringstream message;
+      message << "The plane where the transition should end (" << length
+              << " along the centerline from the cut) misses the part's wall; shorten TransitionLength or move "
+                 "the cut away from the opening.";
+      return Failure(message.str());
+    }
+    second = MinimizeSectionArea(points, triangles, nearest, tangent, MaximumSecondPlaneTilt);
+  }
   if (!std::isfinite(second.Area))
   {
-    return Failure("No plane across the vessel was found where the transition ends; change TransitionLength.");
+    std::ostringstream message;
+    message << "No plane across the vessel was found where the transition ends (" << length
+            << " along the centerline from the cut: its section there is not one loop around the vessel, as "
+               "near a branch or an opening); shorten TransitionLength or move the cut away from the branch or "
+               "opening.";
+    return Failure(message.str());
   }
   Point3 secondNormal = second.Normal;
   if (secondNormal.dot(tangent) < 0.0)
   {
     secondNormal = -secondNormal;
   }
-  const Point3 secondPoint = points[nearest];
+  Point3 secondPoint = throughSection ? atSecond.Point : points[nearest];
+  if (parameters.PointsBeforeCut)
+  {
+    const std::vector<Point3>& before = *parameters.PointsBeforeCut;
+    double farthest = -std::numeric_limits<double>::infinity();
+    for (vtkIdType v : contour)
+    {
+      if (v < static_cast<vtkIdType>(before.size()))
+      {
+        farthest = std::max(farthest, secondNormal.dot(before[v] - secondPoint));
+      }
+    }
+    if (farthest >= 0.0)
+    {
+      // A margin far below any edge, so that the vertex is strictly before.
+      secondPoint += (farthest + 1e-9 * contourRadius) * secondNormal;
+    }
+  }
 
   // The transition: every vertex reached from the contour before plane 2.
   std::vector<char> state(points.size(), 0); // 1 contour, 2 transition

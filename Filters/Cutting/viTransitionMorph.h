@@ -22,6 +22,14 @@ struct TransitionParameters
   std::vector<Point3> Centerline;
   double Radius = 0.0;           // <= 0: the contour's mean distance from its centroid
   double TransitionLength = 0.0; // along the centerline; <= 0: one vessel diameter (twice that distance)
+  // Where the vertices were before the cut moved some of them onto plane 1
+  // (the points of the surface that was split; lower ids are the same
+  // vertices), or null. The cut moves a contour vertex by up to half an
+  // edge, which on a lofted mesh (long edges along the vessel) can be more
+  // than a short TransitionLength: plane 2 is then moved on, along its
+  // normal, just beyond every such vertex, so that nothing that was on or
+  // beyond plane 2 moves.
+  const std::vector<Point3>* PointsBeforeCut = nullptr;
 };
 
 struct TransitionResult
@@ -31,7 +39,9 @@ struct TransitionResult
   Point3 FirstNormal = Point3::UnitZ(); // into the part
   double Radius = 0.0;
   double TransitionLength = 0.0; // as used
-  Point3 SecondPoint = Point3::Zero(); // a vertex on plane 2
+  // A point on plane 2: a wall vertex, or c2 where no vertex lies within a
+  // contour edge of the section there (a lofted mesh).
+  Point3 SecondPoint = Point3::Zero();
   Point3 SecondNormal = Point3::UnitZ(); // into the part
   std::vector<vtkIdType> Moved;        // the contour's vertices and every vertex blended
 };

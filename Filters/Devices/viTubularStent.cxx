@@ -294,6 +294,7 @@ TubularStentResult PlaceTubularStent(
   morph.Contour = first.Contour;
   morph.Centerline = PathFrom(path.Points, proximal.Abscissa, false);
   morph.TransitionLength = parameters.TransitionLength;
+  morph.PointsBeforeCut = &surface.Points;
   const TransitionResult upstreamMorph = MorphTransition(points, upstream.Triangles, morph);
   if (!upstreamMorph.Error.empty())
   {

@@ -67,6 +67,7 @@ vi_add_tests(Centerlines
 vi_add_tests(Cutting
   SOURCES Cutting/TestSplitByPlane.cxx Cutting/TestMorphTransition.cxx Cutting/TestBridgeTube.cxx
           Cutting/TestRingStitch.cxx Cutting/TestSectionTrace.cxx Cutting/TestSurfacePatch.cxx
+          Cutting/TestLoftedTransition.cxx
   SLOW "*ThreeHundredRandomCuts*"
   REAL_DATA "*Real*")
 vi_add_tests(Devices
