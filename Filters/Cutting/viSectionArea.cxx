@@ -169,16 +169,28 @@ SectionNormal OptimizeSectionNormal(
   const SurfacePatch& patch, vtkIdType planePoint, const Point3& start, double maximumTilt)
 {
   SectionAreaFunction area(patch, planePoint, start, maximumTilt);
+  // The optimizer stops at |gradient| <= tolerance (1 + |area|), whose 1 is
+  // absolute: on a model in metres (areas 1e-6 of mm^2 ones, and less) it
+  // stopped at the start. Areas in units of the starting section's make the
+  // test tolerance (start + |area|), the same in any unit; half the
+  // tolerance keeps it where it was for sections of some mm^2 and more.
+  Eigen::VectorXd startGradient;
+  const double startArea = area(Eigen::VectorXd::Zero(2), startGradient);
+  const double unit = std::isfinite(startArea) && startArea > 0.0 ? startArea : 1.0;
   ConjugateGradientOptions options;
   options.InitialStep = 0.05; // radians of tilt
-  options.GradientTolerance = 1e-9;
+  options.GradientTolerance = 0.5e-9;
   const ConjugateGradientResult minimum = MinimizeHagerZhang(
-    [&](const Eigen::VectorXd& u, Eigen::VectorXd& gradient) { return area(u, gradient); }, Eigen::VectorXd::Zero(2),
-    options);
+    [&](const Eigen::VectorXd& u, Eigen::VectorXd& gradient) {
+      const double value = area(u, gradient) / unit;
+      gradient /= unit;
+      return value;
+    },
+    Eigen::VectorXd::Zero(2), options);
   SectionNormal result;
   result.Normal = area.NormalAt(minimum.X);
-  result.InitialArea = minimum.InitialValue;
-  result.Area = minimum.Value;
+  result.InitialArea = minimum.InitialValue * unit;
+  result.Area = minimum.Value * unit;
   result.Iterations = minimum.Iterations;
   return result;
 }
