@@ -25,18 +25,18 @@ echo "== C++ tests (ASan with leak detection, UBSan)"
 # ctest, not the test executables directly: gtest_discover_tests' list of
 # tests, labels and timeouts as in the ordinary build.
 ASAN_OPTIONS="detect_leaks=1" \
-  ctest --test-dir "$VI_SANITIZE_BUILD_DIR" -E '^Python\.' --output-on-failure -j "$VI_JOBS" \
-  --output-log "$log_dir/cxx.log" || status=1
+  ctest --test-dir "$VI_SANITIZE_BUILD_DIR" -E '^Python\.' --output-on-failure -j "$VI_JOBS" || status=1
+# LastTest.log holds every test's output, also that of the tests that passed.
+cp "$VI_SANITIZE_BUILD_DIR/Testing/Temporary/LastTest.log" "$log_dir/cxx.log"
 
 echo "== Python tests (ASan runtime preloaded into the interpreter)"
 # The wrapped module is instrumented but python3 is not: the ASan runtime
 # has to be loaded first, and the interpreter's deliberate leaks (interned
 # objects, module state kept until exit) are not ours to report.
 LD_PRELOAD="$(gcc -print-file-name=libasan.so)" ASAN_OPTIONS="detect_leaks=0" \
-  ctest --test-dir "$VI_SANITIZE_BUILD_DIR" -R '^Python\.' --output-on-failure \
-  --output-log "$log_dir/python.log" || status=1
+  ctest --test-dir "$VI_SANITIZE_BUILD_DIR" -R '^Python\.' --output-on-failure || status=1
+cp "$VI_SANITIZE_BUILD_DIR/Testing/Temporary/LastTest.log" "$log_dir/python.log"
 
-# ctest's logs hold the output of passing tests too.
 pattern='ERROR: AddressSanitizer|ERROR: LeakSanitizer|runtime error:'
 reports="$(cat "$log_dir"/*.log | grep -cE "$pattern" || true)"
 echo
