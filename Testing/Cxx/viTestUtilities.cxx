@@ -1,5 +1,7 @@
 #include "viTestUtilities.h"
 
+#include "viBoundaryLoops.h"
+#include "viConventions.h"
 #include "viTriangleSurface.h"
 
 #include <gtest/gtest.h>
@@ -8,9 +10,12 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 
+#include <vtkSplitByPlane.h>
 #include <vtkVesselPhantomSource.h>
 
 #include <vtkGenericCell.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPointData.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkPolyData.h>
@@ -21,6 +26,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <set>
 
 
 namespace vitest
@@ -121,6 +127,65 @@ vi::IntegrityReport ExpectOneCleanManifold(vtkPolyData* surface)
   EXPECT_EQ(report.NumberOfConnectedComponents, 1);
   EXPECT_TRUE(report.IsConsistentlyOriented());
   return report;
+}
+
+vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* data)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(data);
+  return copy;
+}
+
+vtkSmartPointer<vtkPolyData> Split(vtkPolyData* surface, vtkPolyData* centerlines, const vi::Point3& origin, int part)
+{
+  vtkNew<vtkSplitByPlane> split;
+  split->SetInputData(surface);
+  split->SetCenterlineData(centerlines);
+  split->SetOrigin(origin.data());
+  split->Update();
+  return Copy(split->GetOutput(part));
+}
+
+double PartingAbscissa(const std::vector<vi::CenterlinePath>& paths)
+{
+  const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
+  for (std::size_t k = 0; k < paths[0].Points.size(); ++k)
+  {
+    if (vi::ClosestPointOnPolyline(paths[1].Points, paths[0].Points[k]).Distance > paths[0].Radii[k])
+    {
+      return arc[k];
+    }
+  }
+  return arc.back();
+}
+
+void ExpectOpeningsKept(vtkPolyData* input, vtkPolyData* output)
+{
+  const std::vector<vi::BoundaryLoop> inputLoops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(input));
+  const std::vector<vi::BoundaryLoop> outputLoops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(output));
+  EXPECT_EQ(outputLoops.size(), inputLoops.size());
+  auto* originalIds = vtkIdTypeArray::SafeDownCast(output->GetPointData()->GetArray(vi::OriginalPointIdsArray));
+  ASSERT_NE(originalIds, nullptr);
+  std::set<std::set<vtkIdType>> inputLoopSets;
+  for (const vi::BoundaryLoop& loop : inputLoops)
+  {
+    inputLoopSets.insert(std::set<vtkIdType>(loop.PointIds.begin(), loop.PointIds.end()));
+  }
+  for (const vi::BoundaryLoop& loop : outputLoops)
+  {
+    std::set<vtkIdType> originals;
+    for (vtkIdType v : loop.PointIds)
+    {
+      const vtkIdType original = originalIds->GetValue(v);
+      originals.insert(original);
+      EXPECT_GE(original, 0);
+      if (original >= 0)
+      {
+        EXPECT_TRUE(SameBits(PointOf(output, v), PointOf(input, original)));
+      }
+    }
+    EXPECT_TRUE(inputLoopSets.count(originals)) << "an opening changed";
+  }
 }
 
 } // namespace vitest

@@ -2,6 +2,7 @@
 #ifndef viTestUtilities_h
 #define viTestUtilities_h
 
+#include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
 #include "viMessageCapture.h"
 #include "viTypes.h"
@@ -35,6 +36,22 @@ std::array<vtkIdType, 3> CellPoints(vtkPolyData* data, vtkIdType cell);
 // consistently oriented 2-manifold without degenerate triangles or
 // self-intersections (openings are the caller's to check).
 vi::IntegrityReport ExpectOneCleanManifold(vtkPolyData* surface);
+
+// Expects the boundary loops of `output` to be those of `input`: as many,
+// each made of input points (vtkOriginalPointIds) at their coordinates bit
+// for bit, forming one of the input's loops.
+void ExpectOpeningsKept(vtkPolyData* input, vtkPolyData* output);
+
+// A deep copy, so that a filter's output outlives the filter.
+vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* data);
+
+// Part `part` (0 behind, 1 in front) of vtkSplitByPlane at `origin`, the
+// normal from `centerlines`.
+vtkSmartPointer<vtkPolyData> Split(vtkPolyData* surface, vtkPolyData* centerlines, const vi::Point3& origin, int part);
+
+// The abscissa along paths[0] where paths[1] leaves it by more than the
+// local radius (where two branches part), or the path's end.
+double PartingAbscissa(const std::vector<vi::CenterlinePath>& paths);
 
 // A surface from Testing/Data (.vtp or .stl).
 vtkSmartPointer<vtkPolyData> ReadTestSurface(const std::string& fileName);

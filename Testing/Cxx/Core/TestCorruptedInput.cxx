@@ -52,6 +52,8 @@
 
 namespace
 {
+using vitest::Copy;
+using vitest::Split;
 using vitest::PointOf;
 
 // No filter may take longer on any of these inputs; the slowest clean run
@@ -90,13 +92,6 @@ private:
   bool Finished = false;
   std::thread Watchdog; // last: starts once the members it reads exist
 };
-
-vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* data)
-{
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->DeepCopy(data);
-  return copy;
-}
 
 // A triangle surface taken apart for editing: every point and triangle
 // remembers which input point or cell its data come from, so that the
@@ -436,16 +431,6 @@ struct Model
   vtkSmartPointer<vtkPolyData> RemovedSegment;
 };
 
-vtkSmartPointer<vtkPolyData> Split(vtkPolyData* surface, vtkPolyData* centerlines, const vi::Point3& origin, int part)
-{
-  vtkNew<vtkSplitByPlane> split;
-  split->SetInputData(surface);
-  split->SetCenterlineData(centerlines);
-  split->SetOrigin(origin.data());
-  split->Update();
-  return Copy(split->GetOutput(part));
-}
-
 Model MakeModel(const std::string& name)
 {
   Model model;
@@ -462,15 +447,7 @@ Model MakeModel(const std::string& name)
     // The infrarenal stent of TestVirtualStent: between 0.3 and 0.65 of
     // the way from the inlet to where the iliac paths part.
     const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
-    double parting = arc.back();
-    for (std::size_t k = 0; k < paths[0].Points.size(); ++k)
-    {
-      if (vi::ClosestPointOnPolyline(paths[1].Points, paths[0].Points[k]).Distance > paths[0].Radii[k])
-      {
-        parting = arc[k];
-        break;
-      }
-    }
+    const double parting = vitest::PartingAbscissa(paths);
     model.Proximal = vi::LocateAbscissa(paths[0].Points, arc, 0.3 * parting).Point;
     model.Distal = vi::LocateAbscissa(paths[0].Points, arc, 0.65 * parting).Point;
     model.TransitionLength = 7.0;

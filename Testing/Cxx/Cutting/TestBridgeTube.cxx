@@ -43,6 +43,8 @@
 
 namespace
 {
+using vitest::Copy;
+using vitest::Split;
 using vitest::PointOf;
 using vitest::SameBits;
 using vitest::Landmark;
@@ -50,23 +52,6 @@ using vitest::CellPoints;
 
 
 constexpr double Pi = 3.14159265358979323846;
-
-vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* data)
-{
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->DeepCopy(data);
-  return copy;
-}
-
-vtkSmartPointer<vtkPolyData> Split(vtkPolyData* surface, vtkPolyData* centerlines, const vi::Point3& origin, int part)
-{
-  vtkNew<vtkSplitByPlane> split;
-  split->SetInputData(surface);
-  split->SetCenterlineData(centerlines);
-  split->SetOrigin(origin.data());
-  split->Update();
-  return Copy(split->GetOutput(part));
-}
 
 vtkSmartPointer<vtkPolyData> Morph(vtkPolyData* part, vtkPolyData* centerlines)
 {

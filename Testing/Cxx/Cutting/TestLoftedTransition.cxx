@@ -177,28 +177,9 @@ void CheckStent(const LoftedVessel& vessel, double aspect, double transitionLeng
   // One connected manifold without self-intersections whose openings are
   // the input's, bit for bit.
   vitest::ExpectOneCleanManifold(output);
-  const std::vector<vi::BoundaryLoop> inputLoops = vi::ExtractBoundaryLoops(input);
-  const std::vector<vi::BoundaryLoop> outputLoops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(output));
-  EXPECT_EQ(outputLoops.size(), inputLoops.size());
   auto* originalIds = vtkIdTypeArray::SafeDownCast(output->GetPointData()->GetArray("vtkOriginalPointIds"));
   ASSERT_NE(originalIds, nullptr);
-  std::set<std::set<vtkIdType>> inputLoopSets;
-  for (const vi::BoundaryLoop& loop : inputLoops)
-  {
-    inputLoopSets.insert(std::set<vtkIdType>(loop.PointIds.begin(), loop.PointIds.end()));
-  }
-  for (const vi::BoundaryLoop& loop : outputLoops)
-  {
-    std::set<vtkIdType> originals;
-    for (vtkIdType v : loop.PointIds)
-    {
-      const vtkIdType original = originalIds->GetValue(v);
-      originals.insert(original);
-      ASSERT_GE(original, 0);
-      EXPECT_TRUE(SameBits(PointOf(output, v), PointOf(surface, original)));
-    }
-    EXPECT_TRUE(inputLoopSets.count(originals)) << "an opening changed";
-  }
+  vitest::ExpectOpeningsKept(surface, output);
 
   // Outside the transitions every vertex bit for bit; none on or beyond a
   // plane 2 moved.
@@ -267,21 +248,27 @@ void ExpectNoFailures(const std::vector<std::string>& failures)
   EXPECT_TRUE(failures.empty()) << failures.size() << " cases failed:" << all.str();
 }
 
-} // namespace
-
-TEST(LoftedTransition, StentOnAStraightLoftedTubeForEveryTransitionLength)
+// The stent between the two abscissas at every loft aspect and transition
+// length, every failure reported at once.
+void CheckStentForEveryAspectAndLength(const LoftedVessel& vessel, double proximal, double distal)
 {
-  const LoftedVessel vessel;
   std::vector<std::string> failures;
   for (double aspect : LoftAspects)
   {
     for (double length : TransitionLengths)
     {
-      // Cuts between rings, at no multiple of either axial spacing.
-      CheckStent(vessel, aspect, length, 22.3, 37.9, failures);
+      CheckStent(vessel, aspect, length, proximal, distal, failures);
     }
   }
   ExpectNoFailures(failures);
+}
+
+} // namespace
+
+TEST(LoftedTransition, StentOnAStraightLoftedTubeForEveryTransitionLength)
+{
+  // Cuts between rings, at no multiple of either axial spacing.
+  CheckStentForEveryAspectAndLength(LoftedVessel{}, 22.3, 37.9);
 }
 
 TEST(LoftedTransition, StentAcrossANarrowingOfACurvedLoftedTubeForEveryTransitionLength)
@@ -289,15 +276,7 @@ TEST(LoftedTransition, StentAcrossANarrowingOfACurvedLoftedTubeForEveryTransitio
   LoftedVessel vessel;
   vessel.BendRadius = 40.0;
   vessel.NarrowingDepth = 0.4;
-  std::vector<std::string> failures;
-  for (double aspect : LoftAspects)
-  {
-    for (double length : TransitionLengths)
-    {
-      CheckStent(vessel, aspect, length, 21.7, 38.4, failures);
-    }
-  }
-  ExpectNoFailures(failures);
+  CheckStentForEveryAspectAndLength(vessel, 21.7, 38.4);
 }
 
 TEST(LoftedTransition, VirtualStentFilterWithAVmtkCenterline)

@@ -443,15 +443,7 @@ TEST(MorphTransition, RealAbdominalAortaInfrarenalCut)
   ASSERT_GE(paths.size(), 2u);
   // A third of the way from the inlet to where the iliac paths part.
   const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
-  double parting = arc.back();
-  for (std::size_t k = 0; k < paths[0].Points.size(); ++k)
-  {
-    if (vi::ClosestPointOnPolyline(paths[1].Points, paths[0].Points[k]).Distance > paths[0].Radii[k])
-    {
-      parting = arc[k];
-      break;
-    }
-  }
+  const double parting = vitest::PartingAbscissa(paths);
   const vi::Point3 origin = vi::LocateAbscissa(paths[0].Points, arc, 0.35 * parting).Point;
   const SplitParts split = SplitAt(surface, centerline->GetOutput(), origin);
   for (int part : { 0, 1 })

@@ -36,6 +36,7 @@
 
 namespace
 {
+using vitest::PartingAbscissa;
 using vitest::PointOf;
 using vitest::SameBits;
 using vitest::Landmark;
@@ -73,19 +74,6 @@ StentCase PhantomCase(int model, double stentRadius = 0.0)
 
 // Where the first two paths part: the first point of path 0 more than a
 // radius from path 1.
-double PartingAbscissa(const std::vector<vi::CenterlinePath>& paths)
-{
-  const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
-  for (std::size_t k = 0; k < paths[0].Points.size(); ++k)
-  {
-    if (vi::ClosestPointOnPolyline(paths[1].Points, paths[0].Points[k]).Distance > paths[0].Radii[k])
-    {
-      return arc[k];
-    }
-  }
-  return arc.back();
-}
-
 StentCase RealCase(const std::string& name)
 {
   StentCase c;
@@ -194,30 +182,8 @@ Checked RunAndCheck(const StentCase& c)
 
   // One connected, watertight-where-the-input-was manifold.
   vitest::ExpectOneCleanManifold(output);
-  const std::vector<vi::BoundaryLoop> inputLoops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(c.Surface));
-  const std::vector<vi::BoundaryLoop> outputLoops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(output));
-  EXPECT_EQ(outputLoops.size(), inputLoops.size());
+  vitest::ExpectOpeningsKept(c.Surface, output);
   auto* originalIds = vtkIdTypeArray::SafeDownCast(output->GetPointData()->GetArray("vtkOriginalPointIds"));
-  std::set<std::set<vtkIdType>> inputLoopSets;
-  for (const vi::BoundaryLoop& loop : inputLoops)
-  {
-    inputLoopSets.insert(std::set<vtkIdType>(loop.PointIds.begin(), loop.PointIds.end()));
-  }
-  for (const vi::BoundaryLoop& loop : outputLoops)
-  {
-    std::set<vtkIdType> originals;
-    for (vtkIdType v : loop.PointIds)
-    {
-      const vtkIdType original = originalIds->GetValue(v);
-      originals.insert(original);
-      EXPECT_GE(original, 0);
-      if (original >= 0)
-      {
-        EXPECT_TRUE(SameBits(PointOf(output, v), PointOf(c.Surface, original)));
-      }
-    }
-    EXPECT_TRUE(inputLoopSets.count(originals)) << "an opening changed";
-  }
 
   // Outside the transitions and the device, every vertex bit for bit; no
   // transition vertex was on or beyond its plane 2.
