@@ -10,7 +10,8 @@
 namespace vi
 {
 
-std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPolyData* surface, vtkPolyData* centerline)
+std::vector<CenterlinePath> CenterlinePathsOrError(
+  vtkAlgorithm* filter, vtkPolyData* surface, const TriangleSurface& triangles, vtkPolyData* centerline)
 {
   if (centerline && centerline->GetNumberOfPoints() > 0)
   {
@@ -26,7 +27,7 @@ std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPoly
   const std::optional<std::vector<int>> faceIds = ReadModelFaceIds(surface);
   CenterlineOptions options;
   options.ModelFaceIds = faceIds ? &*faceIds : nullptr;
-  Centerlines computed = ComputeCenterlines(ToTriangleSurface(surface), options);
+  Centerlines computed = ComputeCenterlines(triangles, options);
   if (computed.Paths.empty())
   {
     vtkErrorWithObjectMacro(

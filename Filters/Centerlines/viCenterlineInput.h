@@ -5,6 +5,7 @@
 #define viCenterlineInput_h
 
 #include "viCenterlineGeometry.h"
+#include "viTriangleSurface.h"
 
 #include <vector>
 
@@ -17,8 +18,11 @@ namespace vi
 // The paths of the centerline on a filter's optional port, or, when nothing
 // is connected there, the ones ComputeCenterlines (the core behind
 // vtkVesselCenterline) computes for `surface`.
-// Empty after one error sentence on `filter`.
-std::vector<CenterlinePath> CenterlinePathsOrError(vtkAlgorithm* filter, vtkPolyData* surface, vtkPolyData* centerline);
+// `triangles` is `surface` read by ToTriangleSurface (read once by the
+// caller); `surface` gives the cap labels. Empty after one error sentence
+// on `filter`.
+std::vector<CenterlinePath> CenterlinePathsOrError(
+  vtkAlgorithm* filter, vtkPolyData* surface, const TriangleSurface& triangles, vtkPolyData* centerline);
 
 } // namespace vi
 

@@ -58,15 +58,8 @@ std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface, const T
   return contours;
 }
 
-vtkSmartPointer<vtkPolyData> MakeEditedSurface(
-  vtkPolyData* input, const TriangleSurface& surface, const std::vector<unsigned char>& region)
+namespace
 {
-  vtkSmartPointer<vtkPolyData> result =
-    MakeSurfacePart(input, surface, std::vector<char>(surface.Triangles.size(), 1));
-  MarkInterventionRegion(result, region);
-  return result;
-}
-
 void MarkInterventionRegion(vtkPolyData* surface, const std::vector<unsigned char>& region)
 {
   vtkCellData* cells = surface->GetCellData();
@@ -88,6 +81,16 @@ void MarkInterventionRegion(vtkPolyData* surface, const std::vector<unsigned cha
       array->SetValue(static_cast<vtkIdType>(t), region[t]);
     }
   }
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData> MakeEditedSurface(
+  vtkPolyData* input, const TriangleSurface& surface, const std::vector<unsigned char>& region)
+{
+  vtkSmartPointer<vtkPolyData> result =
+    MakeSurfacePart(input, surface, std::vector<char>(surface.Triangles.size(), 1));
+  MarkInterventionRegion(result, region);
+  return result;
 }
 
 } // namespace vi

@@ -29,14 +29,12 @@ vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPol
 std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface, const TriangleSurface& triangles);
 
 // The whole edited surface as vtkPolyData (MakeSurfacePart of every
-// triangle), its cells marked with `region` by MarkInterventionRegion.
+// triangle), its cells marked with `region` in the cell array
+// InterventionRegion where `region` is not 0, keeping values the array had
+// (passed through from an earlier filter) elsewhere.
 vtkSmartPointer<vtkPolyData> MakeEditedSurface(
   vtkPolyData* input, const TriangleSurface& surface, const std::vector<unsigned char>& region);
 
-// Sets the cell array `InterventionRegion` of `surface` to `region` where
-// that is not 0, keeping values the array had (passed through from an
-// earlier filter) elsewhere, and creating it when absent.
-void MarkInterventionRegion(vtkPolyData* surface, const std::vector<unsigned char>& region);
 
 } // namespace vi
 

@@ -42,7 +42,7 @@ void vtkMorphTransition::EditSurface(
     vtkErrorMacro("TransitionLength must be 0 (one vessel diameter) or positive, and Radius finite.");
     return;
   }
-  const std::vector<vi::CenterlinePath> paths = vi::CenterlinePathsOrError(this, triangles, centerline);
+  const std::vector<vi::CenterlinePath> paths = vi::CenterlinePathsOrError(this, triangles, surface, centerline);
   if (paths.empty())
   {
     return;

@@ -19,7 +19,8 @@ vtkVirtualStent::vtkVirtualStent()
 
 void vtkVirtualStent::EditSurface(vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
 {
-  const std::vector<vi::CenterlinePath> paths = vi::CenterlinePathsOrError(this, triangles, centerline);
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(triangles);
+  const std::vector<vi::CenterlinePath> paths = vi::CenterlinePathsOrError(this, triangles, surface, centerline);
   if (paths.empty())
   {
     return;
@@ -30,7 +31,7 @@ void vtkVirtualStent::EditSurface(vtkPolyData* triangles, vtkPolyData* centerlin
   parameters.DistalPoint = vi::Point3(this->DistalPoint[0], this->DistalPoint[1], this->DistalPoint[2]);
   parameters.StentRadius = this->StentRadius;
   parameters.TransitionLength = this->TransitionLength;
-  const vi::TubularStentResult stent = vi::PlaceTubularStent(vi::ToTriangleSurface(triangles), paths, parameters,
+  const vi::TubularStentResult stent = vi::PlaceTubularStent(surface, paths, parameters,
     [this](double progress) { this->UpdateProgress(0.2 + 0.7 * progress); });
   if (!stent.Error.empty())
   {
