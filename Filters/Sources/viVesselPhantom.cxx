@@ -171,6 +171,39 @@ ModelSpec SpecifyModel(PhantomModel model)
       spec.ReferenceRadius = 1.5;
       break;
     }
+    case PhantomModel::CoronaryTree:
+    {
+      // A left coronary tree as angiography shows it: a 4.5 mm left main
+      // dividing into the LAD and the circumflex at right angles, two
+      // diagonals and two marginals whose outlets go down to 0.4 mm across,
+      // and a 60 % (diameter) stenosis in the proximal LAD.
+      auto turned = [](const Point3& axis, double degrees) {
+        const double a = degrees * Degree;
+        return Point3(std::cos(a) * axis.x() - std::sin(a) * axis.y(), std::sin(a) * axis.x() + std::cos(a) * axis.y(),
+          axis.z());
+      };
+      const Point3 leftMain(1, 0, 0);
+      const Point3 lad = turned(leftMain, 40.0);
+      const Point3 circumflex = turned(leftMain, -50.0);
+      spec.Branches.push_back({ BowedSegment(leftMain, 10.0, Point3(0, 0, 0.3)),
+        [](double s) { return 2.25 - 0.01 * s; }, -1, 0.0, false });
+      spec.Branches.push_back({ BowedSegment(lad, 48.0, Point3(0, 1.5, 1.0)),
+        [](double s) { return (1.6 - 0.014 * s) * (1.0 - 0.6 * Gaussian(s, 14.0, 1.5)); }, 0, 10.0 });
+      spec.Branches.push_back({ BowedSegment(circumflex, 32.0, Point3(0, 0, -1.0)),
+        [](double s) { return 1.4 - 0.015 * s; }, 0, 10.0 });
+      spec.Branches.push_back({ BowedSegment(turned(lad, 45.0), 15.0, Point3(0, 0, 0.5)),
+        [](double s) { return 0.75 - 0.02 * s; }, 1, 30.0 });   // first diagonal
+      spec.Branches.push_back({ BowedSegment(turned(lad, 40.0), 10.0, Point3(0, 0, 0.3)),
+        [](double s) { return 0.42 - 0.022 * s; }, 1, 40.0 });  // second diagonal, 0.4 mm outlet
+      spec.Branches.push_back({ BowedSegment(turned(circumflex, -45.0), 14.0, Point3(0, 0, -0.4)),
+        [](double s) { return 0.7 - 0.02 * s; }, 2, 12.0 });    // first marginal
+      spec.Branches.push_back({ BowedSegment(turned(circumflex, -40.0), 10.0, Point3(0, 0, -0.3)),
+        [](double s) { return 0.4 - 0.02 * s; }, 2, 24.0 });    // second marginal, 0.4 mm outlet
+      spec.Landmarks = { { "ProximalPoint", 1, 8.0 }, { "DistalPoint", 1, 20.0 }, { "SideBranchPoint", 3, 5.0 },
+        { "LesionPoint", 1, 14.0 }, { "BifurcationPoint", 0, 10.0 } };
+      spec.ReferenceRadius = 1.5;
+      break;
+    }
   }
   return spec;
 }
@@ -337,7 +370,12 @@ PhantomDescription DescribePhantom(PhantomModel model, unsigned int seed, double
 
 double DefaultPhantomVoxelSize(const PhantomDescription& description)
 {
-  return description.ReferenceRadius / 8.0;
+  double smallestOpening = std::numeric_limits<double>::infinity();
+  for (const PhantomOpening& opening : description.Openings)
+  {
+    smallestOpening = std::min(smallestOpening, opening.Radius);
+  }
+  return std::min(description.ReferenceRadius / 8.0, smallestOpening);
 }
 
 namespace

@@ -21,7 +21,8 @@ enum class PhantomModel
   ThoracicAneurysm,
   Coarctation,
   AbdominalAneurysm,
-  CoronaryStenosis
+  CoronaryStenosis,
+  CoronaryTree
 };
 
 // One branch of the vessel tree, sampled densely. Its points run from where
@@ -65,7 +66,8 @@ struct PhantomDescription
 VIRTUALINTERVENTIONFILTERS_EXPORT PhantomDescription DescribePhantom(
   PhantomModel model, unsigned int seed = 0, double unitScale = 1.0);
 
-// The voxel size that gives a few tens of thousands of triangles.
+// The voxel size that gives a few tens of thousands of triangles and
+// resolves the smallest opening with at least two voxels across it.
 VIRTUALINTERVENTIONFILTERS_EXPORT double DefaultPhantomVoxelSize(const PhantomDescription& description);
 
 // Inlet-to-outlet centerline paths (without the extensions), with the radius

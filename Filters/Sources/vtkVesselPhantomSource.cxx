@@ -32,6 +32,8 @@ const char* vtkVesselPhantomSource::GetModelAsString()
       return "AbdominalAneurysm";
     case CORONARY_STENOSIS:
       return "CoronaryStenosis";
+    case CORONARY_TREE:
+      return "CoronaryTree";
     default:
       return "Tube";
   }

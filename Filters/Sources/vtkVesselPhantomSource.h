@@ -26,10 +26,13 @@
  *   bifurcation of small angle.
  * - CoronaryStenosis: a 3 mm (diameter) coronary artery with a 70 % stenosis
  *   just proximal to a side branch leaving at about 60 degrees.
+ * - CoronaryTree: a left coronary tree, a 4.5 mm left main dividing into two
+ *   main branches with four side branches whose outlets go down to 0.4 mm
+ *   across, and a 60 % stenosis in the proximal LAD.
  *
  * VoxelSize sets the density (0: a model-specific default of about a tenth
- * of the radius, a few tens of thousands of triangles; halve it for four
- * times as many). Seed 0 gives the nominal shape, any other value a
+ * of the radius, fine enough for the smallest opening; halve it for four
+ * times as many triangles). Seed 0 gives the nominal shape, any other value a
  * reproducible perturbation of the curves and radii.
  */
 #ifndef vtkVesselPhantomSource_h
@@ -52,20 +55,22 @@ public:
     THORACIC_ANEURYSM,
     COARCTATION,
     ABDOMINAL_ANEURYSM,
-    CORONARY_STENOSIS
+    CORONARY_STENOSIS,
+    CORONARY_TREE
   };
 
   ///@{
   /**
    * The vessel to generate (default Tube).
    */
-  vtkSetClampMacro(Model, int, TUBE, CORONARY_STENOSIS);
+  vtkSetClampMacro(Model, int, TUBE, CORONARY_TREE);
   vtkGetMacro(Model, int);
   void SetModelToTube() { this->SetModel(TUBE); }
   void SetModelToThoracicAneurysm() { this->SetModel(THORACIC_ANEURYSM); }
   void SetModelToCoarctation() { this->SetModel(COARCTATION); }
   void SetModelToAbdominalAneurysm() { this->SetModel(ABDOMINAL_ANEURYSM); }
   void SetModelToCoronaryStenosis() { this->SetModel(CORONARY_STENOSIS); }
+  void SetModelToCoronaryTree() { this->SetModel(CORONARY_TREE); }
   const char* GetModelAsString();
   ///@}
 

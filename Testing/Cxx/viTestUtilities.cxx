@@ -189,3 +189,6 @@ void ExpectOpeningsKept(vtkPolyData* input, vtkPolyData* output)
 }
 
 } // namespace vitest
+
+static_assert(vitest::NumberOfPhantomModels == vtkVesselPhantomSource::CORONARY_TREE + 1,
+  "a new phantom model joins every test over all phantoms");

@@ -68,6 +68,10 @@ Phantom MakePhantom(int model, double voxelFactor = 1.0, int seed = 0, double un
 // The phantom model's name, as vtkVesselPhantomSource spells it.
 std::string ModelName(int model);
 
+// How many models vtkVesselPhantomSource has: tests over every phantom
+// range over [0, NumberOfPhantomModels).
+constexpr int NumberOfPhantomModels = 6;
+
 // Distance from `p` to the wall of `surface` (located by `locator`), and
 // whether p is inside the lumen: the wall's outward normal at the closest
 // point faces away from p. `facing` is -1 for inward-facing triangles.

@@ -33,7 +33,7 @@ def check(condition, message):
 
 # Every phantom model through the integrity proxy.
 expected_openings = {"Tube": 2, "ThoracicAneurysm": 2, "Coarctation": 2,
-                     "AbdominalAneurysm": 3, "CoronaryStenosis": 3}
+                     "AbdominalAneurysm": 3, "CoronaryStenosis": 3, "CoronaryTree": 7}
 for model, openings in expected_openings.items():
     phantom = VesselPhantomSource(Model=model)
     integrity = SurfaceIntegrity(Input=phantom)

@@ -13,6 +13,7 @@ MODELS = {
     "Coarctation": 2,
     "AbdominalAneurysm": 3,
     "CoronaryStenosis": 3,
+    "CoronaryTree": 7,
 }
 
 

@@ -13,6 +13,7 @@
           <Entry value="2" text="Coarctation"/>
           <Entry value="3" text="AbdominalAneurysm"/>
           <Entry value="4" text="CoronaryStenosis"/>
+          <Entry value="5" text="CoronaryTree"/>
         </EnumerationDomain>
         <Documentation>The vessel to generate.</Documentation>
       </IntVectorProperty>

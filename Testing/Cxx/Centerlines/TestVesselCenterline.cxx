@@ -140,7 +140,7 @@ TEST_P(CenterlineOfPhantom, EndsExactlyAtTheOpeningCentroids)
   EXPECT_EQ(std::count(used.begin(), used.end(), true), static_cast<long>(loops.size())) << "every opening is an end";
 }
 
-INSTANTIATE_TEST_SUITE_P(AllModels, CenterlineOfPhantom, ::testing::Range(0, 5),
+INSTANTIATE_TEST_SUITE_P(AllModels, CenterlineOfPhantom, ::testing::Range(0, vitest::NumberOfPhantomModels),
   [](const ::testing::TestParamInfo<int>& info) { return vitest::ModelName(info.param); });
 
 TEST(VesselCenterline, RealMeshesGiveOnePathPerOutletInsideTheLumen)

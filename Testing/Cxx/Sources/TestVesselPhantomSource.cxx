@@ -39,6 +39,7 @@ const ModelFacts& Facts(int model)
     { 2, { "ProximalPoint", "DistalPoint", "LesionPoint" } }, // Coarctation
     { 3, { "ProximalPoint", "DistalPoint1", "DistalPoint2", "LesionPoint", "BifurcationPoint" } }, // AbdominalAneurysm
     { 3, { "ProximalPoint", "DistalPoint", "SideBranchPoint", "LesionPoint", "BifurcationPoint" } }, // CoronaryStenosis
+    { 7, { "ProximalPoint", "DistalPoint", "SideBranchPoint", "LesionPoint", "BifurcationPoint" } }, // CoronaryTree
   };
   return facts[model];
 }
@@ -140,13 +141,33 @@ TEST_P(PhantomAtSize, CenterlinePathsRunFromTheInletToEachOutletCentroid)
   }
 }
 
+std::string SizeName(const ::testing::TestParamInfo<std::tuple<int, double>>& info)
+{
+  const double factor = std::get<1>(info.param);
+  return vitest::ModelName(std::get<0>(info.param)) + (factor > 1.5 ? "Coarse" : factor > 0.75 ? "Default" : "Fine");
+}
+
 INSTANTIATE_TEST_SUITE_P(AllModels, PhantomAtSize,
-  ::testing::Combine(::testing::Range(0, 5), ::testing::Values(2.0, 1.0, 0.5)),
-  [](const ::testing::TestParamInfo<std::tuple<int, double>>& info) {
-    const double factor = std::get<1>(info.param);
-    return vitest::ModelName(std::get<0>(info.param)) +
-      (factor > 1.5 ? "Coarse" : factor > 0.75 ? "Default" : "Fine");
-  });
+  ::testing::Combine(::testing::Range(0, static_cast<int>(vtkVesselPhantomSource::CORONARY_TREE)), ::testing::Values(2.0, 1.0, 0.5)),
+  SizeName);
+// The tree's default voxel is already as large as its smallest outlet.
+INSTANTIATE_TEST_SUITE_P(CoronaryTree, PhantomAtSize,
+  ::testing::Combine(::testing::Values(static_cast<int>(vtkVesselPhantomSource::CORONARY_TREE)), ::testing::Values(1.0, 0.5)), SizeName);
+
+TEST(VesselPhantomSource, RefusesAVoxelLargerThanTheSmallestOutletAllows)
+{
+  vtkNew<vtkVesselPhantomSource> source;
+  source->SetModelToCoronaryTree();
+  source->Update();
+  const double fine = source->GetVoxelSizeUsed();
+  source->SetVoxelSize(2.0 * fine);
+  vtkNew<vitest::MessageCapture> messages;
+  messages->Watch(source);
+  source->Update();
+  EXPECT_EQ(source->GetOutput()->GetNumberOfCells(), 0);
+  ASSERT_EQ(messages->Errors.size(), 1u);
+  EXPECT_NE(messages->Errors.front().find("use a smaller VoxelSize"), std::string::npos) << messages->Errors.front();
+}
 
 class PhantomModel : public ::testing::TestWithParam<int>
 {
@@ -226,7 +247,7 @@ TEST_P(PhantomModel, UnitScaleScalesTheWholeModel)
   EXPECT_EQ(vi::ExtractBoundaryLoops(vi::ToTriangleSurface(m.Surface)).size(), static_cast<std::size_t>(Facts(model).Openings));
 }
 
-INSTANTIATE_TEST_SUITE_P(AllModels, PhantomModel, ::testing::Range(0, 5),
+INSTANTIATE_TEST_SUITE_P(AllModels, PhantomModel, ::testing::Range(0, vitest::NumberOfPhantomModels),
   [](const ::testing::TestParamInfo<int>& info) { return vitest::ModelName(info.param); });
 
 TEST(VesselPhantomSource, ReachesAQuarterMillionTriangles)
