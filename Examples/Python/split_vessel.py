@@ -15,6 +15,10 @@ from pictures import add_caption, add_tube, save_window
 
 
 def read(path):
+    # VTK's reader only warns about a missing file and hands back an empty
+    # surface, on which the centerline lookup below would crash.
+    if not os.path.isfile(path):
+        sys.exit("%s does not exist; give the folder with the test data (Testing/Data) as the first argument." % path)
     reader = vtk.vtkXMLPolyDataReader()
     reader.SetFileName(path)
     reader.Update()

@@ -68,7 +68,7 @@ vi_add_tests(Cutting
   SOURCES Cutting/TestSplitByPlane.cxx Cutting/TestMorphTransition.cxx Cutting/TestBridgeTube.cxx
           Cutting/TestRingStitch.cxx Cutting/TestSectionTrace.cxx Cutting/TestSurfacePatch.cxx
           Cutting/TestLoftedTransition.cxx
-  SLOW "*ThreeHundredRandomCuts*"
+  SLOW "*RandomCutsKeepEveryPromise*"
   REAL_DATA "*Real*")
 vi_add_tests(Devices
   SOURCES Devices/TestVirtualStent.cxx

@@ -240,9 +240,10 @@ void CheckCut(const Subject& subject, vtkSplitByPlane* split)
 std::vector<Subject> Subjects()
 {
   std::vector<Subject> subjects;
-  for (int model = 0; model < 5; ++model)
+  for (int model = 0; model < vitest::NumberOfPhantomModels; ++model)
   {
-    for (double factor : { 2.0, 1.0 })
+    // The tree's default voxel is already as coarse as its smallest outlet allows.
+    for (double factor : { model == vtkVesselPhantomSource::CORONARY_TREE ? 0.75 : 2.0, 1.0 })
     {
       const vitest::Phantom phantom = vitest::MakePhantom(model, factor);
       subjects.push_back(MakeSubject(vitest::ModelName(model) + " x" + std::to_string(factor), phantom.Surface,
@@ -261,7 +262,7 @@ std::vector<Subject> Subjects()
 
 } // namespace
 
-TEST(SplitByPlane, ThreeHundredRandomCutsKeepEveryPromise)
+TEST(SplitByPlane, ThreeHundredFiftyRandomCutsKeepEveryPromise)
 {
   std::mt19937 random(2026);
   int cuts = 0;
@@ -291,7 +292,7 @@ TEST(SplitByPlane, ThreeHundredRandomCutsKeepEveryPromise)
     std::cout << subject.Name << ": " << splitEdges - splitBefore << " edges split, "
               << splitForFolds - foldsBefore << " of them where a move would fold a triangle\n";
   }
-  EXPECT_GE(cuts, 300);
+  EXPECT_GE(cuts, 350);
   // Splits are the exception, for slivers only.
   EXPECT_LT(splitEdges, moved / 10);
   std::cout << cuts << " cuts: " << moved << " vertices moved, " << splitEdges << " edges split (" << splitForFolds
