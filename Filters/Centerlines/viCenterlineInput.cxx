@@ -2,6 +2,7 @@
 
 #include "viCenterlines.h"
 #include "viOpenings.h"
+#include "viSurfaceInput.h"
 #include "viTriangleSurface.h"
 
 #include <vtkAlgorithm.h>
@@ -9,6 +10,19 @@
 
 namespace vi
 {
+
+namespace
+{
+
+Centerlines ComputeFor(vtkPolyData* surface, const TriangleSurface& triangles)
+{
+  const std::optional<std::vector<int>> faceIds = ReadModelFaceIds(surface);
+  CenterlineOptions options;
+  options.ModelFaceIds = faceIds ? &*faceIds : nullptr;
+  return ComputeCenterlines(triangles, options);
+}
+
+} // namespace
 
 std::vector<CenterlinePath> CenterlinePathsOrError(
   vtkAlgorithm* filter, vtkPolyData* surface, const TriangleSurface& triangles, vtkPolyData* centerline)
@@ -24,10 +38,7 @@ std::vector<CenterlinePath> CenterlinePathsOrError(
     }
     return paths;
   }
-  const std::optional<std::vector<int>> faceIds = ReadModelFaceIds(surface);
-  CenterlineOptions options;
-  options.ModelFaceIds = faceIds ? &*faceIds : nullptr;
-  Centerlines computed = ComputeCenterlines(triangles, options);
+  Centerlines computed = ComputeFor(surface, triangles);
   if (computed.Paths.empty())
   {
     vtkErrorWithObjectMacro(
@@ -35,6 +46,20 @@ std::vector<CenterlinePath> CenterlinePathsOrError(
     return {};
   }
   return std::move(computed.Paths);
+}
+
+std::vector<CenterlinePath> CenterlinePathsIfAny(vtkPolyData* surface, vtkPolyData* centerline)
+{
+  if (centerline && centerline->GetNumberOfPoints() > 0)
+  {
+    return ReadCenterlinePaths(centerline);
+  }
+  const PreparedSurface prepared = PrepareSurface(surface);
+  if (!prepared.Error.empty())
+  {
+    return {};
+  }
+  return ComputeFor(prepared.Triangles, ToTriangleSurface(prepared.Triangles)).Paths;
 }
 
 } // namespace vi

@@ -24,6 +24,13 @@ namespace vi
 std::vector<CenterlinePath> CenterlinePathsOrError(
   vtkAlgorithm* filter, vtkPolyData* surface, const TriangleSurface& triangles, vtkPolyData* centerline);
 
+// The same without a word: the paths of `centerline` when it has points,
+// else the ones computed for `surface` (any vtkPolyData; checked and
+// triangulated here); empty when there are none. For the defaults that
+// filters work out before they run (RequestInformation), where a failure
+// is not the user's business yet.
+std::vector<CenterlinePath> CenterlinePathsIfAny(vtkPolyData* surface, vtkPolyData* centerline);
+
 } // namespace vi
 
 #endif

@@ -3,6 +3,7 @@
 #include "viCenterlines.h"
 #include "viFilterInput.h"
 #include "viOpenings.h"
+#include "viSurfaceInput.h"
 #include "viTriangleSurface.h"
 
 #include <vtkInformation.h>
@@ -16,6 +17,34 @@ vtkVesselCenterline::vtkVesselCenterline()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
+}
+
+int vtkVesselCenterline::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  const bool unset = this->InletPoint[0] == 0.0 && this->InletPoint[1] == 0.0 && this->InletPoint[2] == 0.0;
+  if (!unset || !input || input->GetNumberOfPoints() == 0 || input->GetMTime() == this->DefaultsInputTime)
+  {
+    return 1;
+  }
+  this->DefaultsInputTime = input->GetMTime();
+  const vi::PreparedSurface prepared = vi::PrepareSurface(input);
+  if (!prepared.Error.empty())
+  {
+    return 1;
+  }
+  const std::optional<std::vector<int>> faceIds = vi::ReadModelFaceIds(prepared.Triangles);
+  const vi::OpeningsResult openings =
+    vi::FindOpenings(vi::ToTriangleSurface(prepared.Triangles), faceIds ? &*faceIds : nullptr);
+  if (openings.Error.empty() && !openings.Openings.empty())
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->DefaultInletPoint[k] = openings.Openings[0].Rim.Centroid[k];
+    }
+  }
+  return 1;
 }
 
 int vtkVesselCenterline::RequestData(

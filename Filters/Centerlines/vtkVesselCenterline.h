@@ -50,6 +50,15 @@ public:
   vtkSetMacro(UseInletPoint, bool);
   vtkGetMacro(UseInletPoint, bool);
   vtkBooleanMacro(UseInletPoint, bool);
+
+  /**
+   * An InletPoint on the current input, for user interfaces (ParaView
+   * starts its point handle there): the centroid of the opening of largest
+   * area, the inlet taken without UseInletPoint. Worked out by
+   * UpdateInformation() on an input that has its data, while InletPoint is
+   * still 0, 0, 0; 0, 0, 0 until then.
+   */
+  vtkGetVector3Macro(DefaultInletPoint, double);
   ///@}
 
   ///@{
@@ -71,9 +80,12 @@ protected:
   ~vtkVesselCenterline() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double InletPoint[3] = { 0.0, 0.0, 0.0 };
   bool UseInletPoint = false;
+  double DefaultInletPoint[3] = { 0.0, 0.0, 0.0 };
+  vtkMTimeType DefaultsInputTime = 0;
   double VoxelSize = 0.0;
   double VoxelSizeUsed = 0.0;
 

@@ -7,6 +7,8 @@
 #include <vtkInformationVector.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+
 vtkVesselEditAlgorithm::vtkVesselEditAlgorithm(int numberOfOutputPorts)
 {
   this->SetNumberOfInputPorts(2);
@@ -45,6 +47,22 @@ int vtkVesselEditAlgorithm::RequestData(
   if (triangles)
   {
     this->EditSurface(triangles, vtkPolyData::GetData(inputVector[1], 0), outputVector);
+  }
+  return 1;
+}
+
+int vtkVesselEditAlgorithm::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* line = vtkPolyData::GetData(inputVector[1], 0);
+  if (surface && surface->GetNumberOfPoints() > 0)
+  {
+    const vtkMTimeType inputTime = std::max(surface->GetMTime(), line ? line->GetMTime() : vtkMTimeType(0));
+    if (inputTime != this->DefaultsInputTime && this->UpdateDefaults(surface, line))
+    {
+      this->DefaultsInputTime = inputTime;
+    }
   }
   return 1;
 }

@@ -43,6 +43,16 @@ protected:
   // Port 0: a vtkPolyData surface; port 1: an optional vtkPolyData line.
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) final;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * Called by RequestInformation with the input surface (not empty, not yet
+   * checked) and the polyline on port 1 or null, when either changed since
+   * the last call that returned true. Return false when nothing was worked
+   * out (for example because the parameters are set), to be called again
+   * next time. Default: nothing.
+   */
+  virtual bool UpdateDefaults(vtkPolyData* /*surface*/, vtkPolyData* /*line*/) { return true; }
 
   /**
    * The subclass's work: `triangles` is the checked input (triangles only),
@@ -58,6 +68,8 @@ protected:
   virtual void ClearResults() {}
 
 private:
+  vtkMTimeType DefaultsInputTime = 0;
+
   vtkVesselEditAlgorithm(const vtkVesselEditAlgorithm&) = delete;
   void operator=(const vtkVesselEditAlgorithm&) = delete;
 };

@@ -2,7 +2,9 @@
 #include "viCenterlineGeometry.h"
 
 #include "viCenterlineInput.h"
+#include "viBoundaryLoops.h"
 #include "viFilterInput.h"
+#include "viSurfaceInput.h"
 #include "viTransitionMorph.h"
 #include "viTriangleSurface.h"
 
@@ -16,6 +18,32 @@ vtkStandardNewMacro(vtkMorphTransition);
 vtkMorphTransition::vtkMorphTransition()
   : vtkVesselEditAlgorithm(1)
 {
+}
+
+bool vtkMorphTransition::UpdateDefaults(vtkPolyData* input, vtkPolyData*)
+{
+  if (this->ContourPoint[0] != 0.0 || this->ContourPoint[1] != 0.0 || this->ContourPoint[2] != 0.0)
+  {
+    return false;
+  }
+  const vi::PreparedSurface prepared = vi::PrepareSurface(input);
+  if (!prepared.Error.empty())
+  {
+    return true;
+  }
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(prepared.Triangles);
+  const std::vector<std::vector<vtkIdType>> contours = vi::MarkedContours(prepared.Triangles, surface);
+  if (!contours.empty())
+  {
+    vi::BoundaryLoop loop;
+    loop.PointIds = contours[0];
+    vi::MeasureLoop(surface.Points, loop);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->DefaultContourPoint[k] = loop.Centroid[k];
+    }
+  }
+  return true;
 }
 
 void vtkMorphTransition::EditSurface(

@@ -62,17 +62,27 @@ public:
   vtkBooleanMacro(UseContourPoint, bool);
   ///@}
 
+  /**
+   * A ContourPoint on the current input, for user interfaces (ParaView
+   * starts its point handle there): the centroid of the input's first cut
+   * contour. Worked out by UpdateInformation() on an input that has its
+   * data, while ContourPoint is still 0, 0, 0; 0, 0, 0 until then.
+   */
+  vtkGetVector3Macro(DefaultContourPoint, double);
+
 
 protected:
   vtkMorphTransition();
   ~vtkMorphTransition() override = default;
 
   void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) override;
+  bool UpdateDefaults(vtkPolyData* surface, vtkPolyData* line) override;
 
   double TransitionLength = 0.0;
   double Radius = 0.0;
   double ContourPoint[3] = { 0.0, 0.0, 0.0 };
   bool UseContourPoint = false;
+  double DefaultContourPoint[3] = { 0.0, 0.0, 0.0 };
 
 private:
   vtkMorphTransition(const vtkMorphTransition&) = delete;

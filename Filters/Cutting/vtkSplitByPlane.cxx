@@ -2,6 +2,8 @@
 #include "viConventions.h"
 
 #include "viCenterlineGeometry.h"
+#include "viCenterlineInput.h"
+#include "viDefaultLocations.h"
 #include "viFilterInput.h"
 #include "viPlaneSplit.h"
 
@@ -87,6 +89,26 @@ void vtkSplitByPlane::ClearResults()
   this->CrossSectionArea = this->InitialCrossSectionArea = 0.0;
   this->NumberOfMovedVertices = this->NumberOfSplitEdges = this->NumberOfSplitEdgesForFolds = 0;
   this->NumberOfFlippedEdges = 0;
+}
+
+bool vtkSplitByPlane::UpdateDefaults(vtkPolyData* surface, vtkPolyData* line)
+{
+  if (this->Origin[0] != 0.0 || this->Origin[1] != 0.0 || this->Origin[2] != 0.0)
+  {
+    return false; // placed: nothing to work out (it may cost a centerline)
+  }
+  const std::optional<vi::CutPlace> place =
+    vi::DefaultCutPlace({ surface, line }, vi::CenterlinePathsIfAny(surface, line));
+  if (place)
+  {
+    const vi::Point3 normal = place->Normal.value_or(vi::Point3::UnitZ());
+    for (int k = 0; k < 3; ++k)
+    {
+      this->DefaultOrigin[k] = place->Origin[k];
+      this->DefaultNormal[k] = normal[k];
+    }
+  }
+  return true;
 }
 
 void vtkSplitByPlane::EditSurface(vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)

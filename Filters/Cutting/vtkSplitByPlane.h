@@ -66,6 +66,22 @@ public:
 
   ///@{
   /**
+   * A place to cut on the current input, for user interfaces that need a
+   * starting plane (ParaView starts its plane widget there): the field-data
+   * landmark LesionPoint (as vtkVesselPhantomSource writes it) of the
+   * surface or of the centerline on port 1, else the middle of the longest
+   * stretch of the longest centerline path where no other path branches
+   * off (the centerline on port 1, or one computed); DefaultNormal is the
+   * centerline's tangent there (0, 0, 1 without a centerline). Worked out by
+   * UpdateInformation() on an input that has its data, while Origin is
+   * still 0, 0, 0; 0, 0, 0 until then. The filter itself cuts at Origin.
+   */
+  vtkGetVector3Macro(DefaultOrigin, double);
+  vtkGetVector3Macro(DefaultNormal, double);
+  ///@}
+
+  ///@{
+  /**
    * Tilt the normal to minimize the section's area (default on).
    */
   vtkSetMacro(OptimizeNormal, bool);
@@ -98,10 +114,13 @@ protected:
 
   void ClearResults() override;
   void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) override;
+  bool UpdateDefaults(vtkPolyData* surface, vtkPolyData* line) override;
 
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double Normal[3] = { 0.0, 0.0, 1.0 };
   bool OptimizeNormal = true;
+  double DefaultOrigin[3] = { 0.0, 0.0, 0.0 };
+  double DefaultNormal[3] = { 0.0, 0.0, 1.0 };
 
   double NormalUsed[3] = { 0.0, 0.0, 0.0 };
   double PlanePoint[3] = { 0.0, 0.0, 0.0 };

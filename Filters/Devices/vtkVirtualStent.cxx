@@ -1,6 +1,7 @@
 #include "vtkVirtualStent.h"
 
 #include "viCenterlineInput.h"
+#include "viDefaultLocations.h"
 #include "viFilterInput.h"
 #include "viTubularStent.h"
 
@@ -12,9 +13,44 @@
 
 vtkStandardNewMacro(vtkVirtualStent);
 
+namespace
+{
+
+void Store(const vi::Point3& point, double target[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    target[k] = point[k];
+  }
+}
+
+} // namespace
+
 vtkVirtualStent::vtkVirtualStent()
   : vtkVesselEditAlgorithm(1)
 {
+}
+
+bool vtkVirtualStent::PointsUnset() const
+{
+  return this->ProximalPoint[0] == this->DistalPoint[0] && this->ProximalPoint[1] == this->DistalPoint[1] &&
+    this->ProximalPoint[2] == this->DistalPoint[2];
+}
+
+bool vtkVirtualStent::UpdateDefaults(vtkPolyData* surface, vtkPolyData* line)
+{
+  if (!this->PointsUnset())
+  {
+    return false; // set: nothing to work out (it may cost a centerline)
+  }
+  const std::optional<std::pair<vi::Point3, vi::Point3>> ends =
+    vi::DefaultDeviceEnds({ surface, line }, vi::CenterlinePathsIfAny(surface, line));
+  if (ends)
+  {
+    Store(ends->first, this->DefaultProximalPoint);
+    Store(ends->second, this->DefaultDistalPoint);
+  }
+  return true;
 }
 
 void vtkVirtualStent::EditSurface(vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
@@ -29,6 +65,21 @@ void vtkVirtualStent::EditSurface(vtkPolyData* triangles, vtkPolyData* centerlin
   vi::TubularStentParameters parameters;
   parameters.ProximalPoint = vi::Point3(this->ProximalPoint[0], this->ProximalPoint[1], this->ProximalPoint[2]);
   parameters.DistalPoint = vi::Point3(this->DistalPoint[0], this->DistalPoint[1], this->DistalPoint[2]);
+  if (this->PointsUnset())
+  {
+    const std::optional<std::pair<vi::Point3, vi::Point3>> ends =
+      vi::DefaultDeviceEnds({ triangles, centerline }, paths);
+    if (!ends)
+    {
+      vtkErrorMacro("ProximalPoint and DistalPoint are unset (equal), and the input has neither landmarks nor a "
+                    "centerline to place them; set them at both ends of the diseased segment.");
+      return;
+    }
+    parameters.ProximalPoint = ends->first;
+    parameters.DistalPoint = ends->second;
+    Store(ends->first, this->DefaultProximalPoint);
+    Store(ends->second, this->DefaultDistalPoint);
+  }
   parameters.StentRadius = this->StentRadius;
   parameters.TransitionLength = this->TransitionLength;
   const vi::TubularStentResult stent = vi::PlaceTubularStent(surface, paths, parameters,

@@ -16,6 +16,18 @@
  * centerline path, and the path's direction decides which is upstream, so
  * they can be given in either order.
  *
+ * Points left unset (ProximalPoint == DistalPoint, as both are by
+ * default) are taken from the input: the field-data landmarks
+ * ProximalPoint and DistalPoint (one-tuple, three-component arrays, as
+ * vtkVesselPhantomSource writes them on both its outputs) of the surface or
+ * else of the centerline, when the input has both and no branch leaves
+ * between them; otherwise the points at a third and two thirds of the
+ * longest stretch of the longest centerline path where no other path
+ * branches off. DefaultProximalPoint and DefaultDistalPoint report them:
+ * after an update that used them, and already after UpdateInformation()
+ * on an input that has its data (ParaView reads them when the filter is
+ * created, to start its point handles there).
+ *
  * StentRadius <= 0 keeps each contour's radius, varying linearly along the
  * device; > 0 is the device radius (for example to open a coarctation).
  * TransitionLength <= 0 takes one vessel diameter at each end.
@@ -47,12 +59,23 @@ public:
 
   ///@{
   /**
-   * The ends of the diseased segment, on or in the vessel (default 0, 0, 0).
+   * The ends of the diseased segment, on or in the vessel (default 0, 0, 0:
+   * unset while they are equal, see above).
    */
   vtkSetVector3Macro(ProximalPoint, double);
   vtkGetVector3Macro(ProximalPoint, double);
   vtkSetVector3Macro(DistalPoint, double);
   vtkGetVector3Macro(DistalPoint, double);
+  ///@}
+
+  ///@{
+  /**
+   * Where unset points go on the current input (landmarks, or a third and
+   * two thirds of the centerline; see above); 0, 0, 0 until they have been
+   * worked out.
+   */
+  vtkGetVector3Macro(DefaultProximalPoint, double);
+  vtkGetVector3Macro(DefaultDistalPoint, double);
   ///@}
 
   ///@{
@@ -78,9 +101,13 @@ protected:
   ~vtkVirtualStent() override = default;
 
   void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) override;
+  bool UpdateDefaults(vtkPolyData* surface, vtkPolyData* line) override;
+  bool PointsUnset() const;
 
   double ProximalPoint[3] = { 0.0, 0.0, 0.0 };
   double DistalPoint[3] = { 0.0, 0.0, 0.0 };
+  double DefaultProximalPoint[3] = { 0.0, 0.0, 0.0 };
+  double DefaultDistalPoint[3] = { 0.0, 0.0, 0.0 };
   double StentRadius = 0.0;
   double TransitionLength = 0.0;
 

@@ -57,21 +57,21 @@ endfunction()
 
 vi_add_tests(Core CGAL
   SOURCES Core/TestBoundaryLoops.cxx Core/TestCenterlineGeometry.cxx Core/TestClosestTriangleSearch.cxx
-          Core/TestConjugateGradient.cxx Core/TestCorruptedInput.cxx Core/TestDisjointSets.cxx
+          Core/TestConjugateGradient.cxx Core/TestCorruptedInput.cxx Core/TestDefaultLocations.cxx Core/TestDisjointSets.cxx
           Core/TestIndexedHeap.cxx Core/TestSurfaceIntegrity.cxx Core/TestSurfaceMesh.cxx
   SLOW "*CorruptedInput*Phantom*:*CorruptedInput*Scaled*"
   REAL_DATA "*Real*")
 vi_add_tests(Centerlines
-  SOURCES Centerlines/TestVesselCenterline.cxx
+  SOURCES Centerlines/TestVesselCenterline.cxx Centerlines/TestInletDefault.cxx
   REAL_DATA "*Real*:*Abdominal*:*Vmtk*")
 vi_add_tests(Cutting
   SOURCES Cutting/TestSplitByPlane.cxx Cutting/TestMorphTransition.cxx Cutting/TestBridgeTube.cxx
           Cutting/TestRingStitch.cxx Cutting/TestSectionTrace.cxx Cutting/TestSurfacePatch.cxx
-          Cutting/TestLoftedTransition.cxx
+          Cutting/TestLoftedTransition.cxx Cutting/TestCutDefaults.cxx
   SLOW "*ThreeHundredRandomCuts*"
   REAL_DATA "*Real*")
 vi_add_tests(Devices
-  SOURCES Devices/TestVirtualStent.cxx
+  SOURCES Devices/TestVirtualStent.cxx Devices/TestStentDefaults.cxx
   SLOW "*StentOfPhantom*:*OpensTheCoarctation*"
   REAL_DATA "*Real*")
 vi_add_tests(Sources

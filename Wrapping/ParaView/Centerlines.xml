@@ -18,8 +18,14 @@
         <BooleanDomain name="bool"/>
         <Documentation>Take the opening nearest to InletPoint as the inlet (otherwise the largest).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="InletPoint" command="SetInletPoint" number_of_elements="3" default_values="0 0 0">
-        <Documentation>A point at the inlet.</Documentation>
+      <DoubleVectorProperty name="DefaultInletPoint" command="GetDefaultInletPoint" information_only="1" number_of_elements="3"
+                            default_values="0 0 0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Where InletPoint starts: the centroid of the largest opening.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="InletPoint" command="SetInletPoint" number_of_elements="3" default_values="0 0 0"
+                            information_property="DefaultInletPoint">
+        <Documentation>A point at the inlet. Starts at the centroid of the largest opening.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="UseInletPoint" value="1"/>
         </Hints>

@@ -31,11 +31,25 @@
         </Hints>
         <Documentation>Optional centerline: its tangent at Origin starts the normal search.</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="Origin" command="SetOrigin" number_of_elements="3" default_values="0 0 0">
-        <Documentation>A point on or inside the vessel where the cut goes.</Documentation>
+      <DoubleVectorProperty name="DefaultOrigin" command="GetDefaultOrigin" information_only="1" number_of_elements="3"
+                            default_values="0 0 0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Where Origin starts: the input's LesionPoint landmark, or the middle of the centerline.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Normal" command="SetNormal" number_of_elements="3" default_values="0 0 1">
-        <Documentation>The plane's normal, or where the search for the least-area normal starts.</Documentation>
+      <DoubleVectorProperty name="DefaultNormal" command="GetDefaultNormal" information_only="1" number_of_elements="3"
+                            default_values="0 0 1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Where Normal starts: the centerline's tangent at DefaultOrigin.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Origin" command="SetOrigin" number_of_elements="3" default_values="0 0 0"
+                            information_property="DefaultOrigin">
+        <Documentation>A point on or inside the vessel where the cut goes. Starts at the input's LesionPoint
+          landmark, or the middle of the centerline.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Normal" command="SetNormal" number_of_elements="3" default_values="0 0 1"
+                            information_property="DefaultNormal">
+        <Documentation>The plane's normal, or where the search for the least-area normal starts. Starts along
+          the centerline at Origin.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Plane" panel_widget="InteractivePlane">
         <Property function="Origin" name="Origin"/>
@@ -100,8 +114,15 @@
         <BooleanDomain name="bool"/>
         <Documentation>Among several cut contours, morph the one nearest to ContourPoint.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ContourPoint" command="SetContourPoint" number_of_elements="3" default_values="0 0 0">
-        <Documentation>A point near the contour to morph.</Documentation>
+      <DoubleVectorProperty name="DefaultContourPoint" command="GetDefaultContourPoint" information_only="1" number_of_elements="3"
+                            default_values="0 0 0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Where ContourPoint starts: the centroid of the input's first cut contour.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ContourPoint" command="SetContourPoint" number_of_elements="3" default_values="0 0 0"
+                            information_property="DefaultContourPoint">
+        <Documentation>A point near the contour to morph. Starts at the centroid of the first cut
+          contour.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="ContourPoint" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="ContourPoint"/>

@@ -29,14 +29,28 @@
         </Hints>
         <Documentation>Optional centerline; computed when absent.</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="ProximalPoint" command="SetProximalPoint" number_of_elements="3" default_values="0 0 0">
-        <Documentation>One end of the diseased segment.</Documentation>
+      <DoubleVectorProperty name="DefaultProximalPoint" command="GetDefaultProximalPoint" information_only="1" number_of_elements="3"
+                            default_values="0 0 0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Where ProximalPoint starts: the input's ProximalPoint landmark, or a third along the centerline.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DefaultDistalPoint" command="GetDefaultDistalPoint" information_only="1" number_of_elements="3"
+                            default_values="0 0 0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Where DistalPoint starts: the input's DistalPoint landmark, or two thirds along the centerline.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ProximalPoint" command="SetProximalPoint" number_of_elements="3" default_values="0 0 0"
+                            information_property="DefaultProximalPoint">
+        <Documentation>One end of the diseased segment. Starts at the input's ProximalPoint landmark, or a third
+          along the centerline; equal points are unset and placed so by the filter.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="ProximalPoint" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="ProximalPoint"/>
       </PropertyGroup>
-      <DoubleVectorProperty name="DistalPoint" command="SetDistalPoint" number_of_elements="3" default_values="0 0 0">
-        <Documentation>The other end.</Documentation>
+      <DoubleVectorProperty name="DistalPoint" command="SetDistalPoint" number_of_elements="3" default_values="0 0 0"
+                            information_property="DefaultDistalPoint">
+        <Documentation>The other end. Starts at the input's DistalPoint landmark, or two thirds along the
+          centerline.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="DistalPoint" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="DistalPoint"/>

@@ -1,0 +1,204 @@
+#include "viDefaultLocations.h"
+
+#include <vtkDataArray.h>
+#include <vtkDataObject.h>
+#include <vtkFieldData.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vi
+{
+
+namespace
+{
+
+// The longest path, its arc lengths, and the abscissas where it ends or
+// another path parts from (or joins) it, sorted.
+struct PathBranches
+{
+  std::size_t Path = 0;
+  std::vector<double> Arc;
+  std::vector<double> Breaks;
+};
+
+// How far a point may be from the longest path to count as on it.
+double Tolerance(const CenterlinePath& path, const PolylineLocation& location, double length)
+{
+  const double radius = path.Radii.size() == path.Points.size() ? InterpolateAt(path.Radii, location) : 0.0;
+  return radius > 0.0 ? radius : 0.01 * length;
+}
+
+std::optional<PathBranches> AnalyzeBranches(const std::vector<CenterlinePath>& paths)
+{
+  std::optional<PathBranches> result;
+  double longest = -1.0;
+  for (std::size_t p = 0; p < paths.size(); ++p)
+  {
+    if (paths[p].Points.size() < 2)
+    {
+      continue;
+    }
+    std::vector<double> arc = ArcLengths(paths[p].Points);
+    if (arc.back() > longest && arc.back() > 0.0)
+    {
+      longest = arc.back();
+      result = PathBranches{ p, std::move(arc), {} };
+    }
+  }
+  if (!result)
+  {
+    return result;
+  }
+  const CenterlinePath& main = paths[result->Path];
+  const double length = result->Arc.back();
+  result->Breaks = { 0.0, length };
+  for (std::size_t p = 0; p < paths.size(); ++p)
+  {
+    if (p == result->Path)
+    {
+      continue;
+    }
+    // Where the path goes from near the longest one to far from it, or
+    // back: the near point's projection is a break.
+    std::optional<PolylineLocation> previous;
+    bool previousNear = false;
+    for (const Point3& point : paths[p].Points)
+    {
+      const PolylineLocation location = ClosestPointOnPolyline(main.Points, point);
+      const bool near = location.Distance <= Tolerance(main, location, length);
+      if (previous && near != previousNear)
+      {
+        result->Breaks.push_back(near ? location.Abscissa : previous->Abscissa);
+      }
+      previous = location;
+      previousNear = near;
+    }
+  }
+  std::sort(result->Breaks.begin(), result->Breaks.end());
+  return result;
+}
+
+} // namespace
+
+std::optional<Point3> ReadLandmark(vtkDataObject* data, const char* name)
+{
+  vtkFieldData* field = data ? data->GetFieldData() : nullptr;
+  vtkDataArray* array = field ? field->GetArray(name) : nullptr;
+  if (!array || array->GetNumberOfTuples() != 1 || array->GetNumberOfComponents() != 3)
+  {
+    return std::nullopt;
+  }
+  double p[3];
+  array->GetTuple(0, p);
+  if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+  {
+    return std::nullopt;
+  }
+  return Point3(p[0], p[1], p[2]);
+}
+
+std::optional<Point3> FindLandmark(std::initializer_list<vtkDataObject*> sources, const char* name)
+{
+  for (vtkDataObject* source : sources)
+  {
+    if (std::optional<Point3> landmark = ReadLandmark(source, name))
+    {
+      return landmark;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<PathStretch> LongestBranchFreeStretch(const std::vector<CenterlinePath>& paths)
+{
+  const std::optional<PathBranches> branches = AnalyzeBranches(paths);
+  if (!branches)
+  {
+    return std::nullopt;
+  }
+  PathStretch best{ branches->Path, 0.0, 0.0 };
+  for (std::size_t k = 0; k + 1 < branches->Breaks.size(); ++k)
+  {
+    if (branches->Breaks[k + 1] - branches->Breaks[k] > best.To - best.From)
+    {
+      best.From = branches->Breaks[k];
+      best.To = branches->Breaks[k + 1];
+    }
+  }
+  return best;
+}
+
+PathPoint PointAlongStretch(const std::vector<CenterlinePath>& paths, const PathStretch& stretch, double fraction)
+{
+  const std::vector<Point3>& points = paths[stretch.Path].Points;
+  const PolylineLocation location =
+    LocateAbscissa(points, ArcLengths(points), stretch.From + fraction * (stretch.To - stretch.From));
+  return { location.Point, TangentAt(points, location) };
+}
+
+bool NoBranchBetween(const std::vector<CenterlinePath>& paths, const Point3& a, const Point3& b)
+{
+  const std::optional<PathBranches> branches = AnalyzeBranches(paths);
+  if (!branches)
+  {
+    return false;
+  }
+  const CenterlinePath& main = paths[branches->Path];
+  const PolylineLocation la = ClosestPointOnPolyline(main.Points, a);
+  const PolylineLocation lb = ClosestPointOnPolyline(main.Points, b);
+  const double length = branches->Arc.back();
+  if (la.Distance > Tolerance(main, la, length) || lb.Distance > Tolerance(main, lb, length))
+  {
+    return false; // on another path
+  }
+  const double from = std::min(la.Abscissa, lb.Abscissa);
+  const double to = std::max(la.Abscissa, lb.Abscissa);
+  return std::none_of(branches->Breaks.begin() + 1, branches->Breaks.end() - 1,
+    [&](double abscissa) { return abscissa >= from && abscissa <= to; });
+}
+
+std::optional<std::pair<Point3, Point3>> DefaultDeviceEnds(
+  std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths)
+{
+  const std::optional<Point3> proximal = FindLandmark(sources, "ProximalPoint");
+  const std::optional<Point3> distal = FindLandmark(sources, "DistalPoint");
+  if (proximal && distal && (paths.empty() || NoBranchBetween(paths, *proximal, *distal)))
+  {
+    return std::make_pair(*proximal, *distal);
+  }
+  const std::optional<PathStretch> stretch = LongestBranchFreeStretch(paths);
+  if (!stretch)
+  {
+    return std::nullopt;
+  }
+  return std::make_pair(
+    PointAlongStretch(paths, *stretch, 1.0 / 3.0).Point, PointAlongStretch(paths, *stretch, 2.0 / 3.0).Point);
+}
+
+std::optional<CutPlace> DefaultCutPlace(
+  std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths)
+{
+  if (const std::optional<Point3> lesion = FindLandmark(sources, "LesionPoint"))
+  {
+    CutPlace place{ *lesion, std::nullopt };
+    if (HasDirectedPath(paths))
+    {
+      const CenterlineLocation location = ProjectOntoCenterlines(paths, *lesion);
+      if (paths[location.Path].Points.size() >= 2)
+      {
+        place.Normal = TangentAt(paths[location.Path].Points, location.Location);
+      }
+    }
+    return place;
+  }
+  const std::optional<PathStretch> stretch = LongestBranchFreeStretch(paths);
+  if (!stretch)
+  {
+    return std::nullopt;
+  }
+  const PathPoint middle = PointAlongStretch(paths, *stretch, 0.5);
+  return CutPlace{ middle.Point, middle.Tangent };
+}
+
+} // namespace vi

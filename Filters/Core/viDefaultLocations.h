@@ -1,0 +1,84 @@
+// Where a filter puts a location nobody gave it, written once for every
+// filter with a point parameter (and read by ParaView to start the point
+// handles on the input): a landmark of the input's field data (a
+// one-tuple, three-component array, as vtkVesselPhantomSource writes them),
+// or a place on the centerline: along the longest stretch of the longest
+// path where no other path branches off.
+#ifndef viDefaultLocations_h
+#define viDefaultLocations_h
+
+#include "VirtualInterventionFiltersModule.h"
+
+#include "viCenterlineGeometry.h"
+#include "viTypes.h"
+
+#include <initializer_list>
+#include <optional>
+#include <utility>
+#include <vector>
+
+class vtkDataObject;
+
+namespace vi
+{
+
+// The field array `name` of `data` when it is one finite three-component
+// tuple; unset otherwise (no data, no such array, another shape, NaN).
+VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<Point3> ReadLandmark(vtkDataObject* data, const char* name);
+
+// The first of `sources` (null entries skipped) that has the landmark.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<Point3> FindLandmark(
+  std::initializer_list<vtkDataObject*> sources, const char* name);
+
+// An interval of one path's abscissa.
+struct PathStretch
+{
+  std::size_t Path = 0;
+  double From = 0.0;
+  double To = 0.0;
+};
+
+// The longest stretch of the longest path (by arc length) between its ends
+// and the places where other paths part from it (where a path's points get
+// farther from it than its radius there, or than a hundredth of its length
+// where it has no radii). Unset without a path of two or more points.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<PathStretch> LongestBranchFreeStretch(
+  const std::vector<CenterlinePath>& paths);
+
+// The point of a stretch at `fraction` (0..1) of its length, with the
+// path's unit tangent there.
+struct PathPoint
+{
+  Point3 Point = Point3::Zero();
+  Point3 Tangent = Point3::UnitZ();
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT PathPoint PointAlongStretch(
+  const std::vector<CenterlinePath>& paths, const PathStretch& stretch, double fraction);
+
+// Whether the projections of `a` and `b` onto the paths fall on the
+// longest path inside one of its branch-free stretches, with no branch
+// between them.
+VIRTUALINTERVENTIONFILTERS_EXPORT bool NoBranchBetween(
+  const std::vector<CenterlinePath>& paths, const Point3& a, const Point3& b);
+
+// The ends of a tubular device placed without points: the landmarks
+// ProximalPoint and DistalPoint of `sources` when there are both and no
+// branch leaves between them, else the points at a third and two thirds of
+// the longest branch-free stretch. Unset without landmarks or paths.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<std::pair<Point3, Point3>> DefaultDeviceEnds(
+  std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths);
+
+// A place for one cut with its normal: the landmark LesionPoint of
+// `sources` (the normal: the centerline's tangent there, or unset without
+// paths), else the middle of the longest branch-free stretch.
+struct CutPlace
+{
+  Point3 Origin = Point3::Zero();
+  std::optional<Point3> Normal;
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<CutPlace> DefaultCutPlace(
+  std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths);
+
+} // namespace vi
+
+#endif
