@@ -420,8 +420,9 @@ TEST(VirtualStent, BadInputGivesOneErrorAndAnEmptyOutput)
   huge.StentRadius = 100.0;
   ExpectStentError(huge, "leave the lumen");
 
+  // A millimetre apart (equal points are unset: TestStentDefaults).
   StentCase tight = c;
-  tight.Distal = tight.Proximal;
+  tight.Distal = tight.Proximal + vi::Point3(1.0, 0.0, 0.0);
   ExpectStentError(tight, "overlap");
 
   StentCase far = c;
