@@ -17,8 +17,8 @@ import os
 import traceback
 
 from paraview import servermanager
-from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, OpenDataFile, OutputPort, Render,
-                             ResetCamera, SaveScreenshot, SetActiveSource, Show, ColorBy)
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetSources, Hide, LoadPlugin, OpenDataFile,
+                             OutputPort, Render, ResetCamera, SaveScreenshot, SetActiveSource, Show)
 
 checks = {"run": 0, "failed": 0}
 
@@ -71,6 +71,8 @@ def check_surface(name, proxy, openings):
 
 
 def screenshot(proxy, name, array):
+    for other in GetSources().values():
+        Hide(other, view)
     SetActiveSource(proxy)
     display = Show(proxy, view)
     if array:
@@ -108,6 +110,14 @@ def run():
     tube = VesselPhantomSource(Model="Tube")
     tube_surface = apply(tube)
     stent = VirtualStent(Input=tube)
+    # The XML default is 0 0 0: the landmark comes from the domain defaults
+    # (the information property DefaultProximalPoint), as Reset does.
+    probe = VirtualStent(Input=tube)
+    probe.GetProperty("ProximalPoint").SMProperty.ResetToXMLDefaults()
+    check(list(probe.ProximalPoint) == [0.0, 0.0, 0.0], "VirtualStent: the XML default is %s" % list(probe.ProximalPoint))
+    probe.GetProperty("ProximalPoint").SMProperty.ResetToDefault()
+    check(list(probe.ProximalPoint) == list(stent.ProximalPoint),
+          "VirtualStent: ResetToDefault gives %s" % list(probe.ProximalPoint))
     check(distance(stent.ProximalPoint, landmark(tube_surface, "ProximalPoint")) < 1e-9,
           "VirtualStent: ProximalPoint %s is not the phantom's landmark" % list(stent.ProximalPoint))
     check(distance(stent.DistalPoint, landmark(tube_surface, "DistalPoint")) < 1e-9,
