@@ -106,11 +106,16 @@ CenterlineExtraction ExtractCenterlines(const TriangleSurface& surface, const Op
   {
     if (!reached[item])
     {
-      result.Error = "Outlet " + std::to_string(outlets[item]) + " is not reached from the inlet at VoxelSize " +
-        std::to_string(voxelSize) + "; use a smaller VoxelSize.";
-      return result;
+      result.Unreached.push_back(outlets[item]);
     }
-    ToWorld(model, openings.Openings[inlet].Rim.Centroid, openings.Openings[outlets[item]].Rim.Centroid, paths[item]);
+    else
+    {
+      ToWorld(model, openings.Openings[inlet].Rim.Centroid, openings.Openings[outlets[item]].Rim.Centroid, paths[item]);
+    }
+  }
+  if (!result.Unreached.empty())
+  {
+    return result;
   }
   result.Paths = std::move(paths);
   report(1.0);

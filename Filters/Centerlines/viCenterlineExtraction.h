@@ -25,6 +25,11 @@ namespace vi
 struct CenterlineExtraction
 {
   std::vector<CenterlinePath> Paths; // inlet first; radius = distance to the wall
+  // The outlets (indices of the openings) that the front from the inlet
+  // never reached at this voxel size, where the lumen on their way is
+  // narrower than the voxels resolve; then Paths is empty and Error too,
+  // the caller deciding whether to refine.
+  std::vector<std::size_t> Unreached;
   std::string Error;
 };
 

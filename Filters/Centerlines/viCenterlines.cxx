@@ -4,7 +4,9 @@
 #include "viMeshIntegrity.h"
 #include "viOpenings.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace vi
@@ -18,7 +20,13 @@ std::string CheckInput(const TriangleSurface& surface, const CenterlineOptions& 
   std::ostringstream error;
   if (!std::isfinite(options.VoxelSize) || options.VoxelSize < 0.0)
   {
-    error << "VoxelSize is " << options.VoxelSize << "; set it to a positive size, or 0 for the mean edge length.";
+    error << "VoxelSize is " << options.VoxelSize
+          << "; set it to a positive size, or 0 for a size chosen from the mesh and its smallest opening.";
+    return error.str();
+  }
+  if (!(options.MaximumVoxels >= 1.0))
+  {
+    error << "MaximumVoxels is " << options.MaximumVoxels << "; set it to a positive count, such as 3e7.";
     return error.str();
   }
   const vtkIdType parts = CountConnectedComponents(surface);
@@ -57,7 +65,42 @@ std::size_t ChooseInlet(const OpeningsResult& openings, const std::optional<Poin
   }
   return inlet;
 }
+
+// The sentence for an outlet that the front never reached at `voxelSize`.
+// `maximumVoxels`: set when the automatic refinement stopped there, at its
+// bound.
+std::string UnreachedOutlet(const OpeningsResult& openings, std::size_t outlet, double voxelSize,
+  std::optional<double> maximumVoxels)
+{
+  std::ostringstream sentence;
+  sentence << "Outlet " << outlet << " (" << 2.0 * openings.Openings[outlet].Rim.MeanRadius
+           << " across) is not reached from the inlet ";
+  if (maximumVoxels)
+  {
+    sentence << "even at VoxelSize " << voxelSize << ", the finest that " << *maximumVoxels
+             << " voxels of lumen allow (the automatic choice's bound on memory); somewhere on its way the "
+                "lumen is narrower than that resolves: set VoxelSize to "
+             << 0.5 * voxelSize << " or smaller, which is used as given, or cut that branch off the surface.";
+  }
+  else
+  {
+    sentence << "at VoxelSize " << voxelSize
+             << "; somewhere on its way the lumen is narrower than that resolves: set VoxelSize to "
+             << 0.5 * voxelSize << " or smaller, or to 0 to have it refined until every outlet is reached.";
+  }
+  return sentence.str();
+}
 } // namespace
+
+double AutomaticVoxelSize(const TriangleSurface& surface, const OpeningsResult& openings)
+{
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const Opening& opening : openings.Openings)
+  {
+    smallest = std::min(smallest, 2.0 * opening.Rim.MeanRadius);
+  }
+  return std::min(MeanEdgeLength(surface), smallest / VoxelsAcrossSmallestOpening);
+}
 
 Centerlines ComputeCenterlines(
   const TriangleSurface& surface, const CenterlineOptions& options, const ProgressCallback& progress)
@@ -84,11 +127,30 @@ Centerlines ComputeCenterlines(
   {
     return result;
   }
-  const double voxelSize = options.VoxelSize > 0.0 ? options.VoxelSize : MeanEdgeLength(surface);
-  result.VoxelSizeUsed = voxelSize;
-  CenterlineExtraction extraction = ExtractCenterlines(surface, openings, inlet, voxelSize, progress);
-  result.Paths = std::move(extraction.Paths);
-  result.Error = std::move(extraction.Error);
+  // Refined by halving: each try costs about a sixth of the next (time
+  // goes with voxel size^-2.5), so the tries before the last add a fifth.
+  const bool automatic = options.VoxelSize == 0.0;
+  const double lumen = std::abs(SignedVolume(CloseOpenings(surface, openings)));
+  const double finest = std::cbrt(lumen / options.MaximumVoxels);
+  double voxelSize = automatic ? std::max(AutomaticVoxelSize(surface, openings), finest) : options.VoxelSize;
+  for (;;)
+  {
+    result.VoxelSizeUsed = voxelSize;
+    CenterlineExtraction extraction = ExtractCenterlines(surface, openings, inlet, voxelSize, progress);
+    if (extraction.Unreached.empty())
+    {
+      result.Paths = std::move(extraction.Paths);
+      result.Error = std::move(extraction.Error);
+      break;
+    }
+    if (!automatic || voxelSize <= finest)
+    {
+      result.Error = UnreachedOutlet(openings, extraction.Unreached.front(), voxelSize,
+        automatic ? std::optional<double>(options.MaximumVoxels) : std::nullopt);
+      break;
+    }
+    voxelSize = std::max(0.5 * voxelSize, finest);
+  }
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include "VirtualInterventionFiltersModule.h"
 
 #include "viCenterlineGeometry.h"
+#include "viOpenings.h"
 #include "viTriangleSurface.h"
 
 #include <functional>
@@ -22,10 +23,19 @@ struct CenterlineOptions
   // A point at the inlet: the opening nearest to it (which must lie within
   // two of its radii); unset: the opening of largest area.
   std::optional<Point3> InletPoint;
-  // Edge length of the voxels, in the surface's units; 0: the mean edge
-  // length, so that a vessel meshed with ten edges across its radius has
-  // ten voxels across it too.
+  // Edge length of the voxels, in the surface's units, used as given; 0:
+  // chosen (AutomaticVoxelSize), and halved until the front from the inlet
+  // reaches every outlet, down to the size at which the lumen would take
+  // MaximumVoxels voxels.
   double VoxelSize = 0.0;
+  // The bound of that refinement, in voxels of lumen (the volume inside the
+  // surface over the voxel volume). Memory goes with the stored voxels: the
+  // lumen's plus the rest of their 8 x 8 x 8 bricks, 1.5-3 times as many
+  // on vessel trees, at about 14 bytes each (flags, wall distance, arrival
+  // time, fast-marching state) plus the heap: 3e7 lumen voxels take about
+  // 1 GB and 10-20 s on one core, which a centerline computed as a side
+  // effect of another filter should not exceed without being asked.
+  double MaximumVoxels = 3.0e7;
   // Per triangle, SimVascular's face labels of a capped surface (see
   // FindOpenings); null when the surface has none.
   const std::vector<int>* ModelFaceIds = nullptr;
@@ -39,10 +49,19 @@ struct Centerlines
   std::string Error;                   // empty on success
 };
 
+// The first voxel size tried when VoxelSize is 0: the mean edge length (a
+// vessel meshed with ten edges across its radius has ten voxels across it
+// too), or less where the smallest opening would have fewer than
+// VoxelsAcrossSmallestOpening voxels across it.
+constexpr double VoxelsAcrossSmallestOpening = 2.5;
+VIRTUALINTERVENTIONFILTERS_EXPORT double AutomaticVoxelSize(const TriangleSurface& surface, const OpeningsResult& openings);
+
 // `surface`: triangles (as PrepareSurface gives them). Fails with one
 // sentence on a bad VoxelSize, several connected parts, no openings (see
-// FindOpenings), a single one, an InletPoint far from every opening, or a
-// voxel size the grid cannot take.
+// FindOpenings), a single one, an InletPoint far from every opening, an
+// outlet that the front does not reach (at the given VoxelSize, or with
+// VoxelSize 0 at the finest that MaximumVoxels allow), or a voxel size the
+// grid cannot take.
 VIRTUALINTERVENTIONFILTERS_EXPORT Centerlines ComputeCenterlines(
   const TriangleSurface& surface, const CenterlineOptions& options, const ProgressCallback& progress = {});
 

@@ -12,9 +12,10 @@
  * size. The grid is counted in voxels from the bounding box, so the same
  * surface in other units gives the same centerline, scaled.
  *
- * The input is a triangle surface open at its inlet and outlets, or capped:
- * caps are recognized by a `ModelFaceID` cell array (the wall being the face
- * with the most cells) or as planar regions. The output follows VMTK's
+ * The input is a triangle surface open at its inlet and outlets, capped, or
+ * both (a part of a capped vessel cut by a plane): caps are recognized by a
+ * `ModelFaceID` cell array (the wall being the face with the most cells) or
+ * as flat regions bounded all around by a convex crease. The output follows VMTK's
  * convention, so that VMTK tools and ours exchange centerlines: one polyline
  * per inlet-to-outlet path, point data `MaximumInscribedSphereRadius` (the
  * distance to the wall) and `Abscissa`, cell data `CenterlineIds`; each path
@@ -23,7 +24,7 @@
  *
  * Bad input gets one error and an empty output: no opening and no caps,
  * several disconnected parts, a single opening, an InletPoint far from every
- * opening.
+ * opening, an outlet that the front from the inlet does not reach.
  */
 #ifndef vtkVesselCenterline_h
 #define vtkVesselCenterline_h
@@ -54,15 +55,19 @@ public:
 
   ///@{
   /**
-   * Edge length of the voxels in input units (default 0: the mean edge
-   * length of the surface).
+   * Edge length of the voxels in input units, used as given. Default 0:
+   * the mean edge length of the surface, or less where the smallest
+   * opening would be fewer than 2.5 voxels across, halved until every
+   * outlet is reached, down to the size at which the lumen takes 3e7
+   * voxels (about 1 GB).
    */
   vtkSetMacro(VoxelSize, double);
   vtkGetMacro(VoxelSize, double);
   ///@}
 
   /**
-   * The voxel size the last update used.
+   * The voxel size the last update used (with VoxelSize 0, the last of
+   * its refinements).
    */
   vtkGetMacro(VoxelSizeUsed, double);
 

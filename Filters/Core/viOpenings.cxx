@@ -118,13 +118,15 @@ std::vector<std::vector<vtkIdType>> LabelledCaps(const std::vector<int>& labels)
   return groups;
 }
 
-// Edge-connected regions of triangles whose normals are within half a
-// degree of their seed's; `region` receives each triangle's region.
-std::vector<std::vector<vtkIdType>> PlanarRegions(const TriangleSurface& surface, const VertexStars& stars,
+// Edge-connected regions of triangles whose normals are within a few
+// degrees of their seed's (a cap that a hole filler triangulated over a rim
+// not quite in one plane stays one region); `region` receives each
+// triangle's region.
+std::vector<std::vector<vtkIdType>> FlatRegions(const TriangleSurface& surface, const VertexStars& stars,
   const std::vector<Point3>& normals, std::vector<int>& region)
 {
   const vtkIdType count = static_cast<vtkIdType>(surface.Triangles.size());
-  const double flat = std::cos(0.5 * M_PI / 180.0);
+  const double flat = std::cos(5.0 * M_PI / 180.0);
   std::vector<std::vector<vtkIdType>> groups;
   region.assign(count, -1);
   for (vtkIdType seed = 0; seed < count; ++seed)
@@ -154,44 +156,91 @@ std::vector<std::vector<vtkIdType>> PlanarRegions(const TriangleSurface& surface
   return groups;
 }
 
-// Planar regions that meet the rest at a crease: a cap meets the wall at a
-// crease, a flat patch of the wall runs on smoothly. Keeps the regions of
-// three or more triangles whose border creases by more than 45 degrees on
-// average.
-std::vector<std::vector<vtkIdType>> PlanarCaps(const TriangleSurface& surface)
+// Whether the flat region `cells` (region `id`) is a cap: the end of a
+// vessel cut square or obliquely and closed flat. Its whole border is a
+// convex crease where the wall turns away from the cap's centre and runs on
+// behind it, as the vessel does behind its section. A flat patch of the
+// wall or a sliver of a segmentation (both occur on real meshes) is met on
+// some side by wall that goes on level or turns back, or by a shallow
+// crease. Measured on the border's length, so that a jag of the rim's own
+// triangulation does not reject a cap (at most a tenth of it may fail);
+// and the cap's radius must be at least 0.75 of its mean border edge (a
+// section of the vessel, five edges or more around), which a sliver's is
+// not. `normals` face outward (FindOpenings flips them otherwise).
+bool IsCap(const TriangleSurface& surface, const VertexStars& stars, const std::vector<Point3>& normals,
+  const std::vector<int>& region, const std::vector<vtkIdType>& cells, int id)
 {
-  const VertexStars stars = BuildVertexStars(surface.Points.size(), surface.Triangles);
+  const double creaseCos = std::cos(60.0 * M_PI / 180.0);
+  const double outwardSin = std::sin(15.0 * M_PI / 180.0);
+  Point3 areaNormal = Point3::Zero(), centroid = Point3::Zero();
+  double area = 0.0;
+  for (vtkIdType c : cells)
+  {
+    double a = 0.0;
+    const Point3 n = UnitNormal(surface, c, &a);
+    const Triangle& tri = surface.Triangles[c];
+    areaNormal += a * n;
+    centroid += a * (surface.Points[tri[0]] + surface.Points[tri[1]] + surface.Points[tri[2]]) / 3.0;
+    area += a;
+  }
+  if (!(area > 0.0) || !(areaNormal.norm() > 0.0))
+  {
+    return false;
+  }
+  centroid /= area;
+  const Point3 cap = normals[cells.front()].dot(areaNormal) >= 0.0 ? Point3(areaNormal.normalized())
+                                                                   : Point3(-areaNormal.normalized());
+  double border = 0.0, failing = 0.0;
+  int borderEdges = 0;
+  bool open = false;
+  for (vtkIdType c : cells)
+  {
+    const Triangle& tri = surface.Triangles[c];
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = tri[k], b = tri[(k + 1) % 3];
+      int neighbours = 0;
+      EachEdgeNeighbour(surface, stars, c, a, b, [&](vtkIdType other) {
+        ++neighbours;
+        if (region[other] == id)
+        {
+          return;
+        }
+        const double length = (surface.Points[b] - surface.Points[a]).norm();
+        Point3 radial = 0.5 * (surface.Points[a] + surface.Points[b]) - centroid;
+        radial -= radial.dot(cap) * cap;
+        const Point3& wall = normals[other];
+        const bool creased = wall.dot(cap) <= creaseCos;
+        const bool turnsAway = radial.norm() > 0.0 && wall.dot(radial.normalized()) >= outwardSin;
+        border += length;
+        ++borderEdges;
+        failing += creased && turnsAway ? 0.0 : length;
+      });
+      open = open || neighbours == 0;
+    }
+  }
+  if (open || !(border > 0.0))
+  {
+    return false; // touches an opening of the surface: part of a rim, not a cap
+  }
+  const double radius = std::sqrt(area / M_PI);
+  return failing <= 0.1 * border && radius >= 0.75 * border / borderEdges;
+}
+
+// The flat regions that are caps (IsCap). `outward`: -1 when the triangles
+// face into the vessel.
+std::vector<std::vector<vtkIdType>> PlanarCaps(const TriangleSurface& surface, const VertexStars& stars, double outward)
+{
   std::vector<Point3> normals(surface.Triangles.size());
   for (std::size_t c = 0; c < normals.size(); ++c)
   {
-    normals[c] = UnitNormal(surface, c);
+    normals[c] = outward * UnitNormal(surface, c);
   }
   std::vector<int> region;
   std::vector<std::vector<vtkIdType>> caps;
-  for (auto& g : PlanarRegions(surface, stars, normals, region))
+  for (auto& g : FlatRegions(surface, stars, normals, region))
   {
-    if (g.size() < 3)
-    {
-      continue;
-    }
-    const int id = region[g.front()];
-    double crease = 0.0;
-    int borderEdges = 0;
-    for (vtkIdType c : g)
-    {
-      const Triangle& tri = surface.Triangles[c];
-      for (int k = 0; k < 3; ++k)
-      {
-        EachEdgeNeighbour(surface, stars, c, tri[k], tri[(k + 1) % 3], [&](vtkIdType other) {
-          if (region[other] != id)
-          {
-            crease += std::acos(std::clamp(normals[c].dot(normals[other]), -1.0, 1.0));
-            ++borderEdges;
-          }
-        });
-      }
-    }
-    if (borderEdges > 0 && crease / borderEdges > 0.25 * M_PI)
+    if (IsCap(surface, stars, normals, region, g, region[g.front()]))
     {
       caps.push_back(std::move(g));
     }
@@ -199,14 +248,36 @@ std::vector<std::vector<vtkIdType>> PlanarCaps(const TriangleSurface& surface)
   return caps;
 }
 
-// The caps of a closed surface, as openings.
-void AddCaps(const TriangleSurface& surface, const std::vector<int>* labels, OpeningsResult& result)
+// Whether a triangle of `cells` has an edge on the surface's boundary.
+bool TouchesBoundary(const TriangleSurface& surface, const VertexStars& stars, const std::vector<vtkIdType>& cells)
 {
-  result.Capped = true;
-  for (std::vector<vtkIdType>& cells : labels ? LabelledCaps(*labels) : PlanarCaps(surface))
+  for (vtkIdType c : cells)
+  {
+    const Triangle& tri = surface.Triangles[c];
+    for (int k = 0; k < 3; ++k)
+    {
+      int neighbours = 0;
+      EachEdgeNeighbour(surface, stars, c, tri[k], tri[(k + 1) % 3], [&](vtkIdType) { ++neighbours; });
+      if (neighbours == 0)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// The caps of the surface, as openings, besides its open rims: by their
+// labels when it has them, else as flat regions (PlanarCaps). A cap that
+// reaches an open rim is no cap. `outward`: -1 when the triangles face into
+// the vessel.
+void AddCaps(const TriangleSurface& surface, const std::vector<int>* labels, double outward, OpeningsResult& result)
+{
+  const VertexStars stars = BuildVertexStars(surface.Points.size(), surface.Triangles);
+  for (std::vector<vtkIdType>& cells : labels ? LabelledCaps(*labels) : PlanarCaps(surface, stars, outward))
   {
     BoundaryLoop rim = BorderOf(surface, cells);
-    if (rim.PointIds.size() < 3)
+    if (rim.PointIds.size() < 3 || TouchesBoundary(surface, stars, cells))
     {
       continue;
     }
@@ -222,11 +293,6 @@ void AddCaps(const TriangleSurface& surface, const std::vector<int>* labels, Ope
     opening.Rim = std::move(rim);
     opening.CapCells = std::move(cells);
     result.Openings.push_back(std::move(opening));
-  }
-  if (result.Openings.empty())
-  {
-    result.Error = "The surface is closed and has no caps (no ModelFaceID array and no planar faces); "
-                   "open it at its inlet and outlets, or cap them flat.";
   }
 }
 } // namespace
@@ -246,18 +312,24 @@ OpeningsResult FindOpenings(const TriangleSurface& surface, const std::vector<in
     opening.Rim = std::move(loop);
     result.Openings.push_back(std::move(opening));
   }
+  // Segmentations come facing either way: ask the volume of the surface
+  // with its open rims closed (caps need no closing), before looking for
+  // caps, whose test needs to know which side is out.
+  result.InwardOriented = SignedVolume(CloseOpenings(surface, result)) < 0.0;
+  // A part of a capped vessel (a split of it) has caps and an open cut:
+  // both are openings.
+  AddCaps(surface, modelFaceIds, result.InwardOriented ? -1.0 : 1.0, result);
   if (result.Openings.empty())
   {
-    AddCaps(surface, modelFaceIds, result);
+    result.Error = "The surface is closed and has no caps (no ModelFaceID array and no flat ends creased against "
+                   "the wall); open it at its inlet and outlets, or cap them flat.";
+    return result;
   }
   std::sort(result.Openings.begin(), result.Openings.end(),
     [](const Opening& a, const Opening& b) { return a.Rim.Area > b.Rim.Area; });
-
-  // The normals above assume outward-facing triangles; segmentations come
-  // either way, so ask the closed surface's volume.
-  if (!result.Openings.empty() && SignedVolume(CloseOpenings(surface, result)) < 0.0)
+  // The normals above assume outward-facing triangles.
+  if (result.InwardOriented)
   {
-    result.InwardOriented = true;
     for (Opening& opening : result.Openings)
     {
       opening.OutwardNormal = -opening.OutwardNormal;
@@ -287,13 +359,13 @@ double SignedVolume(const TriangleSurface& closed)
 TriangleSurface CloseOpenings(const TriangleSurface& surface, const OpeningsResult& openings)
 {
   TriangleSurface closed = surface;
-  if (openings.Capped)
-  {
-    return closed;
-  }
   closed.MakeSourcesExplicit();
   for (const Opening& opening : openings.Openings)
   {
+    if (!opening.CapCells.empty())
+    {
+      continue; // closed already
+    }
     const std::vector<vtkIdType>& rim = opening.Rim.PointIds;
     // The centroid weighs each rim point by half its two edges, as
     // MeasureLoop does.

@@ -1,7 +1,8 @@
 // The openings of a vessel surface (inlets and outlets): its boundary loops
-// when it is open, or its caps when it is closed. Caps are recognized by
-// `ModelFaceID` cell labels (SimVascular's convention: the wall is the face
-// with the most cells) or, failing that, as planar regions. Shared by every
+// and its caps, together (a part of a capped vessel split by a plane has
+// both). Caps are recognized by `ModelFaceID` cell labels (SimVascular's
+// convention: the wall is the face with the most cells) or, failing that,
+// as flat regions bounded all around by a convex crease. Shared by every
 // filter that needs to know where the vessel opens.
 #ifndef viOpenings_h
 #define viOpenings_h
@@ -25,7 +26,7 @@ struct Opening
 {
   // The rim: a boundary loop of the open surface, or the border of a cap.
   BoundaryLoop Rim;
-  // Triangles of the cap, when the surface came capped (empty when open).
+  // Triangles of the cap, when the opening came capped (empty when open).
   std::vector<vtkIdType> CapCells;
   // Unit normal pointing out of the vessel.
   Point3 OutwardNormal = Point3::UnitZ();
@@ -34,14 +35,14 @@ struct Opening
 struct OpeningsResult
 {
   std::vector<Opening> Openings;
-  bool Capped = false; // the openings are caps of a closed surface
   bool InwardOriented = false; // the triangles face into the vessel
   std::string Error;
 };
 
-// The openings of a triangle surface, largest area first. `modelFaceIds`:
-// a face label per triangle (the ModelFaceID cell array), or null; read
-// only when the surface is closed.
+// The openings of a triangle surface, largest area first: open rims and
+// caps. `modelFaceIds`: a face label per triangle (the ModelFaceID cell
+// array), or null; with labels, the caps are the labelled faces, else the
+// flat ones.
 VIRTUALINTERVENTIONFILTERS_EXPORT OpeningsResult FindOpenings(
   const TriangleSurface& surface, const std::vector<int>* modelFaceIds);
 
@@ -51,7 +52,7 @@ VIRTUALINTERVENTIONFILTERS_EXPORT double SignedVolume(const TriangleSurface& clo
 
 // The surface closed: open rims get a fan of triangles around their
 // centroid (a point inserted from the rim's points, new triangles with no
-// source), oriented with the surface; capped surfaces come back as they are.
+// source), oriented with the surface; caps stay as they are.
 VIRTUALINTERVENTIONFILTERS_EXPORT TriangleSurface CloseOpenings(
   const TriangleSurface& surface, const OpeningsResult& openings);
 

@@ -13,7 +13,7 @@ target_include_directories(viTestUtilities PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(viTestUtilities PUBLIC VI_TEST_DATA_DIR="${VI_TEST_DATA_DIR}")
 target_link_libraries(viTestUtilities PUBLIC
   VirtualIntervention::Filters GTest::gtest GTest::gtest_main Eigen3::Eigen
-  VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+  VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::FiltersSources
   VTK::CommonComputationalGeometry VTK::IOGeometry VTK::IOPLY VTK::IOXML)
 vi_target_warnings(viTestUtilities)
 

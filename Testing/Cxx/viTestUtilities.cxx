@@ -13,19 +13,24 @@
 #include <vtkSplitByPlane.h>
 #include <vtkVesselPhantomSource.h>
 
+#include <vtkFillHolesFilter.h>
 #include <vtkGenericCell.h>
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkQuadricDecimation.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkStaticCellLocator.h>
+#include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 
@@ -62,6 +67,45 @@ Phantom MakePhantom(int model, double voxelFactor, int seed, double unitScale)
   phantom.Centerlines = source->GetOutput(1);
   phantom.VoxelSize = source->GetVoxelSizeUsed();
   return phantom;
+}
+
+vtkSmartPointer<vtkPolyData> CoarseCoronaryTree()
+{
+  const Phantom phantom = MakePhantom(vtkVesselPhantomSource::CORONARY_TREE);
+  const vi::TriangleSurface fine = vi::ToTriangleSurface(phantom.Surface);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const vi::BoundaryLoop& loop : vi::ExtractBoundaryLoops(fine))
+  {
+    smallest = std::min(smallest, 2.0 * loop.MeanRadius);
+  }
+  // Edges grow as one over the square root of the triangles kept.
+  const double growth = 1.8 * smallest / vi::MeanEdgeLength(fine);
+  vtkNew<vtkQuadricDecimation> decimation;
+  decimation->SetInputData(phantom.Surface);
+  decimation->SetTargetReduction(1.0 - 1.0 / (growth * growth));
+  decimation->VolumePreservationOn();
+  decimation->Update();
+  auto coarse = vtkSmartPointer<vtkPolyData>::New();
+  coarse->DeepCopy(decimation->GetOutput());
+  coarse->GetFieldData()->ShallowCopy(phantom.Surface->GetFieldData());
+  return coarse;
+}
+
+vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* surface)
+{
+  vtkNew<vtkFillHolesFilter> fill;
+  fill->SetInputData(surface);
+  fill->SetHoleSize(1e30);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(fill->GetOutputPort());
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(triangles->GetOutputPort());
+  normals->SplittingOff();
+  normals->ConsistencyOn();
+  normals->Update(); // with no normals to compute, it would not reorient
+  vtkSmartPointer<vtkPolyData> capped = Copy(normals->GetOutput());
+  capped->GetPointData()->Initialize();
+  return capped;
 }
 
 std::string ModelName(int model)

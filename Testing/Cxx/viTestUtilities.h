@@ -65,6 +65,17 @@ struct Phantom
 // `voxelFactor` multiplies the model's default voxel size.
 Phantom MakePhantom(int model, double voxelFactor = 1.0, int seed = 0, double unitScale = 1.0);
 
+// The CoronaryTree phantom decimated (vtkQuadricDecimation, rims
+// included) to a mean edge 1.8 times its smallest outlet's diameter, as on a
+// real left coronary tree from angiography (0.72 mm edges, outlets down to
+// 0.4 mm across), with the phantom's field-data landmarks.
+vtkSmartPointer<vtkPolyData> CoarseCoronaryTree();
+
+// `surface` closed at its openings by vtkFillHolesFilter, triangulated and
+// consistently oriented (vtkPolyDataNormals without splitting), as users
+// cap a segmentation.
+vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* surface);
+
 // The phantom model's name, as vtkVesselPhantomSource spells it.
 std::string ModelName(int model);
 

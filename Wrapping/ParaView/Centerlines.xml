@@ -29,7 +29,7 @@
       </PropertyGroup>
       <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Voxel edge length in input units; 0 takes the mean edge length.</Documentation>
+        <Documentation>Voxel edge length in input units, used as given; 0 takes the mean edge length, or less for the smallest opening, refined until every outlet is reached.</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Virtual Intervention"/>

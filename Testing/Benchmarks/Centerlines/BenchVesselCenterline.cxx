@@ -1,5 +1,6 @@
 // vtkVesselCenterline on phantoms of 20k, 100k and 250k triangles, at three
-// voxel sizes, and on the real thoracic aorta. Neither VTK nor Debian's
+// voxel sizes, on the CoronaryTree phantom with its defaults (its smallest
+// outlets set the voxel size), and on the real thoracic aorta. Neither VTK nor Debian's
 // CGAL has a vessel centerline to compare with in the same run (VMTK is not
 // packaged); the tube filter of the phantom benchmark is the yardstick.
 #include <vtkVesselCenterline.h>
@@ -67,3 +68,20 @@ static void BM_vtkVesselCenterline_ThoracicAorta(benchmark::State& state)
   state.counters["triangles"] = static_cast<double>(reader->GetOutput()->GetNumberOfCells());
 }
 BENCHMARK(BM_vtkVesselCenterline_ThoracicAorta)->Unit(benchmark::kMillisecond);
+
+static void BM_vtkVesselCenterline_CoronaryTree(benchmark::State& state)
+{
+  vtkNew<vtkVesselPhantomSource> source;
+  source->SetModelToCoronaryTree();
+  source->Update();
+  vtkNew<vtkVesselCenterline> filter;
+  filter->SetInputConnection(source->GetOutputPort(0));
+  for (auto _ : state)
+  {
+    filter->Modified();
+    filter->Update();
+  }
+  state.counters["triangles"] = static_cast<double>(source->GetOutput()->GetNumberOfCells());
+  state.counters["voxel"] = filter->GetVoxelSizeUsed();
+}
+BENCHMARK(BM_vtkVesselCenterline_CoronaryTree)->Unit(benchmark::kMillisecond);

@@ -3,6 +3,7 @@
 // on capped input and on bad input.
 #include "viBoundaryLoops.h"
 #include "viCenterlineGeometry.h"
+#include "viCenterlines.h"
 #include "viOpenings.h"
 #include "viTestUtilities.h"
 #include "viTriangleSurface.h"
@@ -465,5 +466,151 @@ TEST(VesselCenterline, BadInputGivesOneErrorAndAnEmptyOutput)
     ASSERT_EQ(messages->Errors.size(), 1u) << c.Expected;
     EXPECT_NE(messages->Errors[0].find(c.Expected), std::string::npos) << messages->Errors[0];
     EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0) << c.Expected;
+  }
+}
+
+namespace
+{
+// Expects one path per outlet of `surface` (which has `openings` openings),
+// every node but the ends inside the lumen, and the ends exactly at the
+// openings' centroids (each opening an end).
+void ExpectPathsThroughTheLumen(vtkPolyData* surface, const std::vector<vi::CenterlinePath>& paths, std::size_t openings)
+{
+  const vi::OpeningsResult found = vi::FindOpenings(vi::ToTriangleSurface(surface), nullptr);
+  ASSERT_EQ(found.Openings.size(), openings);
+  ASSERT_EQ(paths.size(), openings - 1) << "one path per outlet";
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(surface);
+  locator->BuildLocator();
+  const double facing = found.InwardOriented ? -1.0 : 1.0;
+  int outside = 0;
+  std::vector<bool> used(openings, false);
+  for (const auto& path : paths)
+  {
+    for (std::size_t i = 1; i + 1 < path.Points.size(); ++i)
+    {
+      outside += vitest::ProbeWall(locator, surface, path.Points[i].data(), facing).Inside ? 0 : 1;
+    }
+    for (const vi::Point3& end : { path.Points.front(), path.Points.back() })
+    {
+      for (std::size_t o = 0; o < openings; ++o)
+      {
+        if ((found.Openings[o].Rim.Centroid - end).norm() < 1e-9 * surface->GetLength())
+        {
+          used[o] = true;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(outside, 0) << "path nodes outside the lumen";
+  EXPECT_EQ(std::count(used.begin(), used.end(), true), static_cast<long>(openings)) << "every opening is an end";
+}
+
+double SmallestOpening(vtkPolyData* surface)
+{
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const vi::Opening& o : vi::FindOpenings(vi::ToTriangleSurface(surface), nullptr).Openings)
+  {
+    smallest = std::min(smallest, 2.0 * o.Rim.MeanRadius);
+  }
+  return smallest;
+}
+} // namespace
+
+TEST(VesselCenterline, CoarseCoronaryTreeReachesEveryOutletWithDefaults)
+{
+  // Edges longer than the smallest outlets are wide, as on a real tree from
+  // angiography: a voxel of the mean edge does not resolve them.
+  vtkSmartPointer<vtkPolyData> tree = vitest::CoarseCoronaryTree();
+  const double meanEdge = vi::MeanEdgeLength(vi::ToTriangleSurface(tree));
+  const double smallest = SmallestOpening(tree);
+  ASSERT_GT(meanEdge, 1.5 * smallest);
+  {
+    vtkNew<vtkVesselCenterline> atMeanEdge;
+    vtkNew<vitest::MessageCapture> messages;
+    messages->Watch(atMeanEdge);
+    atMeanEdge->SetInputData(tree);
+    atMeanEdge->SetVoxelSize(meanEdge);
+    atMeanEdge->Update();
+    ASSERT_EQ(messages->Errors.size(), 1u) << "the mean edge was enough: this tree tests nothing";
+    EXPECT_NE(messages->Errors[0].find("is not reached from the inlet at VoxelSize"), std::string::npos)
+      << messages->Errors[0];
+    EXPECT_NE(messages->Errors[0].find("or to 0"), std::string::npos) << messages->Errors[0];
+  }
+  vtkNew<vtkVesselCenterline> filter;
+  vtkNew<vitest::MessageCapture> messages;
+  messages->Watch(filter);
+  filter->SetInputData(tree);
+  filter->Update();
+  EXPECT_TRUE(messages->Errors.empty()) << messages->Errors.front();
+  ExpectPathsThroughTheLumen(tree, vi::ReadCenterlinePaths(filter->GetOutput()), 7);
+  EXPECT_LE(filter->GetVoxelSizeUsed(), smallest / vi::VoxelsAcrossSmallestOpening * (1.0 + 1e-12));
+  std::cout << tree->GetNumberOfCells() << " triangles, mean edge " << meanEdge << ", smallest outlet " << smallest
+            << " across: VoxelSize " << filter->GetVoxelSizeUsed() << "\n";
+}
+
+TEST(VesselCenterline, AtTheVoxelBoundTheErrorNamesAFinerVoxelSize)
+{
+  vtkSmartPointer<vtkPolyData> tree = vitest::CoarseCoronaryTree();
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(tree);
+  vi::CenterlineOptions options;
+  // So few voxels that the finest size they allow is the mean edge, which
+  // misses the smallest outlets (see above).
+  const vi::OpeningsResult openings = vi::FindOpenings(surface, nullptr);
+  const double lumen = std::abs(vi::SignedVolume(vi::CloseOpenings(surface, openings)));
+  const double meanEdge = vi::MeanEdgeLength(surface);
+  options.MaximumVoxels = lumen / std::pow(meanEdge, 3);
+  const vi::Centerlines bounded = vi::ComputeCenterlines(surface, options);
+  ASSERT_FALSE(bounded.Error.empty());
+  EXPECT_TRUE(bounded.Paths.empty());
+  ASSERT_TRUE(bounded.VoxelSizeUsed.has_value());
+  EXPECT_NEAR(*bounded.VoxelSizeUsed, meanEdge, 1e-9 * meanEdge);
+  EXPECT_NE(bounded.Error.find("is not reached from the inlet even at VoxelSize"), std::string::npos) << bounded.Error;
+  // The sentence names the size to set, finer than the bound's.
+  const std::string tail = bounded.Error.substr(bounded.Error.find("set VoxelSize to ") + 17);
+  const double named = std::stod(tail);
+  EXPECT_LT(named, *bounded.VoxelSizeUsed);
+  std::cout << bounded.Error << "\n";
+  // Given, that size is used as given, past the bound.
+  options.VoxelSize = named;
+  const vi::Centerlines given = vi::ComputeCenterlines(surface, options);
+  ASSERT_TRUE(given.VoxelSizeUsed.has_value());
+  EXPECT_EQ(*given.VoxelSizeUsed, named);
+}
+
+TEST(VesselCenterline, RealAbdominalAortaCappedByFillHolesHasTwoPaths)
+{
+  vtkSmartPointer<vtkPolyData> open = vitest::ReadTestSurface("abdominal_aorta_open_ends.stl");
+  vtkSmartPointer<vtkPolyData> capped = vitest::FillHoles(open);
+  ASSERT_EQ(vi::ExtractBoundaryLoops(vi::ToTriangleSurface(capped)).size(), 0u) << "not closed";
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(Centerline(capped));
+  ExpectPathsThroughTheLumen(capped, paths, 3);
+}
+
+TEST(VesselCenterline, PhantomsCappedByFillHolesHaveOnePathPerOutlet)
+{
+  for (int model = 0; model < vitest::NumberOfPhantomModels; ++model)
+  {
+    SCOPED_TRACE(vitest::ModelName(model));
+    const vitest::Phantom phantom = vitest::MakePhantom(model);
+    const std::size_t openings = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(phantom.Surface)).size();
+    vtkSmartPointer<vtkPolyData> capped = vitest::FillHoles(phantom.Surface);
+    ExpectPathsThroughTheLumen(capped, vi::ReadCenterlinePaths(Centerline(capped)), openings);
+  }
+}
+
+TEST(VesselCenterline, PartsOfASplitCappedVesselHaveCapsAndACut)
+{
+  // Each part of a capped aneurysm cut across its neck has its caps and the
+  // open cut contour: all are openings.
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM);
+  vtkSmartPointer<vtkPolyData> capped = vitest::FillHoles(phantom.Surface);
+  const vi::Point3 origin = vitest::Landmark(phantom.Surface, "ProximalPoint");
+  for (int part : { 0, 1 })
+  {
+    SCOPED_TRACE(part == 0 ? "behind the cut (the inlet)" : "in front of it (the iliacs)");
+    vtkSmartPointer<vtkPolyData> piece = vitest::Split(capped, phantom.Centerlines, origin, part);
+    ASSERT_EQ(vi::ExtractBoundaryLoops(vi::ToTriangleSurface(piece)).size(), 1u) << "one open cut";
+    ExpectPathsThroughTheLumen(piece, vi::ReadCenterlinePaths(Centerline(piece)), part == 0 ? 2 : 3);
   }
 }

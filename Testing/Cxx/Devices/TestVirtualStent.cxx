@@ -383,6 +383,33 @@ TEST(VirtualStent, ComputesACenterlineWhenNoneIsConnected)
   EXPECT_EQ(vi::ExtractBoundaryLoops(vi::ToTriangleSurface(stent->GetOutput())).size(), 2u);
 }
 
+TEST(VirtualStent, ComputesACenterlineOnACoarseCoronaryTree)
+{
+  // Edges longer than its smallest outlets are wide, as on a real tree from
+  // angiography: the centerline the stent computes must still reach every
+  // outlet. A stent across the LAD's stenosis, at the phantom's landmarks.
+  vtkSmartPointer<vtkPolyData> tree = vitest::CoarseCoronaryTree();
+  vtkNew<vtkVirtualStent> stent;
+  vtkNew<vitest::MessageCapture> messages;
+  messages->Watch(stent);
+  stent->SetInputData(tree);
+  stent->SetProximalPoint(Landmark(tree, "ProximalPoint").data());
+  stent->SetDistalPoint(Landmark(tree, "DistalPoint").data());
+  stent->Update();
+  ASSERT_TRUE(messages->Errors.empty()) << messages->Errors.front();
+  vtkPolyData* output = stent->GetOutput();
+  vitest::ExpectOneCleanManifold(output);
+  vitest::ExpectOpeningsKept(tree, output);
+  vtkDataArray* region = output->GetCellData()->GetArray("InterventionRegion");
+  ASSERT_NE(region, nullptr);
+  int device = 0;
+  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
+  {
+    device += region->GetTuple1(c) == 2 ? 1 : 0;
+  }
+  EXPECT_GT(device, 0) << "no device triangles";
+}
+
 namespace
 {
 void ExpectStentError(const StentCase& c, const std::string& mentions)
