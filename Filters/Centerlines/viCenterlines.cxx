@@ -67,20 +67,27 @@ std::size_t ChooseInlet(const OpeningsResult& openings, const std::optional<Poin
 }
 
 // The sentence for an outlet that the front never reached at `voxelSize`.
-// `maximumVoxels`: set when the automatic refinement stopped there, at its
-// bound.
+// `atMemoryBound`: set when the automatic refinement stopped there, true at
+// MaximumVoxels, false at a quarter of the mean edge.
 std::string UnreachedOutlet(const OpeningsResult& openings, std::size_t outlet, double voxelSize,
-  std::optional<double> maximumVoxels)
+  std::optional<bool> atMemoryBound, double maximumVoxels)
 {
   std::ostringstream sentence;
   sentence << "Outlet " << outlet << " (" << 2.0 * openings.Openings[outlet].Rim.MeanRadius
            << " across) is not reached from the inlet ";
-  if (maximumVoxels)
+  if (atMemoryBound && *atMemoryBound)
   {
-    sentence << "even at VoxelSize " << voxelSize << ", the finest that " << *maximumVoxels
-             << " voxels of lumen allow (the automatic choice's bound on memory); somewhere on its way the "
-                "lumen is narrower than that resolves: set VoxelSize to "
+    sentence << "even at VoxelSize " << voxelSize << ", the finest that " << maximumVoxels
+             << " voxels of lumen allow (the automatic choice's bound on memory and time); somewhere on its way "
+                "the lumen is narrower than that resolves: set VoxelSize to "
              << 0.5 * voxelSize << " or smaller, which is used as given, or cut that branch off the surface.";
+  }
+  else if (atMemoryBound)
+  {
+    sentence << "even at VoxelSize " << voxelSize
+             << ", a quarter of the mean edge, finer than the mesh itself resolves; the lumen is closed or "
+                "the mesh broken on its way (check it with vtkSurfaceIntegrity), or set VoxelSize to "
+             << 0.5 * voxelSize << " or smaller, which is used as given.";
   }
   else
   {
@@ -131,7 +138,12 @@ Centerlines ComputeCenterlines(
   // goes with voxel size^-2.5), so the tries before the last add a fifth.
   const bool automatic = options.VoxelSize == 0.0;
   const double lumen = std::abs(SignedVolume(CloseOpenings(surface, openings)));
-  const double finest = std::cbrt(lumen / options.MaximumVoxels);
+  // Voxels finer than a quarter of the mean edge resolve nothing that the
+  // mesh does (an opening smaller than that is a fin of a broken mesh), and
+  // the memory bound.
+  const double meshFloor = 0.25 * MeanEdgeLength(surface);
+  const double memoryFloor = std::cbrt(lumen / options.MaximumVoxels);
+  const double finest = std::max(meshFloor, memoryFloor);
   double voxelSize = automatic ? std::max(AutomaticVoxelSize(surface, openings), finest) : options.VoxelSize;
   for (;;)
   {
@@ -146,7 +158,7 @@ Centerlines ComputeCenterlines(
     if (!automatic || voxelSize <= finest)
     {
       result.Error = UnreachedOutlet(openings, extraction.Unreached.front(), voxelSize,
-        automatic ? std::optional<double>(options.MaximumVoxels) : std::nullopt);
+        automatic ? std::optional<bool>(memoryFloor >= meshFloor) : std::nullopt, options.MaximumVoxels);
       break;
     }
     voxelSize = std::max(0.5 * voxelSize, finest);

@@ -29,12 +29,13 @@ struct CenterlineOptions
   // MaximumVoxels voxels.
   double VoxelSize = 0.0;
   // The bound of that refinement, in voxels of lumen (the volume inside the
-  // surface over the voxel volume). Memory goes with the stored voxels: the
-  // lumen's plus the rest of their 8 x 8 x 8 bricks, 1.5-3 times as many
-  // on vessel trees, at about 14 bytes each (flags, wall distance, arrival
-  // time, fast-marching state) plus the heap: 3e7 lumen voxels take about
-  // 1 GB and 10-20 s on one core, which a centerline computed as a side
-  // effect of another filter should not exceed without being asked.
+  // surface over the voxel volume), chosen for time more than memory:
+  // measured on the AbdominalAneurysm phantom at 3e7 lumen voxels (voxel
+  // 0.16 mm), 0.75 GB at most (the stored bricks hold flags, wall distance,
+  // arrival time and fast-marching state) but a minute of one core, which
+  // is as long as a centerline computed on the side of another filter
+  // should take unasked. Ordinary meshes stay far below it (the
+  // AbdominalAneurysm phantom at its default: 8e4).
   double MaximumVoxels = 3.0e7;
   // Per triangle, SimVascular's face labels of a capped surface (see
   // FindOpenings); null when the surface has none.

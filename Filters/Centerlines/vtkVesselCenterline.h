@@ -58,8 +58,8 @@ public:
    * Edge length of the voxels in input units, used as given. Default 0:
    * the mean edge length of the surface, or less where the smallest
    * opening would be fewer than 2.5 voxels across, halved until every
-   * outlet is reached, down to the size at which the lumen takes 3e7
-   * voxels (about 1 GB).
+   * outlet is reached, down to a quarter of the mean edge or the size at
+   * which the lumen takes 3e7 voxels (0.75 GB and about a minute).
    */
   vtkSetMacro(VoxelSize, double);
   vtkGetMacro(VoxelSize, double);

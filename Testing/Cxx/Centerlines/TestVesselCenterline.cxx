@@ -544,7 +544,7 @@ TEST(VesselCenterline, CoarseCoronaryTreeReachesEveryOutletWithDefaults)
   filter->Update();
   EXPECT_TRUE(messages->Errors.empty()) << messages->Errors.front();
   ExpectPathsThroughTheLumen(tree, vi::ReadCenterlinePaths(filter->GetOutput()), 7);
-  EXPECT_LE(filter->GetVoxelSizeUsed(), smallest / vi::VoxelsAcrossSmallestOpening * (1.0 + 1e-12));
+  EXPECT_LT(filter->GetVoxelSizeUsed(), meanEdge) << "refined below the mean edge";
   std::cout << tree->GetNumberOfCells() << " triangles, mean edge " << meanEdge << ", smallest outlet " << smallest
             << " across: VoxelSize " << filter->GetVoxelSizeUsed() << "\n";
 }
