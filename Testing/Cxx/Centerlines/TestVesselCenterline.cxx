@@ -63,21 +63,33 @@ TEST_P(CenterlineOfPhantom, FollowsTheTrueCenterline)
   const int model = GetParam();
   const vitest::Phantom phantom = vitest::MakePhantom(model);
   const std::vector<vi::CenterlinePath> truth = vi::ReadCenterlinePaths(phantom.Centerlines);
-  vtkSmartPointer<vtkPolyData> output = Centerline(phantom.Surface);
+  vtkNew<vtkVesselCenterline> filter;
+  filter->SetInputData(phantom.Surface);
+  filter->Update();
+  vtkPolyData* output = filter->GetOutput();
   const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(output);
   ASSERT_EQ(paths.size(), truth.size()) << "one path per outlet";
   ASSERT_NE(output->GetCellData()->GetArray("CenterlineIds"), nullptr);
   ASSERT_NE(output->GetPointData()->GetArray("Abscissa"), nullptr);
 
-  // A bifurcation: where the true paths part; its radius is the parent's.
+  // Bifurcations: where the true paths part; the radius is the parent's.
   std::vector<std::pair<vi::Point3, double>> bifurcations;
-  vtkDataArray* landmark = phantom.Surface->GetFieldData()->GetArray("BifurcationPoint");
-  if (landmark)
+  for (std::size_t a = 0; a < truth.size(); ++a)
   {
-    vi::Point3 b;
-    landmark->GetTuple(0, b.data());
-    bifurcations.emplace_back(b, ToTrue(truth, b).second);
+    for (std::size_t b = a + 1; b < truth.size(); ++b)
+    {
+      std::size_t shared = 0;
+      while (shared + 1 < std::min(truth[a].Points.size(), truth[b].Points.size()) &&
+        truth[a].Points[shared + 1] == truth[b].Points[shared + 1])
+      {
+        ++shared;
+      }
+      bifurcations.emplace_back(truth[a].Points[shared], truth[a].Radii[shared]);
+    }
   }
+  // Errors in local radii, but no finer than the two grids resolve them:
+  // a 0.2 mm outlet of the tree is only a few voxels of either across.
+  const double resolution = std::max(phantom.VoxelSize, filter->GetVoxelSizeUsed());
   double sum = 0.0;
   std::size_t count = 0;
   double worstFar = 0.0, worstNear = 0.0, worstRadius = 0.0;
@@ -86,12 +98,19 @@ TEST_P(CenterlineOfPhantom, FollowsTheTrueCenterline)
     for (std::size_t i = 0; i < path.Points.size(); ++i)
     {
       const auto [distance, radius] = ToTrue(truth, path.Points[i]);
-      const double error = distance / radius;
+      // Near a bifurcation, in the parent's radius: a thin branch's path
+      // leaves its parent's axis there.
+      double unit = std::max(radius, resolution / 0.15);
       bool near = false;
       for (const auto& [point, parentRadius] : bifurcations)
       {
-        near = near || (path.Points[i] - point).norm() < 2.0 * parentRadius;
+        if ((path.Points[i] - point).norm() < 2.0 * parentRadius)
+        {
+          near = true;
+          unit = std::max(unit, parentRadius);
+        }
       }
+      const double error = distance / unit;
       sum += error;
       ++count;
       (near ? worstNear : worstFar) = std::max(near ? worstNear : worstFar, error);
@@ -99,7 +118,7 @@ TEST_P(CenterlineOfPhantom, FollowsTheTrueCenterline)
       {
         // As for the phantom's own centerline: the wall is only as true as
         // half a voxel of the phantom.
-        const double tolerance = 0.1 * radius;
+        const double tolerance = std::max(0.1 * radius, resolution);
         worstRadius = std::max(worstRadius, std::abs(path.Radii[i] - radius) / tolerance);
       }
     }
