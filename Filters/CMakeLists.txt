@@ -26,7 +26,7 @@ set(Devices_cores viTubularStent)
 set(Devices_headers)
 
 set(Sources_classes vtkVesselPhantomSource)
-set(Sources_cores viPhantomSurface viVesselPhantom)
+set(Sources_cores viBranchLoft viLoftedSurface viPhantomSurface viVesselPhantom)
 set(Sources_headers)
 
 set(classes)

@@ -1,6 +1,7 @@
 #include "viPhantomSurface.h"
 
 #include "viBoundaryLoops.h"
+#include "viLoftedSurface.h"
 #include "viMessageCapture.h"
 #include "viOpenings.h"
 
@@ -27,6 +28,8 @@ namespace vi
 {
 namespace
 {
+constexpr double Pi = 3.14159265358979323846;
+
 // Signed distance-like field of the union of spheres: exact near the wall,
 // where flying edges reads it, and capped at `outside` elsewhere.
 vtkSmartPointer<vtkImageData> VoxelizeSpheres(const PhantomDescription& description, double voxelSize,
@@ -188,32 +191,21 @@ vtkSmartPointer<vtkPolyData> CutOpenings(
   return result;
 }
 
-} // namespace
-
-PhantomGeometry BuildPhantom(
-  const PhantomDescription& description, double voxelSize, const ProgressCallback& progress)
+// The open segmentation-like surface; an empty one, with `error`, when VTK's
+// filters fail.
+TriangleSurface SegmentPhantomSurface(
+  const PhantomDescription& description, double voxelSize, std::string& error, const ProgressCallback& progress)
 {
-  PhantomGeometry geometry;
   auto report = [&progress](double fraction) {
     if (progress)
     {
       progress(fraction);
     }
   };
-  if (!(voxelSize > 0.0) || !std::isfinite(voxelSize))
-  {
-    voxelSize = DefaultPhantomVoxelSize(description);
-  }
-  if (voxelSize > 0.5 * description.ReferenceRadius)
-  {
-    geometry.Error = "VoxelSize " + std::to_string(voxelSize) + " is more than half the vessel radius " +
-      std::to_string(description.ReferenceRadius) + "; use a smaller VoxelSize.";
-    return geometry;
-  }
-  vtkSmartPointer<vtkImageData> image = VoxelizeSpheres(description, voxelSize, geometry.Error, progress);
+  vtkSmartPointer<vtkImageData> image = VoxelizeSpheres(description, voxelSize, error, progress);
   if (!image)
   {
-    return geometry;
+    return TriangleSurface{};
   }
 
   auto extract = vtkSmartPointer<vtkFlyingEdges3D>::New();
@@ -255,11 +247,181 @@ PhantomGeometry BuildPhantom(
   const vtkSmartPointer<vtkPolyData> open = CutOpenings(closed, description, voxelSize, vtkErrors);
   if (!vtkErrors->Errors.empty())
   {
-    geometry.Error = "The phantom surface could not be extracted at VoxelSize " + std::to_string(voxelSize) + " (" +
+    error = "The phantom surface could not be extracted at VoxelSize " + std::to_string(voxelSize) + " (" +
       MessageCapture::Sentence(vtkErrors->Errors.front()) + "); use a smaller VoxelSize.";
+    return TriangleSurface{};
+  }
+  return ToTriangleSurface(open);
+}
+
+// The loop of each of the description's openings, in its order.
+std::vector<const BoundaryLoop*> LoopsOfOpenings(
+  const PhantomDescription& description, const std::vector<BoundaryLoop>& loops)
+{
+  std::vector<const BoundaryLoop*> result;
+  for (const PhantomOpening& opening : description.Openings)
+  {
+    const BoundaryLoop* best = &loops.front();
+    for (const BoundaryLoop& loop : loops)
+    {
+      if ((loop.Centroid - opening.Center).norm() < (best->Centroid - opening.Center).norm())
+      {
+        best = &loop;
+      }
+    }
+    result.push_back(best);
+  }
+  return result;
+}
+
+// Whether the fan around the rim's centroid is a good cap: every fan
+// triangle turns the way the rim does, its rim edge at least ten degrees
+// off the radial direction. A segmentation's rim can fold back a little
+// where the cut met a vertex near its plane; a lofted one never does.
+bool FanFits(const TriangleSurface& surface, const BoundaryLoop& rim)
+{
+  const std::size_t n = rim.PointIds.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Point3 a = surface.Points[rim.PointIds[i]] - rim.Centroid;
+    const Point3 b = surface.Points[rim.PointIds[(i + 1) % n]] - rim.Centroid;
+    if (a.cross(b).dot(rim.PlaneNormal) < std::sin(10.0 * Pi / 180.0) * a.norm() * (b - a).norm())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Ear clipping in the rim's plane, the best-shaped ear (largest smallest
+// angle) first; the triangles run against the rim, as a cap must.
+std::vector<Triangle> EarClip(const TriangleSurface& surface, const BoundaryLoop& rim)
+{
+  const Point3 e1 = rim.PlaneNormal.unitOrthogonal();
+  const Point3 e2 = rim.PlaneNormal.cross(e1);
+  // The cap's polygon is the rim reversed: clockwise in (e1, e2).
+  std::vector<vtkIdType> polygon(rim.PointIds.rbegin(), rim.PointIds.rend());
+  auto at = [&](vtkIdType id) {
+    const Point3 d = surface.Points[id] - rim.Centroid;
+    return Eigen::Vector2d(d.dot(e1), d.dot(e2));
+  };
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  auto smallestAngle = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    const Eigen::Vector2d corners[3] = { a, b, c };
+    double smallest = Pi;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector2d u = corners[(k + 1) % 3] - corners[k];
+      const Eigen::Vector2d v = corners[(k + 2) % 3] - corners[k];
+      smallest = std::min(smallest, std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v)));
+    }
+    return smallest;
+  };
+  std::vector<Triangle> triangles;
+  while (polygon.size() > 3)
+  {
+    const std::size_t n = polygon.size();
+    std::size_t best = 0;
+    double bestAngle = -1.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const Eigen::Vector2d a = at(polygon[(i + n - 1) % n]), b = at(polygon[i]), c = at(polygon[(i + 1) % n]);
+      if (cross(b - a, c - b) >= 0.0)
+      {
+        continue; // reflex or flat: clockwise ears turn right
+      }
+      bool empty = true;
+      for (std::size_t k = 0; k < n && empty; ++k)
+      {
+        if (k == i || k == (i + n - 1) % n || k == (i + 1) % n)
+        {
+          continue;
+        }
+        const Eigen::Vector2d p = at(polygon[k]);
+        empty = !(cross(b - a, p - a) <= 0.0 && cross(c - b, p - b) <= 0.0 && cross(a - c, p - c) <= 0.0);
+      }
+      const double angle = empty ? smallestAngle(a, b, c) : -1.0;
+      if (angle > bestAngle)
+      {
+        bestAngle = angle;
+        best = i;
+      }
+    }
+    triangles.push_back({ polygon[(best + n - 1) % n], polygon[best], polygon[(best + 1) % n] });
+    polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  triangles.push_back({ polygon[0], polygon[1], polygon[2] });
+  return triangles;
+}
+
+// Flat caps over the openings, appended, so that the open surface's points
+// and triangles stay as they are: a fan around the centroid (one point
+// added) where it fits, ear clipping otherwise.
+void CapOpenings(PhantomGeometry& geometry, const std::vector<const BoundaryLoop*>& rims)
+{
+  geometry.ModelFaceIds.assign(geometry.Surface.Triangles.size(), 1);
+  for (std::size_t k = 0; k < rims.size(); ++k)
+  {
+    if (FanFits(geometry.Surface, *rims[k]))
+    {
+      OpeningsResult opening;
+      opening.Openings.push_back({ *rims[k], {}, Point3::UnitZ() });
+      geometry.Surface = CloseOpenings(geometry.Surface, opening);
+    }
+    else
+    {
+      geometry.Surface.MakeSourcesExplicit();
+      for (const Triangle& triangle : EarClip(geometry.Surface, *rims[k]))
+      {
+        geometry.Surface.Triangles.push_back(triangle);
+        geometry.Surface.SourceTriangle.push_back(-1);
+      }
+    }
+    geometry.ModelFaceIds.resize(geometry.Surface.Triangles.size(), static_cast<int>(2 + k));
+  }
+}
+
+} // namespace
+
+PhantomGeometry BuildPhantom(const PhantomDescription& description, double voxelSize,
+  const PhantomOptions& options, const ProgressCallback& progress)
+{
+  PhantomGeometry geometry;
+  auto report = [&progress](double fraction) {
+    if (progress)
+    {
+      progress(fraction);
+    }
+  };
+  if (!(voxelSize > 0.0) || !std::isfinite(voxelSize))
+  {
+    voxelSize = DefaultPhantomVoxelSize(description);
+  }
+  if (voxelSize > 0.5 * description.ReferenceRadius)
+  {
+    geometry.Error = "VoxelSize " + std::to_string(voxelSize) + " is more than half the vessel radius " +
+      std::to_string(description.ReferenceRadius) + "; use a smaller VoxelSize.";
     return geometry;
   }
-  geometry.Surface = ToTriangleSurface(open);
+  if (options.Triangulation == PhantomTriangulation::Lofted)
+  {
+    if (!(options.LoftAspect > 0.0) || !std::isfinite(options.LoftAspect))
+    {
+      geometry.Error = "LoftAspect is " + std::to_string(options.LoftAspect) +
+        "; set it to a positive ratio of axial to circumferential spacing (3 is typical).";
+      return geometry;
+    }
+    // About a voxel around, so that both triangulations are as fine.
+    geometry.Surface = LoftPhantomSurface(description, voxelSize, options.LoftAspect, geometry.Error, progress);
+  }
+  else
+  {
+    geometry.Surface = SegmentPhantomSurface(description, voxelSize, geometry.Error, progress);
+  }
+  if (!geometry.Error.empty())
+  {
+    return geometry;
+  }
   report(0.9);
 
   // The centerline ends where the openings really are.
@@ -289,6 +451,10 @@ PhantomGeometry BuildPhantom(
     path.Points.back() = nearestLoop(path.Points.back());
   }
   geometry.Centerlines = std::move(paths);
+  if (options.Capped)
+  {
+    CapOpenings(geometry, LoopsOfOpenings(description, loops));
+  }
   report(1.0);
   return geometry;
 }

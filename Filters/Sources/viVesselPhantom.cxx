@@ -461,6 +461,31 @@ double DistanceToUnionBoundary(const std::vector<PhantomBranch>& branches, const
 }
 } // namespace
 
+std::vector<double> BranchWallDistances(
+  const PhantomBranch& branch, const Point3& origin, const std::vector<Point3>& directions)
+{
+  // Rays from inside a tube leave it within about its largest radius;
+  // spheres farther than twice that cannot touch them.
+  const double reach = 2.0 * *std::max_element(branch.Curve.Radii.begin(), branch.Curve.Radii.end());
+  std::vector<Ball> near;
+  for (std::size_t i = 0; i < branch.Curve.Points.size(); ++i)
+  {
+    const Point3 center = branch.Curve.Points[i] - origin;
+    if (center.norm() - branch.Curve.Radii[i] < reach)
+    {
+      near.push_back({ center, branch.Curve.Radii[i] });
+    }
+  }
+  std::vector<std::pair<double, double>> spans;
+  std::vector<double> distances;
+  distances.reserve(directions.size());
+  for (const Point3& u : directions)
+  {
+    distances.push_back(ExitAlong(near, u, spans));
+  }
+  return distances;
+}
+
 std::vector<CenterlinePath> PhantomCenterlinePaths(const PhantomDescription& description)
 {
   const auto& branches = description.Branches;

@@ -70,6 +70,12 @@ VIRTUALINTERVENTIONFILTERS_EXPORT PhantomDescription DescribePhantom(
 // resolves the smallest opening with at least two voxels across it.
 VIRTUALINTERVENTIONFILTERS_EXPORT double DefaultPhantomVoxelSize(const PhantomDescription& description);
 
+// How far rays from `origin` (inside the branch) along the unit
+// `directions` run inside the union of the branch's own spheres before they
+// first leave it: the branch's wall, as a loft samples it.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<double> BranchWallDistances(
+  const PhantomBranch& branch, const Point3& origin, const std::vector<Point3>& directions);
+
 // Inlet-to-outlet centerline paths (without the extensions), with the radius
 // of the largest sphere of the swept union centred at each point.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<CenterlinePath> PhantomCenterlinePaths(

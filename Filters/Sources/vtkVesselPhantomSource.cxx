@@ -1,15 +1,19 @@
 #include "vtkVesselPhantomSource.h"
 
+#include "viConventions.h"
 #include "viPhantomSurface.h"
 #include "viVesselPhantom.h"
 
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkVesselPhantomSource);
@@ -39,6 +43,11 @@ const char* vtkVesselPhantomSource::GetModelAsString()
   }
 }
 
+const char* vtkVesselPhantomSource::GetTriangulationAsString()
+{
+  return this->Triangulation == LOFTED ? "Lofted" : "Segmentation";
+}
+
 int vtkVesselPhantomSource::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -62,8 +71,13 @@ int vtkVesselPhantomSource::RequestData(
   const vi::PhantomDescription description = vi::DescribePhantom(
     static_cast<vi::PhantomModel>(this->Model), static_cast<unsigned int>(this->Seed), this->UnitScale);
   this->VoxelSizeUsed = this->VoxelSize > 0.0 ? this->VoxelSize : vi::DefaultPhantomVoxelSize(description);
+  vi::PhantomOptions options;
+  options.Triangulation =
+    this->Triangulation == LOFTED ? vi::PhantomTriangulation::Lofted : vi::PhantomTriangulation::Segmentation;
+  options.LoftAspect = this->LoftAspect;
+  options.Capped = this->Capped;
   const vi::PhantomGeometry geometry =
-    vi::BuildPhantom(description, this->VoxelSizeUsed, [this](double f) { this->UpdateProgress(f); });
+    vi::BuildPhantom(description, this->VoxelSizeUsed, options, [this](double f) { this->UpdateProgress(f); });
   if (!geometry.Error.empty())
   {
     vtkErrorMacro(<< geometry.Error);
@@ -71,6 +85,14 @@ int vtkVesselPhantomSource::RequestData(
   }
 
   surface->ShallowCopy(vi::ToPolyData(geometry.Surface));
+  if (!geometry.ModelFaceIds.empty())
+  {
+    auto faceIds = vtkSmartPointer<vtkIntArray>::New();
+    faceIds->SetName(vi::ModelFaceIDArray);
+    faceIds->SetNumberOfValues(static_cast<vtkIdType>(geometry.ModelFaceIds.size()));
+    std::copy(geometry.ModelFaceIds.begin(), geometry.ModelFaceIds.end(), faceIds->GetPointer(0));
+    surface->GetCellData()->AddArray(faceIds);
+  }
   centerlines->ShallowCopy(vi::MakeCenterlinePolyData(geometry.Centerlines));
   for (const vi::PhantomLandmark& landmark : description.Landmarks)
   {
@@ -95,5 +117,8 @@ void vtkVesselPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "UnitScale: " << this->UnitScale << "\n";
+  os << indent << "Triangulation: " << this->GetTriangulationAsString() << "\n";
+  os << indent << "LoftAspect: " << this->LoftAspect << "\n";
+  os << indent << "Capped: " << (this->Capped ? "on" : "off") << "\n";
   os << indent << "VoxelSizeUsed: " << this->VoxelSizeUsed << "\n";
 }

@@ -34,6 +34,26 @@
  * of the radius, fine enough for the smallest opening; halve it for four
  * times as many triangles). Seed 0 gives the nominal shape, any other value a
  * reproducible perturbation of the curves and radii.
+ *
+ * Triangulation chooses how the same vessel is meshed. Segmentation (the
+ * default) is the above. Lofted is what SimVascular, CRIMSON and NURBS tools
+ * make: rings of vertices square to each branch's centerline, about one
+ * VoxelSize apart around (at least 12 per ring), LoftAspect (default 3) times
+ * that apart along the axis, so that the long edges run along the vessel;
+ * rings follow the centerline's parallel-transport frame and sample the
+ * same swept spheres, so the wall, the openings (flat, square to the
+ * centerline, at the same places), the landmarks and the centerline output
+ * are the Segmentation's. A branched model lofts every branch as its own
+ * closed tube, unites the tubes with CGAL's corefinement (each child starts
+ * inside its parent), remeshes the irregular seam triangles near each
+ * junction and takes the caps off at the openings; elsewhere the rings are
+ * untouched.
+ *
+ * Capped (default off) closes each opening with a flat fan of triangles
+ * around its centroid, for either triangulation: the result is watertight,
+ * with the open surface's points, bit for bit, followed by the caps'
+ * centres, and cell data `ModelFaceID` (SimVascular's labels): 1 on the wall,
+ * 2 on the inlet's cap, 3.. on the outlets' caps in the model's order.
  */
 #ifndef vtkVesselPhantomSource_h
 #define vtkVesselPhantomSource_h
@@ -100,6 +120,43 @@ public:
   vtkGetMacro(UnitScale, double);
   ///@}
 
+  enum Triangulations
+  {
+    SEGMENTATION = 0,
+    LOFTED
+  };
+
+  ///@{
+  /**
+   * How the surface is triangulated (default Segmentation): as a
+   * segmentation gives it, or lofted in rings along each branch.
+   */
+  vtkSetClampMacro(Triangulation, int, SEGMENTATION, LOFTED);
+  vtkGetMacro(Triangulation, int);
+  void SetTriangulationToSegmentation() { this->SetTriangulation(SEGMENTATION); }
+  void SetTriangulationToLofted() { this->SetTriangulation(LOFTED); }
+  const char* GetTriangulationAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Lofted only: the rings' spacing along the axis over the vertices'
+   * spacing around them (default 3). Must be positive.
+   */
+  vtkSetMacro(LoftAspect, double);
+  vtkGetMacro(LoftAspect, double);
+  ///@}
+
+  ///@{
+  /**
+   * Close the openings with flat caps and label the cells `ModelFaceID`
+   * (default off: open at the openings).
+   */
+  vtkSetMacro(Capped, bool);
+  vtkGetMacro(Capped, bool);
+  vtkBooleanMacro(Capped, bool);
+  ///@}
+
   /**
    * The voxel size that the last update used.
    */
@@ -115,6 +172,9 @@ protected:
   double VoxelSize = 0.0;
   int Seed = 0;
   double UnitScale = 1.0;
+  int Triangulation = SEGMENTATION;
+  double LoftAspect = 3.0;
+  bool Capped = false;
   double VoxelSizeUsed = 0.0;
 
 private:

@@ -3,6 +3,7 @@
 #include "viBoundaryLoops.h"
 #include "viConventions.h"
 #include "viTriangleSurface.h"
+#include "viVesselPhantom.h"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include <vtkVesselPhantomSource.h>
 
 #include <vtkGenericCell.h>
+#include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
 #include <vtkNew.h>
@@ -48,20 +50,32 @@ vtkSmartPointer<vtkPolyData> ReadTestSurface(const std::string& fileName)
   return reader->GetOutput();
 }
 
-Phantom MakePhantom(int model, double voxelFactor, int seed, double unitScale)
+Phantom MakePhantom(int model, double voxelFactor, int seed, double unitScale, const PhantomMesh& mesh)
 {
+  // The default voxel from the description, so that the phantom is built once.
+  const double defaultVoxel = vi::DefaultPhantomVoxelSize(
+    vi::DescribePhantom(static_cast<vi::PhantomModel>(model), static_cast<unsigned int>(seed), unitScale));
   auto source = vtkSmartPointer<vtkVesselPhantomSource>::New();
   source->SetModel(model);
   source->SetSeed(seed);
   source->SetUnitScale(unitScale);
-  source->Update();
-  source->SetVoxelSize(source->GetVoxelSizeUsed() * voxelFactor);
+  source->SetVoxelSize(defaultVoxel * voxelFactor);
+  source->SetTriangulation(mesh.Triangulation);
+  source->SetCapped(mesh.Capped);
+  source->SetLoftAspect(mesh.LoftAspect);
   source->Update();
   Phantom phantom;
   phantom.Surface = source->GetOutput(0);
   phantom.Centerlines = source->GetOutput(1);
   phantom.VoxelSize = source->GetVoxelSizeUsed();
   return phantom;
+}
+
+std::string TriangulationName(int triangulation)
+{
+  vtkNew<vtkVesselPhantomSource> source;
+  source->SetTriangulation(triangulation);
+  return source->GetTriangulationAsString();
 }
 
 std::string ModelName(int model)
@@ -79,16 +93,41 @@ WallProbe ProbeWall(vtkStaticCellLocator* locator, vtkPolyData* surface, const d
   double distance2 = 0.0;
   vtkNew<vtkGenericCell> cell;
   locator->FindClosestPoint(p, closest, cell, cellId, subId, distance2);
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  surface->GetCellPoints(cellId, npts, pts);
-  Eigen::Vector3d a, b, c;
-  surface->GetPoint(pts[0], a.data());
-  surface->GetPoint(pts[1], b.data());
-  surface->GetPoint(pts[2], c.data());
+  // Where the closest point is on an edge or a vertex, every triangle there
+  // is as close, and one alone may face the wrong way where the wall
+  // creases (a lofted junction's seam): their unit normals summed decide
+  // (exactly at an edge, nearly at a vertex).
+  const double reach = 1e-9 * (1.0 + std::abs(closest[0]) + std::abs(closest[1]) + std::abs(closest[2]));
+  double box[6] = { closest[0] - reach, closest[0] + reach, closest[1] - reach, closest[1] + reach,
+    closest[2] - reach, closest[2] + reach };
+  vtkNew<vtkIdList> around;
+  locator->FindCellsWithinBounds(box, around);
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (vtkIdType k = 0; k < around->GetNumberOfIds(); ++k)
+  {
+    const vtkIdType c = around->GetId(k);
+    surface->GetCell(c, cell);
+    double nearest[3], pcoords[3], weights[3], d2 = 0.0;
+    cell->EvaluatePosition(p, nearest, subId, pcoords, d2, weights);
+    // The locator's bins hold farther cells too: only those touching the
+    // closest point count.
+    const double gap = std::abs(nearest[0] - closest[0]) + std::abs(nearest[1] - closest[1]) +
+      std::abs(nearest[2] - closest[2]);
+    if (gap <= reach)
+    {
+      vtkIdType n = 0;
+      const vtkIdType* ids = nullptr;
+      surface->GetCellPoints(c, n, ids);
+      Eigen::Vector3d a, b, d;
+      surface->GetPoint(ids[0], a.data());
+      surface->GetPoint(ids[1], b.data());
+      surface->GetPoint(ids[2], d.data());
+      normal += (b - a).cross(d - a).normalized();
+    }
+  }
   const Eigen::Vector3d toPoint =
     Eigen::Vector3d(p[0], p[1], p[2]) - Eigen::Vector3d(closest[0], closest[1], closest[2]);
-  return { std::sqrt(distance2), facing * toPoint.dot((b - a).cross(c - a)) < 0.0 };
+  return { std::sqrt(distance2), facing * toPoint.dot(normal) < 0.0 };
 }
 
 vi::Point3 PointOf(vtkPolyData* data, vtkIdType id)

@@ -62,8 +62,22 @@ struct Phantom
   vtkSmartPointer<vtkPolyData> Centerlines;
   double VoxelSize = 0.0;
 };
+// How the phantom is meshed (vtkVesselPhantomSource's Triangulation,
+// LoftAspect and Capped), so that a test can run on every triangulation.
+struct PhantomMesh
+{
+  int Triangulation = 0; // vtkVesselPhantomSource::SEGMENTATION
+  bool Capped = false;
+  double LoftAspect = 3.0;
+};
+// The triangulations a test ranges over: [0, NumberOfPhantomTriangulations).
+constexpr int NumberOfPhantomTriangulations = 2;
+// Segmentation or Lofted, as vtkVesselPhantomSource spells it.
+std::string TriangulationName(int triangulation);
+
 // `voxelFactor` multiplies the model's default voxel size.
-Phantom MakePhantom(int model, double voxelFactor = 1.0, int seed = 0, double unitScale = 1.0);
+Phantom MakePhantom(
+  int model, double voxelFactor = 1.0, int seed = 0, double unitScale = 1.0, const PhantomMesh& mesh = {});
 
 // The phantom model's name, as vtkVesselPhantomSource spells it.
 std::string ModelName(int model);

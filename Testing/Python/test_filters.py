@@ -85,6 +85,30 @@ def test_phantom_is_clean(model, openings):
     assert out.GetFieldData().GetArray("ProximalPoint").GetNumberOfComponents() == 3
 
 
+@pytest.mark.parametrize("model", ["Tube", "AbdominalAneurysm"])
+def test_lofted_and_capped_phantoms_come_out(model):
+    openings = MODELS[model]
+    for lofted in (False, True):
+        for capped in (False, True):
+            phantom = phantom_of(model)
+            if lofted:
+                phantom.SetTriangulationToLofted()
+            phantom.SetCapped(capped)
+            integrity = vi.vtkSurfaceIntegrity()
+            integrity.SetInputConnection(phantom.GetOutputPort(0))
+            integrity.Update()
+            out = integrity.GetOutput()
+            assert phantom.GetTriangulationAsString() == ("Lofted" if lofted else "Segmentation")
+            assert field(out, "NumberOfBoundaryLoops") == (0 if capped else openings)
+            assert field(out, "NumberOfSelfIntersections") == 0
+            assert field(out, "IsConsistentlyOriented") == 1
+            face_ids = out.GetCellData().GetArray(ARRAYS.ModelFaceIDArrayName())
+            if capped:
+                assert face_ids.GetRange() == (1.0, 1.0 + openings)
+            else:
+                assert face_ids is None
+
+
 def test_results_survive_a_round_trip_through_a_file(tmp_path):
     phantom = vi.vtkVesselPhantomSource()
     integrity = vi.vtkSurfaceIntegrity()

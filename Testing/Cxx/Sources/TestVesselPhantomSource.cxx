@@ -1,13 +1,17 @@
-// vtkVesselPhantomSource: every model at three sizes is one clean open
-// 2-manifold, and its centerline is the true one.
+// vtkVesselPhantomSource: every model at three sizes and in both
+// triangulations is one clean open 2-manifold, and its centerline is the
+// true one; the lofted one really is lofted; capped, each is watertight with
+// the open surface's points untouched.
 #include "viBoundaryLoops.h"
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
+#include "viOpenings.h"
 #include "viTestUtilities.h"
 #include "viTriangleSurface.h"
 
 #include <vtkVesselPhantomSource.h>
 
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkGenericCell.h>
@@ -20,7 +24,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 namespace
 {
@@ -51,16 +58,19 @@ double ModelSize(vtkPolyData* surface)
 
 } // namespace
 
-class PhantomAtSize : public ::testing::TestWithParam<std::tuple<int, double>>
+class PhantomAtSize : public ::testing::TestWithParam<std::tuple<int, double, int>>
 {
 };
 
 TEST_P(PhantomAtSize, IsOneConsistentOpenManifoldWithoutSelfIntersections)
 {
-  const auto [model, factor] = GetParam();
-  const vitest::Phantom phantom = vitest::MakePhantom(model, factor);
+  const auto [model, factor, triangulation] = GetParam();
+  const vitest::Phantom phantom = vitest::MakePhantom(model, factor, 0, 1.0, { triangulation });
   const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(vi::ToTriangleSurface(phantom.Surface));
-  EXPECT_GT(report.NumberOfTriangles, 20000 / (factor * factor)); // 5k coarse, 80k fine
+  // Segmentation: 5k coarse, 80k fine. Lofted: a third, its triangles being
+  // three times as long.
+  const double fewest = triangulation == vtkVesselPhantomSource::LOFTED ? 4000.0 : 20000.0;
+  EXPECT_GT(report.NumberOfTriangles, fewest / (factor * factor));
   EXPECT_EQ(report.NumberOfConnectedComponents, 1);
   EXPECT_EQ(report.NumberOfNonManifoldEdges, 0);
   EXPECT_EQ(report.NumberOfBoundaryLoops, Facts(model).Openings);
@@ -72,8 +82,8 @@ TEST_P(PhantomAtSize, IsOneConsistentOpenManifoldWithoutSelfIntersections)
 
 TEST_P(PhantomAtSize, CenterlineIsInsideTheLumenWithTheWallDistanceAsRadius)
 {
-  const auto [model, factor] = GetParam();
-  const vitest::Phantom phantom = vitest::MakePhantom(model, factor);
+  const auto [model, factor, triangulation] = GetParam();
+  const vitest::Phantom phantom = vitest::MakePhantom(model, factor, 0, 1.0, { triangulation });
   vtkNew<vtkStaticCellLocator> locator;
   locator->SetDataSet(phantom.Surface);
   locator->BuildLocator();
@@ -81,6 +91,13 @@ TEST_P(PhantomAtSize, CenterlineIsInsideTheLumenWithTheWallDistanceAsRadius)
   ASSERT_NE(radius, nullptr);
   ASSERT_NE(phantom.Centerlines->GetPointData()->GetArray("Abscissa"), nullptr);
   ASSERT_GT(phantom.Centerlines->GetNumberOfPoints(), 10);
+  // The paths' ends lie in the openings' planes, where inside and outside
+  // meet (the closest wall point is on the rim); the next test places them.
+  vtkDataArray* abscissa = phantom.Centerlines->GetPointData()->GetArray("Abscissa");
+  auto isPathEnd = [&](vtkIdType i) {
+    return abscissa->GetTuple1(i) == 0.0 || i + 1 == phantom.Centerlines->GetNumberOfPoints() ||
+      abscissa->GetTuple1(i + 1) == 0.0;
+  };
   int outside = 0;
   int wrongRadius = 0;
   double worst = 0.0;
@@ -91,7 +108,7 @@ TEST_P(PhantomAtSize, CenterlineIsInsideTheLumenWithTheWallDistanceAsRadius)
     const auto [distance, inside] = vitest::ProbeWall(locator, phantom.Surface, p);
     const double r = radius->GetTuple1(i);
     const double tolerance = std::max(0.1 * r, 0.5 * phantom.VoxelSize);
-    outside += inside ? 0 : 1;
+    outside += inside || isPathEnd(i) ? 0 : 1;
     wrongRadius += std::abs(r - distance) <= tolerance ? 0 : 1;
     worst = std::max(worst, std::abs(r - distance) / tolerance);
   }
@@ -101,8 +118,8 @@ TEST_P(PhantomAtSize, CenterlineIsInsideTheLumenWithTheWallDistanceAsRadius)
 
 TEST_P(PhantomAtSize, CenterlinePathsRunFromTheInletToEachOutletCentroid)
 {
-  const auto [model, factor] = GetParam();
-  const vitest::Phantom phantom = vitest::MakePhantom(model, factor);
+  const auto [model, factor, triangulation] = GetParam();
+  const vitest::Phantom phantom = vitest::MakePhantom(model, factor, 0, 1.0, { triangulation });
   const std::vector<vi::BoundaryLoop> loops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(phantom.Surface));
   const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
   ASSERT_EQ(paths.size(), static_cast<std::size_t>(Facts(model).Openings - 1));
@@ -141,18 +158,22 @@ TEST_P(PhantomAtSize, CenterlinePathsRunFromTheInletToEachOutletCentroid)
   }
 }
 
-std::string SizeName(const ::testing::TestParamInfo<std::tuple<int, double>>& info)
+std::string SizeName(const ::testing::TestParamInfo<std::tuple<int, double, int>>& info)
 {
   const double factor = std::get<1>(info.param);
-  return vitest::ModelName(std::get<0>(info.param)) + (factor > 1.5 ? "Coarse" : factor > 0.75 ? "Default" : "Fine");
+  return vitest::ModelName(std::get<0>(info.param)) + (factor > 1.5 ? "Coarse" : factor > 0.75 ? "Default" : "Fine") +
+    vitest::TriangulationName(std::get<2>(info.param));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, PhantomAtSize,
-  ::testing::Combine(::testing::Range(0, static_cast<int>(vtkVesselPhantomSource::CORONARY_TREE)), ::testing::Values(2.0, 1.0, 0.5)),
+  ::testing::Combine(::testing::Range(0, static_cast<int>(vtkVesselPhantomSource::CORONARY_TREE)),
+    ::testing::Values(2.0, 1.0, 0.5), ::testing::Range(0, vitest::NumberOfPhantomTriangulations)),
   SizeName);
 // The tree's default voxel is already as large as its smallest outlet.
 INSTANTIATE_TEST_SUITE_P(CoronaryTree, PhantomAtSize,
-  ::testing::Combine(::testing::Values(static_cast<int>(vtkVesselPhantomSource::CORONARY_TREE)), ::testing::Values(1.0, 0.5)), SizeName);
+  ::testing::Combine(::testing::Values(static_cast<int>(vtkVesselPhantomSource::CORONARY_TREE)),
+    ::testing::Values(1.0, 0.5), ::testing::Range(0, vitest::NumberOfPhantomTriangulations)),
+  SizeName);
 
 TEST(VesselPhantomSource, RefusesAVoxelLargerThanTheSmallestOutletAllows)
 {
@@ -169,14 +190,14 @@ TEST(VesselPhantomSource, RefusesAVoxelLargerThanTheSmallestOutletAllows)
   EXPECT_NE(messages->Errors.front().find("use a smaller VoxelSize"), std::string::npos) << messages->Errors.front();
 }
 
-class PhantomModel : public ::testing::TestWithParam<int>
+class PhantomModel : public ::testing::TestWithParam<std::tuple<int, int>>
 {
 };
 
 TEST_P(PhantomModel, LandmarksLieOnTheCenterlineInsideTheLumen)
 {
-  const int model = GetParam();
-  const vitest::Phantom phantom = vitest::MakePhantom(model);
+  const auto [model, triangulation] = GetParam();
+  const vitest::Phantom phantom = vitest::MakePhantom(model, 1.0, 0, 1.0, { triangulation });
   const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
   vtkNew<vtkStaticCellLocator> locator;
   locator->SetDataSet(phantom.Surface);
@@ -200,10 +221,11 @@ TEST_P(PhantomModel, LandmarksLieOnTheCenterlineInsideTheLumen)
 
 TEST_P(PhantomModel, SeedPerturbsReproduciblyAndStaysClean)
 {
-  const int model = GetParam();
-  const vitest::Phantom a = vitest::MakePhantom(model, 1.0, 7);
-  const vitest::Phantom b = vitest::MakePhantom(model, 1.0, 7);
-  const vitest::Phantom nominal = vitest::MakePhantom(model, 1.0, 0);
+  const auto [model, triangulation] = GetParam();
+  const vitest::PhantomMesh mesh{ triangulation };
+  const vitest::Phantom a = vitest::MakePhantom(model, 1.0, 7, 1.0, mesh);
+  const vitest::Phantom b = vitest::MakePhantom(model, 1.0, 7, 1.0, mesh);
+  const vitest::Phantom nominal = vitest::MakePhantom(model, 1.0, 0, 1.0, mesh);
   ASSERT_EQ(a.Surface->GetNumberOfPoints(), b.Surface->GetNumberOfPoints());
   for (vtkIdType i = 0; i < a.Surface->GetNumberOfPoints(); ++i)
   {
@@ -224,7 +246,7 @@ TEST_P(PhantomModel, SeedPerturbsReproduciblyAndStaysClean)
   EXPECT_GT(difference, 2.0 * a.VoxelSize) << "seed 7 should move the centerline";
   for (int seed : { 1, 2, 3 })
   {
-    const vitest::Phantom perturbed = vitest::MakePhantom(model, 1.0, seed);
+    const vitest::Phantom perturbed = vitest::MakePhantom(model, 1.0, seed, 1.0, mesh);
     const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(vi::ToTriangleSurface(perturbed.Surface));
     EXPECT_EQ(report.NumberOfConnectedComponents, 1) << "seed " << seed;
     EXPECT_EQ(report.NumberOfNonManifoldEdges, 0) << "seed " << seed;
@@ -236,9 +258,9 @@ TEST_P(PhantomModel, SeedPerturbsReproduciblyAndStaysClean)
 
 TEST_P(PhantomModel, UnitScaleScalesTheWholeModel)
 {
-  const int model = GetParam();
-  const vitest::Phantom mm = vitest::MakePhantom(model, 1.0, 0, 1.0);
-  const vitest::Phantom m = vitest::MakePhantom(model, 1.0, 0, 0.001);
+  const auto [model, triangulation] = GetParam();
+  const vitest::Phantom mm = vitest::MakePhantom(model, 1.0, 0, 1.0, { triangulation });
+  const vitest::Phantom m = vitest::MakePhantom(model, 1.0, 0, 0.001, { triangulation });
   EXPECT_NEAR(m.VoxelSize, 0.001 * mm.VoxelSize, 1e-12 * mm.VoxelSize);
   const double ratio = m.Surface->GetLength() / mm.Surface->GetLength();
   EXPECT_NEAR(ratio, 0.001, 1e-6);
@@ -247,8 +269,163 @@ TEST_P(PhantomModel, UnitScaleScalesTheWholeModel)
   EXPECT_EQ(vi::ExtractBoundaryLoops(vi::ToTriangleSurface(m.Surface)).size(), static_cast<std::size_t>(Facts(model).Openings));
 }
 
-INSTANTIATE_TEST_SUITE_P(AllModels, PhantomModel, ::testing::Range(0, vitest::NumberOfPhantomModels),
-  [](const ::testing::TestParamInfo<int>& info) { return vitest::ModelName(info.param); });
+// Lofted: the edges along the axis (within 11 degrees of the centerline's
+// tangent; a ring quad's diagonal is 18 degrees off it) are LoftAspect times
+// as long as those around it (within 11 degrees of square to it), in the
+// median, where the wall is as far from the centerline as its radius (not
+// at a junction).
+TEST_P(PhantomModel, LoftedEdgesAlongTheAxisAreLoftAspectTimesThoseAround)
+{
+  const auto [model, triangulation] = GetParam();
+  const vitest::PhantomMesh mesh{ triangulation };
+  const vitest::Phantom phantom = vitest::MakePhantom(model, 1.0, 0, 1.0, mesh);
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(phantom.Surface);
+  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  for (const vi::Triangle& t : surface.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
+    }
+  }
+  std::vector<double> along, around;
+  for (const auto& [a, b] : edges)
+  {
+    const vi::Point3 edge = surface.Points[b] - surface.Points[a];
+    const vi::CenterlineLocation at =
+      vi::ProjectOntoCenterlines(paths, 0.5 * (surface.Points[a] + surface.Points[b]));
+    const double radius = vi::InterpolateAt(paths[at.Path].Radii, at.Location);
+    if (std::abs(at.Location.Distance - radius) > 0.1 * radius)
+    {
+      continue;
+    }
+    const double cosine = std::abs(edge.normalized().dot(vi::TangentAt(paths[at.Path].Points, at.Location)));
+    if (cosine > std::cos(11.0 * M_PI / 180.0))
+    {
+      along.push_back(edge.norm());
+    }
+    else if (cosine < std::sin(11.0 * M_PI / 180.0))
+    {
+      around.push_back(edge.norm());
+    }
+  }
+  ASSERT_GT(along.size(), 100u);
+  ASSERT_GT(around.size(), 100u);
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const double ratio = median(along) / median(around);
+  if (triangulation == vtkVesselPhantomSource::LOFTED)
+  {
+    EXPECT_NEAR(ratio, mesh.LoftAspect, 0.2 * mesh.LoftAspect);
+    // About a voxel around, as the segmentation's triangles are.
+    EXPECT_NEAR(median(around), phantom.VoxelSize, 0.3 * phantom.VoxelSize);
+  }
+  else
+  {
+    EXPECT_LT(ratio, 1.5) << "a segmentation's triangles have no preferred direction";
+  }
+}
+
+// Capped: watertight, consistent, without self-intersections; the open
+// surface's points bit for bit and its triangles first, then one flat cap
+// per opening (a fan around an added centre, or the rim's points alone),
+// labelled by ModelFaceID.
+TEST_P(PhantomModel, CappedIsTheOpenSurfaceWithAFlatCapOnEachOpening)
+{
+  const auto [model, triangulation] = GetParam();
+  const vitest::Phantom open = vitest::MakePhantom(model, 1.0, 0, 1.0, { triangulation, false });
+  const vitest::Phantom capped = vitest::MakePhantom(model, 1.0, 0, 1.0, { triangulation, true });
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(capped.Surface);
+  const vi::IntegrityReport report = vi::CheckSurfaceIntegrity(surface);
+  EXPECT_EQ(report.NumberOfBoundaryLoops, 0);
+  EXPECT_EQ(report.NumberOfConnectedComponents, 1);
+  EXPECT_EQ(report.NumberOfNonManifoldEdges, 0);
+  EXPECT_TRUE(report.IsConsistentlyOriented());
+  EXPECT_EQ(report.NumberOfSelfIntersections, 0);
+  EXPECT_EQ(report.NumberOfDegenerateTriangles, 0);
+  EXPECT_GT(vi::SignedVolume(surface), 0.0) << "outward normals";
+
+  const int openings = Facts(model).Openings;
+  const vtkIdType wallPoints = open.Surface->GetNumberOfPoints();
+  ASSERT_GE(capped.Surface->GetNumberOfPoints(), wallPoints);
+  ASSERT_LE(capped.Surface->GetNumberOfPoints(), wallPoints + openings);
+  if (triangulation == vtkVesselPhantomSource::LOFTED)
+  {
+    EXPECT_EQ(capped.Surface->GetNumberOfPoints(), wallPoints + openings) << "a lofted rim takes a centre fan";
+  }
+  for (vtkIdType i = 0; i < wallPoints; ++i)
+  {
+    ASSERT_TRUE(vitest::SameBits(vitest::PointOf(capped.Surface, i), vitest::PointOf(open.Surface, i))) << "point " << i;
+  }
+  const vtkIdType wallCells = open.Surface->GetNumberOfCells();
+  for (vtkIdType c = 0; c < wallCells; ++c)
+  {
+    ASSERT_EQ(vitest::CellPoints(capped.Surface, c), vitest::CellPoints(open.Surface, c)) << "cell " << c;
+  }
+
+  vtkDataArray* faceIds = capped.Surface->GetCellData()->GetArray("ModelFaceID");
+  ASSERT_NE(faceIds, nullptr);
+  ASSERT_EQ(faceIds->GetNumberOfTuples(), capped.Surface->GetNumberOfCells());
+  EXPECT_EQ(open.Surface->GetCellData()->GetArray("ModelFaceID"), nullptr);
+  std::map<int, std::vector<vtkIdType>> caps;
+  for (vtkIdType c = 0; c < capped.Surface->GetNumberOfCells(); ++c)
+  {
+    const int id = static_cast<int>(faceIds->GetTuple1(c));
+    if (c < wallCells)
+    {
+      ASSERT_EQ(id, 1) << "cell " << c;
+    }
+    else
+    {
+      caps[id].push_back(c);
+    }
+  }
+  ASSERT_EQ(caps.size(), static_cast<std::size_t>(openings));
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(capped.Centerlines);
+  for (const auto& [id, cells] : caps)
+  {
+    EXPECT_GE(id, 2);
+    EXPECT_LE(id, openings + 1);
+    // Flat: every cap vertex in the plane of its first triangle.
+    const std::array<vtkIdType, 3> first = vitest::CellPoints(capped.Surface, cells.front());
+    const vi::Point3 origin = vitest::PointOf(capped.Surface, first[0]);
+    const vi::Point3 normal = (vitest::PointOf(capped.Surface, first[1]) - origin)
+                                .cross(vitest::PointOf(capped.Surface, first[2]) - origin)
+                                .normalized();
+    double deviation = 0.0;
+    for (vtkIdType c : cells)
+    {
+      for (vtkIdType v : vitest::CellPoints(capped.Surface, c))
+      {
+        deviation = std::max(deviation, std::abs(normal.dot(vitest::PointOf(capped.Surface, v) - origin)));
+      }
+    }
+    EXPECT_LT(deviation, 1e-3 * capped.VoxelSize) << "cap " << id;
+  }
+  // The inlet's cap is 2: its area centroid is where every path starts.
+  vi::Point3 weighted = vi::Point3::Zero();
+  double area = 0.0;
+  for (vtkIdType c : caps[2])
+  {
+    const std::array<vtkIdType, 3> t = vitest::CellPoints(capped.Surface, c);
+    const vi::Point3 a = vitest::PointOf(capped.Surface, t[0]), b = vitest::PointOf(capped.Surface, t[1]),
+                     d = vitest::PointOf(capped.Surface, t[2]);
+    const double triangleArea = 0.5 * (b - a).cross(d - a).norm();
+    weighted += triangleArea * (a + b + d) / 3.0;
+    area += triangleArea;
+  }
+  EXPECT_LT((weighted / area - paths.front().Points.front()).norm(), 0.1 * capped.VoxelSize);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModels, PhantomModel,
+  ::testing::Combine(
+    ::testing::Range(0, vitest::NumberOfPhantomModels), ::testing::Range(0, vitest::NumberOfPhantomTriangulations)),
+  [](const ::testing::TestParamInfo<std::tuple<int, int>>& info) {
+    return vitest::ModelName(std::get<0>(info.param)) + vitest::TriangulationName(std::get<1>(info.param));
+  });
 
 TEST(VesselPhantomSource, ReachesAQuarterMillionTriangles)
 {
