@@ -269,15 +269,15 @@ TEST_P(PhantomModel, UnitScaleScalesTheWholeModel)
   EXPECT_EQ(vi::ExtractBoundaryLoops(vi::ToTriangleSurface(m.Surface)).size(), static_cast<std::size_t>(Facts(model).Openings));
 }
 
-// Lofted: the edges along the axis (within 11 degrees of the centerline's
-// tangent; a ring quad's diagonal is 18 degrees off it) are LoftAspect times
-// as long as those around it (within 11 degrees of square to it), in the
-// median, where the wall is as far from the centerline as its radius (not
-// at a junction).
-TEST_P(PhantomModel, LoftedEdgesAlongTheAxisAreLoftAspectTimesThoseAround)
+// Lofted: the edges along the axis (nearer the centerline's tangent than
+// half the angle of a ring quad's diagonal, atan(1 / LoftAspect)) are
+// LoftAspect times as long as those around it (within 11 degrees of square
+// to it), in the median, where the wall is as far from the centerline as
+// its radius (not at a junction).
+void ExpectEdgeRatio(int model, const vitest::PhantomMesh& mesh)
 {
-  const auto [model, triangulation] = GetParam();
-  const vitest::PhantomMesh mesh{ triangulation };
+  SCOPED_TRACE("LoftAspect " + std::to_string(mesh.LoftAspect));
+  const int triangulation = mesh.Triangulation;
   const vitest::Phantom phantom = vitest::MakePhantom(model, 1.0, 0, 1.0, mesh);
   const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
   const vi::TriangleSurface surface = vi::ToTriangleSurface(phantom.Surface);
@@ -289,7 +289,12 @@ TEST_P(PhantomModel, LoftedEdgesAlongTheAxisAreLoftAspectTimesThoseAround)
       edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
     }
   }
-  std::vector<double> along, around;
+  // Each axial edge against the circumferential edges at its ends, so that
+  // branches with different spacings do not mix.
+  std::vector<std::pair<vtkIdType, vtkIdType>> along;
+  std::vector<double> around;
+  std::vector<double> aroundSum(surface.Points.size(), 0.0);
+  std::vector<int> aroundCount(surface.Points.size(), 0);
   for (const auto& [a, b] : edges)
   {
     const vi::Point3 edge = surface.Points[b] - surface.Points[a];
@@ -301,22 +306,36 @@ TEST_P(PhantomModel, LoftedEdgesAlongTheAxisAreLoftAspectTimesThoseAround)
       continue;
     }
     const double cosine = std::abs(edge.normalized().dot(vi::TangentAt(paths[at.Path].Points, at.Location)));
-    if (cosine > std::cos(11.0 * M_PI / 180.0))
+    if (cosine > std::cos(0.5 * std::atan(1.0 / mesh.LoftAspect)))
     {
-      along.push_back(edge.norm());
+      along.emplace_back(a, b);
     }
     else if (cosine < std::sin(11.0 * M_PI / 180.0))
     {
       around.push_back(edge.norm());
+      for (vtkIdType v : { a, b })
+      {
+        aroundSum[v] += edge.norm();
+        ++aroundCount[v];
+      }
     }
   }
-  ASSERT_GT(along.size(), 100u);
+  std::vector<double> ratios;
+  for (const auto& [a, b] : along)
+  {
+    const int count = aroundCount[a] + aroundCount[b];
+    if (count > 0)
+    {
+      ratios.push_back((surface.Points[b] - surface.Points[a]).norm() * count / (aroundSum[a] + aroundSum[b]));
+    }
+  }
+  ASSERT_GT(ratios.size(), 100u);
   ASSERT_GT(around.size(), 100u);
   auto median = [](std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];
   };
-  const double ratio = median(along) / median(around);
+  const double ratio = median(ratios);
   if (triangulation == vtkVesselPhantomSource::LOFTED)
   {
     EXPECT_NEAR(ratio, mesh.LoftAspect, 0.2 * mesh.LoftAspect);
@@ -326,6 +345,16 @@ TEST_P(PhantomModel, LoftedEdgesAlongTheAxisAreLoftAspectTimesThoseAround)
   else
   {
     EXPECT_LT(ratio, 1.5) << "a segmentation's triangles have no preferred direction";
+  }
+}
+
+TEST_P(PhantomModel, LoftedEdgesAlongTheAxisAreLoftAspectTimesThoseAround)
+{
+  const auto [model, triangulation] = GetParam();
+  ExpectEdgeRatio(model, { triangulation });
+  if (triangulation == vtkVesselPhantomSource::LOFTED)
+  {
+    ExpectEdgeRatio(model, { triangulation, false, 6.0 });
   }
 }
 
@@ -463,6 +492,19 @@ TEST(VesselPhantomSource, BadParametersGiveAnErrorAndEmptyOutputs)
     source->SetVoxelSize(c.VoxelSize);
     source->Update();
     EXPECT_EQ(messages->Errors.size(), 1u) << c.UnitScale << " " << c.VoxelSize;
+    EXPECT_EQ(source->GetOutput(0)->GetNumberOfPoints(), 0);
+    EXPECT_EQ(source->GetOutput(1)->GetNumberOfPoints(), 0);
+  }
+  for (double aspect : { 0.0, -3.0, std::nan("") })
+  {
+    vtkNew<vtkVesselPhantomSource> source;
+    vtkNew<vitest::MessageCapture> messages;
+    messages->Watch(source);
+    source->SetTriangulationToLofted();
+    source->SetLoftAspect(aspect);
+    source->Update();
+    ASSERT_EQ(messages->Errors.size(), 1u) << "LoftAspect " << aspect;
+    EXPECT_NE(messages->Errors.front().find("LoftAspect"), std::string::npos) << messages->Errors.front();
     EXPECT_EQ(source->GetOutput(0)->GetNumberOfPoints(), 0);
     EXPECT_EQ(source->GetOutput(1)->GetNumberOfPoints(), 0);
   }
