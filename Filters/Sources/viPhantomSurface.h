@@ -47,7 +47,8 @@ struct PhantomGeometry
 
 // Builds the surface and its centerlines; the centerline endpoints are moved
 // onto the centroids of the surface's openings. A capped surface is the open
-// one, point for point, with the caps' centres and triangles appended.
+// one, point for point, with the caps' triangles (and the centres of those
+// that are fans) appended.
 VIRTUALINTERVENTIONFILTERS_EXPORT PhantomGeometry BuildPhantom(const PhantomDescription& description,
   double voxelSize, const PhantomOptions& options = {}, const ProgressCallback& progress = {});
 

@@ -49,11 +49,13 @@
  * junction and takes the caps off at the openings; elsewhere the rings are
  * untouched.
  *
- * Capped (default off) closes each opening with a flat fan of triangles
- * around its centroid, for either triangulation: the result is watertight,
- * with the open surface's points, bit for bit, followed by the caps'
- * centres, and cell data `ModelFaceID` (SimVascular's labels): 1 on the wall,
- * 2 on the inlet's cap, 3.. on the outlets' caps in the model's order.
+ * Capped (default off) closes each opening with a flat cap, for either
+ * triangulation: a fan of triangles around the opening's centroid, or, where
+ * a segmentation's rim folds back so that no fan fits, an ear clipping of
+ * the rim. The result is watertight, with the open surface's points and
+ * triangles, bit for bit, first (then the fans' centres and the caps), and
+ * cell data `ModelFaceID` (SimVascular's labels): 1 on the wall, 2 on the
+ * inlet's cap, 3.. on the outlets' caps in the model's order.
  */
 #ifndef vtkVesselPhantomSource_h
 #define vtkVesselPhantomSource_h
