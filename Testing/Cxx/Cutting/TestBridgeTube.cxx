@@ -71,9 +71,9 @@ struct RemovedSegment
   vtkSmartPointer<vtkPolyData> Axis; // the phantom's centerline between the cuts
 };
 
-RemovedSegment RemoveSegment(int model, bool morph)
+RemovedSegment RemoveSegment(int model, int triangulation, bool morph)
 {
-  const vitest::Phantom phantom = vitest::MakePhantom(model);
+  const vitest::Phantom phantom = vitest::MakePhantom(model, 1.0, 0, 1.0, { triangulation });
   vtkNew<vtkPolyData> traced;
   traced->DeepCopy(phantom.Surface);
   vtkNew<vtkDoubleArray> tracer;
@@ -98,7 +98,8 @@ RemovedSegment RemoveSegment(int model, bool morph)
   append->AddInputData(downstream);
   append->Update();
   RemovedSegment removed;
-  removed.Name = vitest::ModelName(model) + (morph ? ", morphed" : ", as cut");
+  removed.Name = vitest::ModelName(model) + " (" + vitest::TriangulationName(triangulation) + ")" +
+    (morph ? ", morphed" : ", as cut");
   removed.Surface = Copy(append->GetOutput());
   const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
   const std::vector<vi::Point3>& line = paths[0].Points;
@@ -457,42 +458,48 @@ void CheckBridge(const RemovedSegment& removed, vtkPolyData* axis, double endRad
 
 } // namespace
 
-TEST(BridgeTube, ThoracicAneurysmMorphedOnBothSides)
+// Each phantom case on both triangulations: a segmentation's and a lofted
+// model's (long axial edges).
+class BridgeOfPhantom : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(BridgeOfPhantom, ThoracicAneurysmMorphedOnBothSides)
 {
   // As vtkVirtualStent composes it from the public filters.
-  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::THORACIC_ANEURYSM, true);
+  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::THORACIC_ANEURYSM, GetParam(), true);
   CheckBridge(removed, nullptr);
   CheckBridge(removed, removed.Axis);
 }
 
-TEST(BridgeTube, ThoracicAneurysmWithAGivenRadius)
+TEST_P(BridgeOfPhantom, ThoracicAneurysmWithAGivenRadius)
 {
   // The same radius at both ends: which end FirstRadius applies to is the
   // first marked contour the filter finds, not the start of the axis on
   // port 1 (the filter turns a given axis round to start there), so
   // different radii could not be told apart by the axis' direction.
-  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::THORACIC_ANEURYSM, true);
+  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::THORACIC_ANEURYSM, GetParam(), true);
   CheckBridge(removed, removed.Axis, 10.0);
 }
 
-TEST(BridgeTube, CoarctationAsCut)
+TEST_P(BridgeOfPhantom, CoarctationAsCut)
 {
   // Contours straight from the split: polygons, not circles.
-  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::COARCTATION, false);
+  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::COARCTATION, GetParam(), false);
   CheckBridge(removed, removed.Axis);
   CheckBridge(removed, nullptr);
 }
 
-TEST(BridgeTube, TubeAlongItsBend)
+TEST_P(BridgeOfPhantom, TubeAlongItsBend)
 {
-  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::TUBE, true);
+  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::TUBE, GetParam(), true);
   CheckBridge(removed, removed.Axis);
 }
 
-TEST(BridgeTube, TheAxisMayRunEitherWay)
+TEST_P(BridgeOfPhantom, TheAxisMayRunEitherWay)
 {
   // A centerline may come from either end: the same tube, bit for bit.
-  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::COARCTATION, true);
+  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::COARCTATION, GetParam(), true);
   vtkNew<vtkPolyData> reversed;
   {
     std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(removed.Axis);
@@ -511,6 +518,9 @@ TEST(BridgeTube, TheAxisMayRunEitherWay)
     ASSERT_TRUE(SameBits(PointOf(forward.Output, v), PointOf(backward.Output, v))) << "vertex " << v;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Triangulations, BridgeOfPhantom, ::testing::Range(0, vitest::NumberOfPhantomTriangulations),
+  [](const ::testing::TestParamInfo<int>& info) { return vitest::TriangulationName(info.param); });
 
 namespace
 {
@@ -551,7 +561,7 @@ TEST(BridgeTube, AnythingButTwoCutContoursGetsOneErrorAndAnEmptyOutput)
 
 TEST(BridgeTube, SidesFacingOppositeWaysGetOneErrorAndAnEmptyOutput)
 {
-  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::TUBE, false);
+  const RemovedSegment removed = RemoveSegment(vtkVesselPhantomSource::TUBE, vtkVesselPhantomSource::SEGMENTATION, false);
   // Turn the triangles of the side that holds the second contour inside
   // out.
   const std::vector<std::vector<vtkIdType>> contours = CutContours(removed.Surface);

@@ -113,14 +113,15 @@ struct MorphCase
   double RadiusFactor = 0.0;               // Radius = this times the contour's (0: leave Radius at 0)
 };
 
-MorphCase PhantomCase(int model, const char* landmark, int part, double transitionLength, double radiusFactor)
+MorphCase PhantomCase(
+  int model, int triangulation, const char* landmark, int part, double transitionLength, double radiusFactor)
 {
-  const vitest::Phantom phantom = vitest::MakePhantom(model);
+  const vitest::Phantom phantom = vitest::MakePhantom(model, 1.0, 0, 1.0, { triangulation });
   const vtkSmartPointer<vtkPolyData> traced = WithTracerData(phantom.Surface);
   const SplitParts split = SplitAt(traced, phantom.Centerlines, Landmark(phantom.Surface, landmark));
   MorphCase c;
   std::ostringstream name;
-  name << vitest::ModelName(model) << " at " << landmark << ", part " << part << ", length " << transitionLength
+  name << vitest::ModelName(model) << " (" << vitest::TriangulationName(triangulation) << ") at " << landmark << ", part " << part << ", length " << transitionLength
        << ", radius x" << radiusFactor;
   c.Name = name.str();
   c.Part = split.Parts[part];
@@ -406,32 +407,41 @@ void CheckMorph(const MorphCase& c)
 
 } // namespace
 
-TEST(MorphTransition, TubeOnBothSidesOfACut)
+// Each phantom case on both triangulations: a segmentation's and a lofted
+// model's (long axial edges).
+class MorphOfPhantom : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(MorphOfPhantom, TubeOnBothSidesOfACut)
 {
   for (int part : { 0, 1 })
   {
-    CheckMorph(PhantomCase(vtkVesselPhantomSource::TUBE, "ProximalPoint", part, 0.0, 0.0));
-    CheckMorph(PhantomCase(vtkVesselPhantomSource::TUBE, "DistalPoint", part, 10.0, 0.8));
+    CheckMorph(PhantomCase(vtkVesselPhantomSource::TUBE, GetParam(), "ProximalPoint", part, 0.0, 0.0));
+    CheckMorph(PhantomCase(vtkVesselPhantomSource::TUBE, GetParam(), "DistalPoint", part, 10.0, 0.8));
   }
 }
 
-TEST(MorphTransition, ThoracicAneurysmTowardsTheArchAndIntoTheAneurysm)
+TEST_P(MorphOfPhantom, ThoracicAneurysmTowardsTheArchAndIntoTheAneurysm)
 {
   for (int part : { 0, 1 })
   {
-    CheckMorph(PhantomCase(vtkVesselPhantomSource::THORACIC_ANEURYSM, "ProximalPoint", part, 0.0, 0.0));
-    CheckMorph(PhantomCase(vtkVesselPhantomSource::THORACIC_ANEURYSM, "ProximalPoint", part, 15.0, 0.75));
+    CheckMorph(PhantomCase(vtkVesselPhantomSource::THORACIC_ANEURYSM, GetParam(), "ProximalPoint", part, 0.0, 0.0));
+    CheckMorph(PhantomCase(vtkVesselPhantomSource::THORACIC_ANEURYSM, GetParam(), "ProximalPoint", part, 15.0, 0.75));
   }
 }
 
-TEST(MorphTransition, CoarctationTowardsTheNarrowing)
+TEST_P(MorphOfPhantom, CoarctationTowardsTheNarrowing)
 {
   // Downstream of ProximalPoint the lumen narrows: a transition long enough
   // to reach into the narrowing, and a wider circle than the contour.
-  CheckMorph(PhantomCase(vtkVesselPhantomSource::COARCTATION, "ProximalPoint", 1, 20.0, 0.0));
-  CheckMorph(PhantomCase(vtkVesselPhantomSource::COARCTATION, "ProximalPoint", 1, 20.0, 1.1));
-  CheckMorph(PhantomCase(vtkVesselPhantomSource::COARCTATION, "DistalPoint", 0, 0.0, 0.9));
+  CheckMorph(PhantomCase(vtkVesselPhantomSource::COARCTATION, GetParam(), "ProximalPoint", 1, 20.0, 0.0));
+  CheckMorph(PhantomCase(vtkVesselPhantomSource::COARCTATION, GetParam(), "ProximalPoint", 1, 20.0, 1.1));
+  CheckMorph(PhantomCase(vtkVesselPhantomSource::COARCTATION, GetParam(), "DistalPoint", 0, 0.0, 0.9));
 }
+
+INSTANTIATE_TEST_SUITE_P(Triangulations, MorphOfPhantom, ::testing::Range(0, vitest::NumberOfPhantomTriangulations),
+  [](const ::testing::TestParamInfo<int>& info) { return vitest::TriangulationName(info.param); });
 
 TEST(MorphTransition, RealAbdominalAortaInfrarenalCut)
 {

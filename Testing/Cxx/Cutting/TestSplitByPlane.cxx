@@ -57,6 +57,7 @@ struct Subject
   std::vector<vi::CenterlinePath> Paths;
   std::size_t Openings = 0;
   double Size = 0.0;                // bounding-box diagonal
+  double MeanEdge = 0.0;
   std::vector<double> LongestEdgeAt; // per vertex
   vi::IntegrityReport Integrity;
 };
@@ -69,6 +70,7 @@ Subject MakeSubject(const std::string& name, vtkSmartPointer<vtkPolyData> surfac
   subject.Paths = vi::ReadCenterlinePaths(centerlines);
   subject.Openings = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(surface)).size();
   subject.Size = surface->GetLength();
+  subject.MeanEdge = vi::MeanEdgeLength(vi::ToTriangleSurface(surface));
   subject.LongestEdgeAt.assign(surface->GetNumberOfPoints(), 0.0);
   for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
   {
@@ -98,7 +100,10 @@ Cut RandomCut(const Subject& subject, std::mt19937& random)
   std::uniform_int_distribution<std::size_t> pickPath(0, subject.Paths.size() - 1);
   const vi::CenterlinePath& path = subject.Paths[pickPath(random)];
   const std::vector<double> arc = vi::ArcLengths(path.Points);
-  const double margin0 = 3.0 * path.Radii.front(), margin1 = 3.0 * path.Radii.back();
+  // Clear of the openings by three radii, and by a few edges where an
+  // outlet is only a few edges across (the CoronaryTree's).
+  const double margin0 = 3.0 * path.Radii.front() + 3.0 * subject.MeanEdge;
+  const double margin1 = 3.0 * path.Radii.back() + 3.0 * subject.MeanEdge;
   std::uniform_real_distribution<double> along(margin0, std::max(margin0, arc.back() - margin1));
   const vi::PolylineLocation at = vi::LocateAbscissa(path.Points, arc, along(random));
   const std::vector<vi::Point3> tangents = vi::Tangents(path.Points);
@@ -249,6 +254,8 @@ std::vector<Subject> Subjects()
       subjects.push_back(MakeSubject(vitest::ModelName(model) + " x" + std::to_string(factor), phantom.Surface,
         phantom.Centerlines));
     }
+    const vitest::Phantom lofted = vitest::MakePhantom(model, 1.0, 0, 1.0, { vtkVesselPhantomSource::LOFTED });
+    subjects.push_back(MakeSubject(vitest::ModelName(model) + " lofted", lofted.Surface, lofted.Centerlines));
   }
   subjects.push_back(MakeSubject("thoracic_aorta_arch", vitest::ReadTestSurface("thoracic_aorta_arch.vtp"),
     vitest::ReadTestSurface("thoracic_aorta_arch_centerlines.vtp")));
@@ -262,7 +269,7 @@ std::vector<Subject> Subjects()
 
 } // namespace
 
-TEST(SplitByPlane, ThreeHundredFiftyRandomCutsKeepEveryPromise)
+TEST(SplitByPlane, FiveHundredRandomCutsKeepEveryPromise)
 {
   std::mt19937 random(2026);
   int cuts = 0;
@@ -292,7 +299,7 @@ TEST(SplitByPlane, ThreeHundredFiftyRandomCutsKeepEveryPromise)
     std::cout << subject.Name << ": " << splitEdges - splitBefore << " edges split, "
               << splitForFolds - foldsBefore << " of them where a move would fold a triangle\n";
   }
-  EXPECT_GE(cuts, 350);
+  EXPECT_GE(cuts, 500);
   // Splits are the exception, for slivers only.
   EXPECT_LT(splitEdges, moved / 10);
   std::cout << cuts << " cuts: " << moved << " vertices moved, " << splitEdges << " edges split (" << splitForFolds
