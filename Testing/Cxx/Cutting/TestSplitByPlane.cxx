@@ -306,9 +306,15 @@ TEST(SplitByPlane, FiveHundredRandomCutsKeepEveryPromise)
             << " for folds), " << flips << " edges flipped\n";
 }
 
-TEST(SplitByPlane, OptimizedNormalFindsTheTubeAxisFromThirtyDegrees)
+// The phantom cases on both triangulations: a segmentation's and a lofted
+// model's (long axial edges).
+class SplitOfPhantom : public ::testing::TestWithParam<int>
 {
-  const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
+};
+
+TEST_P(SplitOfPhantom, OptimizedNormalFindsTheTubeAxisFromThirtyDegrees)
+{
+  const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE, 1.0, 0, 1.0, { GetParam() });
   const std::vector<vi::CenterlinePath> truth = vi::ReadCenterlinePaths(tube.Centerlines);
   const std::vector<double> arc = vi::ArcLengths(truth[0].Points);
   const std::vector<vi::Point3> tangents = vi::Tangents(truth[0].Points);
@@ -339,9 +345,9 @@ TEST(SplitByPlane, OptimizedNormalFindsTheTubeAxisFromThirtyDegrees)
   }
 }
 
-TEST(SplitByPlane, OptimizeNormalOffKeepsTheNormal)
+TEST_P(SplitOfPhantom, OptimizeNormalOffKeepsTheNormal)
 {
-  const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
+  const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE, 1.0, 0, 1.0, { GetParam() });
   const std::vector<vi::CenterlinePath> truth = vi::ReadCenterlinePaths(tube.Centerlines);
   const vi::Point3 middle = truth[0].Points[truth[0].Points.size() / 2];
   const vi::Point3 normal = vi::Point3(1.0, 0.3, 0.2).normalized();
@@ -355,9 +361,9 @@ TEST(SplitByPlane, OptimizeNormalOffKeepsTheNormal)
   EXPECT_EQ(split->GetCrossSectionArea(), split->GetInitialCrossSectionArea());
 }
 
-TEST(SplitByPlane, CenterlineOnPortOneGivesTheStartingNormal)
+TEST_P(SplitOfPhantom, CenterlineOnPortOneGivesTheStartingNormal)
 {
-  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::COARCTATION);
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::COARCTATION, 1.0, 0, 1.0, { GetParam() });
   const std::vector<vi::CenterlinePath> truth = vi::ReadCenterlinePaths(phantom.Centerlines);
   const vi::Point3 point = truth[0].Points[truth[0].Points.size() / 3];
   vtkNew<vtkSplitByPlane> split;
@@ -374,9 +380,9 @@ TEST(SplitByPlane, CenterlineOnPortOneGivesTheStartingNormal)
   EXPECT_LT(vi::Point3(split->GetNormalUsed()).dot(truth[0].Points.front() - point), 0.0);
 }
 
-TEST(SplitByPlane, PartsCarryTheInputsPointAndCellData)
+TEST_P(SplitOfPhantom, PartsCarryTheInputsPointAndCellData)
 {
-  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::THORACIC_ANEURYSM);
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::THORACIC_ANEURYSM, 1.0, 0, 1.0, { GetParam() });
   vtkNew<vtkPolyData> surface;
   surface->DeepCopy(phantom.Surface);
   vtkNew<vtkDoubleArray> pointValues;
@@ -444,6 +450,9 @@ void ExpectOneErrorAndEmptyOutputs(vtkPolyData* surface, const vi::Point3& origi
   }
 }
 } // namespace
+
+INSTANTIATE_TEST_SUITE_P(Triangulations, SplitOfPhantom, ::testing::Range(0, vitest::NumberOfPhantomTriangulations),
+  [](const ::testing::TestParamInfo<int>& info) { return vitest::TriangulationName(info.param); });
 
 TEST(SplitByPlane, BadInputGivesOneErrorAndEmptyOutputs)
 {
