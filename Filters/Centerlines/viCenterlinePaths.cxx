@@ -195,7 +195,7 @@ Point3 CrossSectionCentre(
   const SectionSums sums = WalkSection(model, p, tangent, reach, start, first, scratch);
   // The slab holds about 1.5 voxel layers.
   const double area = sums.Slab / 1.5;
-  const double disc = M_PI * sums.Deepest2;
+  const double disc = Pi * sums.Deepest2;
   if (!(sums.Weights > 0.0) || area > 1.5 * disc)
   {
     return p;

@@ -169,7 +169,7 @@ double MinimumAngleDegrees(const TriangleSoup& soup, const Triangle& t)
     const Kernel::Vector_3 u = soup.Points[t[(k + 1) % 3]] - soup.Points[t[k]];
     const Kernel::Vector_3 w = soup.Points[t[(k + 2) % 3]] - soup.Points[t[k]];
     const double crossLength = std::sqrt(CGAL::cross_product(u, w).squared_length());
-    smallest = std::min(smallest, std::atan2(crossLength, u * w) * 180.0 / M_PI);
+    smallest = std::min(smallest, std::atan2(crossLength, u * w) * 180.0 / Pi);
   }
   return smallest;
 }

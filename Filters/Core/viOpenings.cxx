@@ -126,7 +126,7 @@ std::vector<std::vector<vtkIdType>> FlatRegions(const TriangleSurface& surface, 
   const std::vector<Point3>& normals, std::vector<int>& region)
 {
   const vtkIdType count = static_cast<vtkIdType>(surface.Triangles.size());
-  const double flat = std::cos(5.0 * M_PI / 180.0);
+  const double flat = std::cos(5.0 * Pi / 180.0);
   std::vector<std::vector<vtkIdType>> groups;
   region.assign(count, -1);
   for (vtkIdType seed = 0; seed < count; ++seed)
@@ -170,8 +170,8 @@ std::vector<std::vector<vtkIdType>> FlatRegions(const TriangleSurface& surface, 
 bool IsCap(const TriangleSurface& surface, const VertexStars& stars, const std::vector<Point3>& normals,
   const std::vector<int>& region, const std::vector<vtkIdType>& cells, int id)
 {
-  const double creaseCos = std::cos(60.0 * M_PI / 180.0);
-  const double outwardSin = std::sin(15.0 * M_PI / 180.0);
+  const double creaseCos = std::cos(60.0 * Pi / 180.0);
+  const double outwardSin = std::sin(15.0 * Pi / 180.0);
   Point3 areaNormal = Point3::Zero(), centroid = Point3::Zero();
   double area = 0.0;
   for (vtkIdType c : cells)
@@ -223,7 +223,7 @@ bool IsCap(const TriangleSurface& surface, const VertexStars& stars, const std::
   {
     return false; // touches an opening of the surface: part of a rim, not a cap
   }
-  const double radius = std::sqrt(area / M_PI);
+  const double radius = std::sqrt(area / Pi);
   return failing <= 0.1 * border && radius >= 0.75 * border / borderEdges;
 }
 

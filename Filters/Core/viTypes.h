@@ -19,6 +19,9 @@ namespace vi
 using Point3 = Eigen::Vector3d;
 using Triangle = std::array<vtkIdType, 3>;
 
+// M_PI is not standard C++ (MSVC hides it), and C++17 has no std::numbers.
+constexpr double Pi = 3.14159265358979323846;
+
 // Reports the fraction (0..1) of a core's work done. Every core entry point
 // that can run long takes one as its last argument; an empty one is ignored.
 using ProgressCallback = std::function<void(double)>;

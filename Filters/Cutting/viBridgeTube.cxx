@@ -14,7 +14,6 @@ namespace vi
 namespace
 {
 
-constexpr double Pi = 3.14159265358979323846;
 
 // A contour's circle: centroid, the normal its order turns about
 // (right-hand rule), mean radius, and whether it is a circle already.

@@ -147,7 +147,7 @@ double SectionAreaFunction::Evaluate(const Point3& n, Point3* dAreaDn) const
 // steep angle on average; a sliver is neither.
 bool SectionAreaFunction::CrossesVessel(const Point3& n, double area, double perimeter) const
 {
-  const double roundness = 4.0 * 3.14159265358979323846 * area / std::max(1e-300, perimeter * perimeter);
+  const double roundness = 4.0 * Pi * area / std::max(1e-300, perimeter * perimeter);
   if (!(roundness >= MinimumSectionRoundness))
   {
     return false;

@@ -7,7 +7,6 @@ namespace vi
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 // Where along the curve a ring sits: between Points[Segment] and
 // Points[Segment + 1], at fraction T.

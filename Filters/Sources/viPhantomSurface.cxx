@@ -28,7 +28,6 @@ namespace vi
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 // Signed distance-like field of the union of spheres: exact near the wall,
 // where flying edges reads it, and capped at `outside` elsewhere.

@@ -9,7 +9,6 @@ namespace vi
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 constexpr double Degree = Pi / 180.0;
 
 double Gaussian(double s, double center, double sigma)

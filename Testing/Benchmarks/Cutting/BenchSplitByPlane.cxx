@@ -41,7 +41,7 @@ void PlaceCut(Case& c, vtkPolyData* centerlines)
   const std::size_t middle = points.size() / 2;
   const vi::Point3 tangent = vi::Tangents(points)[middle].normalized();
   c.Origin = points[middle];
-  c.Normal = Eigen::AngleAxisd(20.0 * 3.14159265358979323846 / 180.0, tangent.unitOrthogonal()) * tangent;
+  c.Normal = Eigen::AngleAxisd(20.0 * vi::Pi / 180.0, tangent.unitOrthogonal()) * tangent;
 }
 
 // range: 0, 1 the phantom at voxel factors 0.68 and 0.375 (60k, 200k); 2 the thoracic

@@ -28,7 +28,7 @@ TEST(BoundaryLoops, UnevenlySampledCircleHasItsCentreRadiusAndPlane)
   for (int i = 0; i < n; ++i)
   {
     // Crowded on one side: the vertex average would be pulled there.
-    const double t = 2.0 * M_PI * i / n;
+    const double t = 2.0 * vi::Pi * i / n;
     const double angle = t + 0.8 * std::sin(t);
     points.push_back(centre + radius * (std::cos(angle) * u + std::sin(angle) * w));
   }
@@ -44,8 +44,8 @@ TEST(BoundaryLoops, UnevenlySampledCircleHasItsCentreRadiusAndPlane)
   EXPECT_NEAR(loop.MeanRadius, radius, 1e-3 * radius);
   EXPECT_GT(loop.PlaneNormal.dot(axis), 1.0 - 1e-9); // counter-clockwise about the axis
   EXPECT_LT(loop.PlaneDeviation, 1e-12 * radius);
-  EXPECT_NEAR(loop.Area, M_PI * radius * radius, 1e-3 * M_PI * radius * radius);
-  EXPECT_NEAR(loop.Perimeter, 2.0 * M_PI * radius, 1e-3 * radius);
+  EXPECT_NEAR(loop.Area, vi::Pi * radius * radius, 1e-3 * vi::Pi * radius * radius);
+  EXPECT_NEAR(loop.Perimeter, 2.0 * vi::Pi * radius, 1e-3 * radius);
 
   std::reverse(points.begin(), points.end());
   EXPECT_LT(vi::MeasureLoop(points).PlaneNormal.dot(axis), -1.0 + 1e-9) << "the normal follows the order";

@@ -19,8 +19,8 @@ std::vector<vi::Point3> Helix(int n, double radius, double pitch, double turns)
   std::vector<vi::Point3> points;
   for (int i = 0; i <= n; ++i)
   {
-    const double t = 2.0 * M_PI * turns * i / n;
-    points.emplace_back(radius * std::cos(t), radius * std::sin(t), pitch * t / (2.0 * M_PI));
+    const double t = 2.0 * vi::Pi * turns * i / n;
+    points.emplace_back(radius * std::cos(t), radius * std::sin(t), pitch * t / (2.0 * vi::Pi));
   }
   return points;
 }
@@ -51,7 +51,7 @@ TEST(CenterlineGeometry, ParallelTransportOfAPlanarCurveKeepsThePlaneNormal)
   std::vector<vi::Point3> arc;
   for (int i = 0; i <= 200; ++i)
   {
-    const double t = 1.5 * M_PI * i / 200;
+    const double t = 1.5 * vi::Pi * i / 200;
     arc.emplace_back(5.0 * std::cos(t), 5.0 * std::sin(t), 0.0);
   }
   const std::vector<vi::Frame> frames = vi::ParallelTransportFrames(arc, vi::Point3(0, 0, 1));
@@ -69,7 +69,7 @@ TEST(CenterlineGeometry, ParallelTransportFramesDoNotTwistAlongAHelix)
   // normal is theta0 - tau s, with tau = c / (a^2 + c^2).
   const double a = 5.0;
   const double pitch = 8.0;
-  const double c = pitch / (2.0 * M_PI);
+  const double c = pitch / (2.0 * vi::Pi);
   const double turns = 3.0;
   const int n = 3000;
   const std::vector<vi::Point3> helix = Helix(n, a, pitch, turns);
@@ -84,7 +84,7 @@ TEST(CenterlineGeometry, ParallelTransportFramesDoNotTwistAlongAHelix)
     EXPECT_NEAR(f.Normal.norm(), 1.0, 1e-12);
     EXPECT_NEAR(f.Normal.dot(f.Tangent), 0.0, 1e-12);
     EXPECT_NEAR(f.Binormal.dot(f.Tangent.cross(f.Normal)), 1.0, 1e-12);
-    const double t = 2.0 * M_PI * turns * i / n;
+    const double t = 2.0 * vi::Pi * turns * i / n;
     const vi::Point3 frenetNormal(-std::cos(t), -std::sin(t), 0.0);
     const vi::Point3 tangent = vi::Point3(-a * std::sin(t), a * std::cos(t), c) / speed;
     const vi::Point3 frenetBinormal = tangent.cross(frenetNormal);
@@ -94,7 +94,7 @@ TEST(CenterlineGeometry, ParallelTransportFramesDoNotTwistAlongAHelix)
       theta0 = theta;
     }
     const double expected = theta0 - tau * speed * t;
-    worst = std::max(worst, std::abs(std::remainder(theta - expected, 2.0 * M_PI)));
+    worst = std::max(worst, std::abs(std::remainder(theta - expected, 2.0 * vi::Pi)));
   }
   EXPECT_LT(worst, 1e-3) << "radians off the rotation-minimizing frame";
 }

@@ -39,7 +39,7 @@ inline SyntheticTube MakeSyntheticTube(int columns, int rings, double radius, do
   {
     for (int i = 0; i < columns; ++i)
     {
-      const double angle = 2.0 * 3.14159265358979323846 * i / columns;
+      const double angle = 2.0 * vi::Pi * i / columns;
       tube.Points.emplace_back(radius * std::cos(angle), radius * std::sin(angle), j * spacing);
     }
   }

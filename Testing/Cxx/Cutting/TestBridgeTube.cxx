@@ -51,7 +51,7 @@ using vitest::Landmark;
 using vitest::CellPoints;
 
 
-constexpr double Pi = 3.14159265358979323846;
+using vi::Pi;
 
 vtkSmartPointer<vtkPolyData> Morph(vtkPolyData* part, vtkPolyData* centerlines)
 {

@@ -29,7 +29,7 @@ TEST(CutDefaults, OriginAtTheLesionAcrossTheCenterline)
   const std::vector<vi::CenterlinePath> truth = vi::ReadCenterlinePaths(coarctation.Centerlines);
   const vi::CenterlineLocation at = vi::ProjectOntoCenterlines(truth, vi::Point3(split->GetDefaultOrigin()));
   const vi::Point3 tangent = vi::TangentAt(truth[at.Path].Points, at.Location);
-  EXPECT_GT(std::abs(tangent.dot(vi::Point3(split->GetDefaultNormal()))), std::cos(5.0 * 3.14159265358979 / 180.0));
+  EXPECT_GT(std::abs(tangent.dot(vi::Point3(split->GetDefaultNormal()))), std::cos(5.0 * vi::Pi / 180.0));
 
   vtkNew<vtkSplitByPlane> placed;
   placed->SetInputData(coarctation.Surface);

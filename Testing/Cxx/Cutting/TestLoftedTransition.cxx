@@ -42,7 +42,7 @@ namespace
 using vitest::PointOf;
 using vitest::SameBits;
 
-constexpr double Pi = 3.14159265358979323846;
+using vi::Pi;
 
 // A vessel given by its axis (arc-length parametrised, with a unit frame
 // square to it) and its radius along that axis.

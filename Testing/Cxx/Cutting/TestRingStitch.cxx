@@ -22,7 +22,7 @@
 namespace
 {
 
-constexpr double Pi = 3.14159265358979323846;
+using vi::Pi;
 constexpr double TwoPi = 2.0 * Pi;
 
 // A ring of `count` vertices with ids firstId, firstId + 1, ..., its angles

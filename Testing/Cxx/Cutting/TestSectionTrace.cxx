@@ -23,7 +23,7 @@
 namespace
 {
 
-constexpr double Pi = 3.14159265358979323846;
+using vi::Pi;
 constexpr double Everything = std::numeric_limits<double>::infinity();
 
 constexpr int Columns = 16;

@@ -41,7 +41,7 @@ using vitest::PointOf;
 using vitest::CellPoints;
 
 
-constexpr double Pi = 3.14159265358979323846;
+using vi::Pi;
 
 vi::Point3 CellNormal(vtkPolyData* data, const std::array<vtkIdType, 3>& ids)
 {

@@ -310,7 +310,7 @@ void ExpectEdgeRatio(int model, const vitest::PhantomMesh& mesh)
     {
       along.emplace_back(a, b);
     }
-    else if (cosine < std::sin(11.0 * M_PI / 180.0))
+    else if (cosine < std::sin(11.0 * vi::Pi / 180.0))
     {
       around.push_back(edge.norm());
       for (vtkIdType v : { a, b })
