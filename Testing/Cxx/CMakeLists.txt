@@ -71,8 +71,8 @@ vi_add_tests(Cutting
   SLOW "*ThreeHundredRandomCuts*"
   REAL_DATA "*Real*")
 vi_add_tests(Devices
-  SOURCES Devices/TestVirtualStent.cxx
-  SLOW "*StentOfPhantom*:*OpensTheCoarctation*"
+  SOURCES Devices/StentChecks.cxx Devices/TestVirtualStent.cxx Devices/TestStentPlacementSearch.cxx
+  SLOW "*StentOfPhantom*:*OpensTheCoarctation*:*StentPlacementSearch*"
   REAL_DATA "*Real*")
 vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx

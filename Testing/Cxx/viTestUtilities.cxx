@@ -48,12 +48,17 @@ vtkSmartPointer<vtkPolyData> ReadTestSurface(const std::string& fileName)
   return reader->GetOutput();
 }
 
-Phantom MakePhantom(int model, double voxelFactor, int seed, double unitScale)
+Phantom MakePhantom(int model, double voxelFactor, int seed, double unitScale,
+  const std::function<void(vtkVesselPhantomSource*)>& configure)
 {
   auto source = vtkSmartPointer<vtkVesselPhantomSource>::New();
   source->SetModel(model);
   source->SetSeed(seed);
   source->SetUnitScale(unitScale);
+  if (configure)
+  {
+    configure(source);
+  }
   source->Update();
   source->SetVoxelSize(source->GetVoxelSizeUsed() * voxelFactor);
   source->Update();

@@ -10,12 +10,14 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
 class vtkObject;
 class vtkPolyData;
 class vtkStaticCellLocator;
+class vtkVesselPhantomSource;
 
 namespace vitest
 {
@@ -62,8 +64,10 @@ struct Phantom
   vtkSmartPointer<vtkPolyData> Centerlines;
   double VoxelSize = 0.0;
 };
-// `voxelFactor` multiplies the model's default voxel size.
-Phantom MakePhantom(int model, double voxelFactor = 1.0, int seed = 0, double unitScale = 1.0);
+// `voxelFactor` multiplies the model's default voxel size; `configure`
+// sets any other parameter of the source (a triangulation, say) first.
+Phantom MakePhantom(int model, double voxelFactor = 1.0, int seed = 0, double unitScale = 1.0,
+  const std::function<void(vtkVesselPhantomSource*)>& configure = {});
 
 // The phantom model's name, as vtkVesselPhantomSource spells it.
 std::string ModelName(int model);
