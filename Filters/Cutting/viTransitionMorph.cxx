@@ -56,6 +56,76 @@ TransitionResult Failure(const std::string& error)
   return result;
 }
 
+constexpr double Pi = 3.14159265358979323846;
+
+// An angle in (-pi, pi].
+double Wrapped(double angle)
+{
+  return std::remainder(angle, 2.0 * Pi);
+}
+
+// How far each angle about plane 1's axis turns so that the contour comes
+// out evenly spaced on its circle: the contour's vertices by their own
+// turns, angles between them by the turn interpolated between theirs, so
+// that the wall next to the contour turns with it.
+class EvenSpacing
+{
+public:
+  // `angles` of the contour's vertices in its order; `sense` +1 where they
+  // increase along it, -1 where they decrease.
+  EvenSpacing(const std::vector<double>& angles, double sense)
+  {
+    const std::size_t n = angles.size();
+    // Even targets s 2 pi k / n, offset by the mean of the differences so
+    // that the contour as a whole does not turn.
+    double sine = 0.0, cosine = 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const double offset = angles[k] - sense * 2.0 * Pi * static_cast<double>(k) / static_cast<double>(n);
+      sine += std::sin(offset);
+      cosine += std::cos(offset);
+    }
+    const double offset = std::atan2(sine, cosine);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const double target = offset + sense * 2.0 * Pi * static_cast<double>(k) / static_cast<double>(n);
+      this->Turns.push_back(Wrapped(target - angles[k]));
+      this->Knots.emplace_back(Wrapped(angles[k]), this->Turns.back());
+    }
+    std::sort(this->Knots.begin(), this->Knots.end());
+  }
+
+  // The turn of contour vertex k.
+  double OfVertex(std::size_t k) const { return this->Turns[k]; }
+
+  // The turn at an angle, linear between the nearest contour vertices on
+  // either side (around the circle).
+  double At(double angle) const
+  {
+    angle = Wrapped(angle);
+    const auto above = std::lower_bound(this->Knots.begin(), this->Knots.end(), std::make_pair(angle, -1e300));
+    const std::pair<double, double> next =
+      above == this->Knots.end() ? std::make_pair(this->Knots.front().first + 2.0 * Pi, this->Knots.front().second)
+                                 : *above;
+    const std::pair<double, double> previous = above == this->Knots.begin()
+      ? std::make_pair(this->Knots.back().first - 2.0 * Pi, this->Knots.back().second)
+      : *(above - 1);
+    const double span = next.first - previous.first;
+    const double t = span > 0.0 ? (angle - previous.first) / span : 0.0;
+    return (1.0 - t) * previous.second + t * next.second;
+  }
+
+private:
+  std::vector<double> Turns;                     // per contour vertex, in its order
+  std::vector<std::pair<double, double>> Knots; // (angle, turn), by angle
+};
+
+// `v` turned by `angle` about the unit `axis`.
+Point3 Turned(const Point3& v, const Point3& axis, double angle)
+{
+  return std::cos(angle) * v + std::sin(angle) * axis.cross(v) + (1.0 - std::cos(angle)) * axis.dot(v) * axis;
+}
+
 } // namespace
 
 TransitionResult MorphTransition(
@@ -258,15 +328,31 @@ TransitionResult MorphTransition(
     }
   }
 
-  // The contour onto its circle, exactly in plane 1.
+  // The contour onto its circle, exactly in plane 1 and evenly spaced
+  // around it (the device's first ring, viBridgeTube). Evening a contour
+  // turns its vertices by up to a few edges; the wall beyond turns with
+  // them, by the same turn fading to none at plane 2, or the triangles
+  // between the contour and the next vertices would fold over.
+  Point3 ex = points[contour[0]] - center;
+  ex = (ex - normal * normal.dot(ex)).normalized();
+  const Point3 ey = normal.cross(ex);
+  auto angleOf = [&](const Point3& p) { return std::atan2((p - center).dot(ey), (p - center).dot(ex)); };
+  std::vector<double> contourAngles;
   for (vtkIdType v : contour)
   {
-    Point3 d = points[v] - center;
-    d -= normal * normal.dot(d);
-    points[v] = center + radius * d.normalized();
+    contourAngles.push_back(angleOf(points[v]));
+  }
+  const EvenSpacing spacing(contourAngles, newell.dot(normal) > 0.0 ? 1.0 : -1.0);
+  for (std::size_t k = 0; k < contour.size(); ++k)
+  {
+    const double angle = contourAngles[k] + spacing.OfVertex(k);
+    points[contour[k]] = center + radius * (std::cos(angle) * ex + std::sin(angle) * ey);
   }
   // Blend: w = 0 on plane 1 (the tube), 1 on plane 2 (the patient), linear
-  // in the distances to the two planes so that both ends hold exactly.
+  // in the distances to the two planes so that both ends hold exactly. The
+  // distance from the centerline goes linearly from the device's radius to
+  // the vertex's own, and the vertex turns about the centerline by (1 - w)
+  // of the contour's turn at its angle.
   const double lo = std::max(0.0, atCut.Abscissa - 2.0 * radius), hi = end + 2.0 * radius;
   std::vector<Point3> nearby;
   for (std::size_t k = 0; k < line.size(); ++k)
@@ -287,9 +373,18 @@ TransitionResult MorphTransition(
     const double d1 = std::max(0.0, normal.dot(p - center));
     const double d2 = std::max(0.0, -secondNormal.dot(p - secondPoint));
     const double w = d1 + d2 > 0.0 ? d1 / (d1 + d2) : 1.0;
-    const Point3 onAxis = ClosestPointOnPolyline(nearby, p).Point;
-    const Point3 out = p - onAxis;
-    blended[k] = out.norm() > 0.0 ? Point3(w * p + (1.0 - w) * (onAxis + radius * out.normalized())) : p;
+    const PolylineLocation at = ClosestPointOnPolyline(nearby, p);
+    const Point3 out = p - at.Point;
+    if (!(out.norm() > 0.0))
+    {
+      blended[k] = p;
+      continue;
+    }
+    const std::size_t s = std::min(at.Segment, nearby.size() - 2);
+    Point3 along = (nearby[s + 1] - nearby[s]).normalized();
+    along = along.dot(normal) < 0.0 ? Point3(-along) : along; // angles run about plane 1's normal
+    const Point3 ray = Turned(out.normalized(), along, (1.0 - w) * spacing.At(angleOf(p)));
+    blended[k] = at.Point + (w * out.norm() + (1.0 - w) * radius) * ray;
   }
   for (std::size_t k = 0; k < transition.size(); ++k)
   {

@@ -156,18 +156,18 @@ std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
   return boundary;
 }
 
-// Intersecting pairs among the transitions' triangles: where a short
-// transition between different radii folds the wall. The device tube
-// cannot cut into itself (the bridge refuses such a bend), and the
-// untouched wall is the input's.
-vtkIdType CountTransitionIntersections(const TubularStentResult& result)
+// Intersecting pairs among the triangles `chosen` picks (by index): where
+// a transition folds the wall, or the device cuts through a transition.
+// The untouched wall is the input's.
+template <typename Chosen>
+vtkIdType CountIntersections(const TubularStentResult& result, Chosen chosen)
 {
   TriangleSurface subset;
   std::vector<vtkIdType> local(result.Points.size(), -1);
   for (std::size_t t = 0; t < result.Triangles.size(); ++t)
   {
     const Triangle& tri = result.Triangles[t];
-    if (result.Region[t] != RegionValue(Region::Transition))
+    if (!chosen(t))
     {
       continue;
     }
@@ -258,7 +258,8 @@ TubularStentResult PlaceTubularStent(
   if (CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size())
   {
     return Failure("The segment between ProximalPoint and DistalPoint has another opening (a side branch, or an end "
-                   "of the vessel); a tubular stent would close it: move the points, or use a side-branch stent.");
+                   "of the vessel); a tubular stent would close it: move the points closer together, onto one stretch "
+                   "between branches, or use a side-branch stent.");
   }
   // The second cut must lie wholly beyond the first.
   for (vtkIdType v : second.Contour)
@@ -367,14 +368,32 @@ TubularStentResult PlaceTubularStent(
     result.CellDataFrom.push_back(wallAtCut);
     result.Region.push_back(RegionValue(Region::Device));
   }
-  if (CountTransitionIntersections(result) > 0)
-  {
+  // Each transition on its own, then both with the device between them.
+  const std::size_t upstreamCount = upstream.Triangles.size(), partCount = upstreamCount + downstream.Triangles.size();
+  const unsigned char transition = RegionValue(Region::Transition);
+  auto foldMessage = [](const char* side, const char* point, double vessel, const TransitionResult& morphed) {
     std::ostringstream message;
-    message << "The transitions fold the wall onto itself (transitions of length " << upstreamMorph.TransitionLength
-            << " and " << downstreamMorph.TransitionLength << " are too short to blend the vessel's radii "
-            << proximalContourRadius << " and " << distalContourRadius << " into the device's " << upstreamMorph.Radius << " and " << downstreamMorph.Radius
-            << "); lengthen TransitionLength or give a StentRadius nearer the vessel's.";
-    return Failure(message.str());
+    message << "The transition " << side << " of the stent folds the wall onto itself (the vessel's radius " << vessel
+            << " at the cut blended into the device's " << morphed.Radius << " over " << morphed.TransitionLength
+            << "); lengthen TransitionLength, or move " << point << " to where the vessel's radius is nearer the "
+            << "device's.";
+    return message.str();
+  };
+  if (CountIntersections(result, [&](std::size_t t) { return t < upstreamCount && result.Region[t] == transition; }) > 0)
+  {
+    return Failure(foldMessage("upstream", "ProximalPoint", proximalContourRadius, upstreamMorph));
+  }
+  if (CountIntersections(result, [&](std::size_t t) {
+        return t >= upstreamCount && t < partCount && result.Region[t] == transition;
+      }) > 0)
+  {
+    return Failure(foldMessage("downstream", "DistalPoint", distalContourRadius, downstreamMorph));
+  }
+  if (CountIntersections(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) > 0)
+  {
+    return Failure("The device cuts through a transition (the vessel bends or narrows too sharply between the "
+                   "points for a straight-ended tube); move ProximalPoint and DistalPoint further apart, or onto a "
+                   "straighter stretch of the vessel.");
   }
   result.DeviceAxis = tube.Axis;
   result.DeviceRadii = tube.Radii;

@@ -8,10 +8,12 @@
 // for bit, InterventionRegion 1 exactly on the triangles that moved, the
 // input's data passed through, and a manifold without self-intersections.
 // Bad input: no cut contour, or two; transitions that cannot be made.
+#include "SyntheticTube.h"
 #include "viBoundaryLoops.h"
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
 #include "viTestUtilities.h"
+#include "viTransitionMorph.h"
 #include "viTriangleSurface.h"
 
 #include <vtkMorphTransition.h>
@@ -212,22 +214,36 @@ void CheckMorph(const MorphCase& c)
   meanEdge /= static_cast<double>(contour.size());
 
   // The contour on its circle: at the radius from the centroid, in the cut
-  // plane, each vertex straight out from the centre where it was.
+  // plane, evenly spaced (sorted by angle, a step of 2 pi / n apart), each
+  // vertex turned from where it was by less than a tenth of a turn.
+  double largestTurn = 0.0;
+  const vi::Point3 ex = (PointOf(output, outputOf[contour[0]]) - center).normalized(), ey = normal.cross(ex);
+  std::vector<double> angles;
   for (vtkIdType v : contour)
   {
     const vi::Point3 before = PointOf(input, v), after = PointOf(output, outputOf[v]);
     EXPECT_NEAR((after - center).norm(), radius, 1e-9 * radius) << "contour vertex " << v << " off the circle";
     EXPECT_NEAR(normal.dot(after - center), 0.0, 1e-9 * radius) << "contour vertex " << v << " off the cut plane";
+    angles.push_back(std::atan2((after - center).dot(ey), (after - center).dot(ex)));
     vi::Point3 out = before - center;
     out -= normal * normal.dot(out);
-    EXPECT_LT(((after - center) / radius - out.normalized()).norm(), 1e-9) << "contour vertex " << v << " turned";
+    const double turn = std::acos(std::clamp(out.normalized().dot((after - center) / radius), -1.0, 1.0));
+    EXPECT_LT(turn, 0.2 * Pi) << "contour vertex " << v << " turned too far";
+    largestTurn = std::max(largestTurn, turn);
+  }
+  std::sort(angles.begin(), angles.end());
+  angles.push_back(angles.front() + 2.0 * Pi);
+  for (std::size_t k = 0; k + 1 < angles.size(); ++k)
+  {
+    EXPECT_NEAR(angles[k + 1] - angles[k], 2.0 * Pi / static_cast<double>(contour.size()), 1e-9)
+      << "the contour is unevenly spaced";
   }
 
   // Which vertices moved, and where each blended one went. The blend takes
-  // a vertex p along its ray from the centerline point a nearest to it,
-  // p' = w p + (1 - w) (a + radius (p - a) / |p - a|), so that its distance
-  // from the centerline goes from |p - a| to w |p - a| + (1 - w) radius,
-  // w = d1 / (d1 + d2) by its distances to the two planes.
+  // a vertex p from the centerline point a nearest to it to the distance
+  // w |p - a| + (1 - w) radius, w = d1 / (d1 + d2) by its distances to the
+  // two planes, and turns its ray from a about the centerline by (1 - w)
+  // of the contour's turn there (at most the largest).
   const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(c.Centerlines);
   const vi::CenterlineLocation cut = vi::ProjectOntoCenterlines(paths, center);
   const std::vector<vi::Point3>& line = paths[cut.Path].Points;
@@ -258,14 +274,15 @@ void CheckMorph(const MorphCase& c)
       continue; // nearest to the centerline behind the cut: the morph's axis ends there
     }
     const vi::Point3 a = at.Point;
-    EXPECT_LT(((after - a).normalized() - (before - a).normalized()).norm(), 1e-9)
-      << "vertex " << v << " left its ray from the centerline";
+    const double turn = std::acos(std::clamp((after - a).normalized().dot((before - a).normalized()), -1.0, 1.0));
     const double fullMove = (before - a).norm() - radius, remaining = (after - a).norm() - radius;
     if (std::abs(fullMove) < 1e-6 * radius)
     {
+      EXPECT_LE(turn, largestTurn + 1e-9) << "vertex " << v << " turned further than the contour";
       continue;
     }
     const double w = remaining / fullMove;
+    EXPECT_LE(turn, (1.0 - w) * largestTurn + 1e-6) << "vertex " << v << " turned further than its share";
     EXPECT_GT(w, 0.0) << "vertex " << v << " strictly between the planes moved all the way to the circle";
     EXPECT_LT(w, 1.0) << "vertex " << v << " moved away from the circle";
     if (w > 1e-3 && w < 1.0 && std::abs(fullMove) > 1e-3 * radius)
@@ -578,4 +595,64 @@ TEST(MorphTransition, ImpossibleTransitionsGetOneErrorAndAnEmptyOutput)
     EXPECT_EQ(morph->GetOutput()->GetNumberOfPoints(), 0);
     EXPECT_EQ(morph->GetOutput()->GetNumberOfCells(), 0);
   }
+}
+
+// Evening the circle moves contour vertices along it by up to several
+// edges where the cut crossed the mesh unevenly; the wall next to the
+// contour must turn with them (when the bridge evened the contour after
+// the morph, the tubular stent refused valid placements as folded). A tube
+// whose columns bunch on two sides, its first ring just beyond the cut:
+// the contour comes out evenly spaced, no triangle turns over and none
+// intersects another.
+TEST(MorphTransition, EvensAnUnevenContourWithoutFoldingTheWallNextToIt)
+{
+  const int columns = 48, rings = 40;
+  const double radius = 4.0, spacing = 0.5;
+  vitest::SyntheticTube tube = vitest::MakeSyntheticTube(columns, rings, radius, spacing);
+  for (vi::Point3& p : tube.Points)
+  {
+    const double angle = std::atan2(p.y(), p.x());
+    // Up to two columns off, still in order, and bunched on opposite sides
+    // alike so that the contour's centroid stays on the axis.
+    const double bunched = angle + 0.25 * std::sin(2.0 * angle);
+    // The first ring just beyond the cut, as where the split moved the
+    // vertices of short edges onto the plane.
+    const double z = p.z() == spacing ? 0.02 * spacing : p.z();
+    p = vi::Point3(radius * std::cos(bunched), radius * std::sin(bunched), z);
+  }
+  vi::TransitionParameters parameters;
+  for (int i = 0; i < columns; ++i)
+  {
+    parameters.Contour.push_back(tube.Vertex(i, 0));
+  }
+  for (int j = 0; j < rings; ++j)
+  {
+    parameters.Centerline.emplace_back(0.0, 0.0, j * spacing);
+  }
+  parameters.TransitionLength = radius;
+  std::vector<vi::Point3> points = tube.Points;
+  const vi::TransitionResult morph = vi::MorphTransition(points, tube.Triangles, parameters);
+  ASSERT_TRUE(morph.Error.empty()) << morph.Error;
+
+  const double chord = 2.0 * radius * std::sin(Pi / columns);
+  for (int i = 0; i < columns; ++i)
+  {
+    EXPECT_NEAR((points[tube.Vertex(i + 1, 0)] - points[tube.Vertex(i, 0)]).norm(), chord, 1e-9 * radius);
+  }
+  auto turnedOver = [&](const std::vector<vi::Point3>& moved) {
+    int count = 0;
+    for (const vi::Triangle& t : tube.Triangles)
+    {
+      const vi::Point3 before = (tube.Points[t[1]] - tube.Points[t[0]]).cross(tube.Points[t[2]] - tube.Points[t[0]]);
+      const vi::Point3 after = (moved[t[1]] - moved[t[0]]).cross(moved[t[2]] - moved[t[0]]);
+      count += before.dot(after) <= 0.0;
+    }
+    return count;
+  };
+  EXPECT_EQ(turnedOver(points), 0);
+  vi::TriangleSurface morphed;
+  morphed.Points = points;
+  morphed.Triangles = tube.Triangles;
+  EXPECT_EQ(vi::CountSelfIntersections(morphed), 0);
+
 }

@@ -9,6 +9,7 @@
 // counts: valid kept / valid refused / invalid kept / invalid refused, by
 // reason.
 #include "StentChecks.h"
+#include "viBoundaryLoops.h"
 #include "viCenterlineGeometry.h"
 #include "viTestUtilities.h"
 #include "viTriangleSurface.h"
@@ -21,6 +22,7 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStaticCellLocator.h>
 #include <vtkStaticPointLocator.h>
 
 #include <gtest/gtest.h>
@@ -57,24 +59,31 @@ const std::vector<Triangulation>& Triangulations()
 }
 
 // One path of the input with what the classification needs: arc length,
-// and which of its points have something else than the path's own tube
-// beside them (a side branch's ostium, the other limb of a bifurcation).
+// and which of its points a placement's cuts and transitions must keep
+// clear of (beside a side branch's ostium or the other limb of a
+// bifurcation; at or beyond an opening).
 struct SearchPath
 {
   vi::CenterlinePath Path;
   std::vector<double> Arc;
-  std::vector<char> Branched;
+  std::vector<char> Blocked;
 };
 
-// Surface vertices 1.5 to 3 local radii from the path are a branch leaving
-// it (the path's own wall is about one radius away; farther vertices belong
-// to vessels that have left); the path's points within a local radius (in
-// arc length) of where such a vertex projects are marked.
-SearchPath DescribePath(const vi::CenterlinePath& path, vtkPolyData* surface)
+// Surface vertices 1.5 to 3 local radii from the path and seen from it
+// through the lumen are a branch leaving it (the path's own wall is about
+// one radius away; farther vertices belong to vessels that have left, and
+// a vessel running alongside is seen only through the wall): the path's
+// points within a local radius, in arc length, of where such a vertex
+// projects are blocked. An opening that
+// the path passes through blocks the path from its rim on (a centerline
+// may run on past its opening, as VMTK's do).
+SearchPath DescribePath(const vi::CenterlinePath& path, vtkPolyData* surface,
+  const std::vector<vi::BoundaryLoop>& openings)
 {
   SearchPath described;
   described.Path = path;
   described.Arc = vi::ArcLengths(path.Points);
+  const std::vector<double>& arc = described.Arc;
   const std::size_t n = path.Points.size();
   vtkNew<vtkPoints> points;
   for (const vi::Point3& p : path.Points)
@@ -86,33 +95,74 @@ SearchPath DescribePath(const vi::CenterlinePath& path, vtkPolyData* surface)
   vtkNew<vtkStaticPointLocator> locator;
   locator->SetDataSet(cloud);
   locator->BuildLocator();
-  std::vector<char> seen(n, 0);
+  vtkNew<vtkStaticCellLocator> walls;
+  walls->SetDataSet(surface);
+  walls->BuildLocator();
+  std::vector<char> beside(n, 0);
   for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
   {
     const vi::Point3 x = vitest::PointOf(surface, v);
     const vtkIdType k = locator->FindClosestPoint(x.data());
-    const double distance = (x - path.Points[k]).norm();
-    if (distance > 1.5 * path.Radii[k] && distance < 3.0 * path.Radii[k])
-    {
-      seen[k] = 1;
-    }
-  }
-  described.Branched.assign(n, 0);
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    if (!seen[k])
+    const vi::Point3 from = path.Points[k];
+    const double distance = (x - from).norm();
+    if (beside[k] || distance <= 1.5 * path.Radii[k] || distance >= 3.0 * path.Radii[k])
     {
       continue;
     }
+    double t = 0.0, hit[3], parametric[3];
+    int subId = 0;
+    // Up to just short of the vertex, whose own triangles it would hit.
+    const vi::Point3 to = from + 0.98 * (x - from);
+    beside[k] = !walls->IntersectWithLine(from.data(), to.data(), 0.0, t, hit, parametric, subId);
+  }
+  described.Blocked.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    for (std::size_t j = 0; beside[k] && j < n; ++j)
+    {
+      described.Blocked[j] = described.Blocked[j] || std::abs(arc[j] - arc[k]) <= path.Radii[k];
+    }
+  }
+  for (const vi::BoundaryLoop& opening : openings)
+  {
+    const vi::Point3 center = opening.Centroid;
+    const vtkIdType k = locator->FindClosestPoint(center.data());
+    if ((center - path.Points[k]).norm() > opening.MeanRadius + path.Radii[k])
+    {
+      continue; // not this path's opening
+    }
+    const bool atStart = arc[k] < 0.5 * arc.back();
     for (std::size_t j = 0; j < n; ++j)
     {
-      if (std::abs(described.Arc[j] - described.Arc[k]) <= path.Radii[k])
-      {
-        described.Branched[j] = 1;
-      }
+      described.Blocked[j] = described.Blocked[j] ||
+        (atStart ? arc[j] <= arc[k] + opening.MeanRadius : arc[j] >= arc[k] - opening.MeanRadius);
     }
   }
   return described;
+}
+
+// The unblocked stretches of a path, for the log.
+std::string ClearStretches(const SearchPath& path)
+{
+  std::ostringstream text;
+  text << std::setprecision(4) << "length " << path.Arc.back() << ", clear";
+  bool any = false;
+  for (std::size_t k = 0; k < path.Arc.size(); ++k)
+  {
+    if (path.Blocked[k] || (k > 0 && !path.Blocked[k - 1]))
+    {
+      continue;
+    }
+    std::size_t last = k;
+    while (last + 1 < path.Arc.size() && !path.Blocked[last + 1])
+    {
+      ++last;
+    }
+    text << " " << path.Arc[k] << "-" << path.Arc[last];
+    any = true;
+  }
+  text << (any ? "" : " nowhere");
+  return text.str();
 }
 
 struct Placement
@@ -141,8 +191,8 @@ double RadiusAt(const SearchPath& path, double abscissa)
 
 // Valid as a clinician sees it: two diameters apart, and the stretch from
 // where one transition ends to where the other ends, with half a radius
-// more for plane 2's tilt, clear of branches and a radius short of the
-// path's openings.
+// more for plane 2's tilt, clear of branches and openings, and a radius
+// short of the path's ends.
 bool IsValid(const SearchPath& path, const Placement& p)
 {
   const double ra = RadiusAt(path, p.Proximal), rb = RadiusAt(path, p.Distal);
@@ -155,7 +205,7 @@ bool IsValid(const SearchPath& path, const Placement& p)
   const double from = p.Proximal - length - 0.5 * ra, to = p.Distal + length + 0.5 * rb;
   for (std::size_t k = 0; k < path.Arc.size(); ++k)
   {
-    if (path.Branched[k] && path.Arc[k] >= from && path.Arc[k] <= to)
+    if (path.Blocked[k] && path.Arc[k] >= from && path.Arc[k] <= to)
     {
       return false;
     }
@@ -210,7 +260,11 @@ std::string Reason(const std::string& error)
 {
   static const std::regex number("[-+]?[0-9]*\\.?[0-9]+(e[-+]?[0-9]+)?");
   std::string reason = std::regex_replace(error, number, "#");
-  const std::size_t clause = reason.find_first_of(";:(");
+  // Past a prefix that says where ("At DistalPoint: "), up to the advice.
+  static const std::regex where("^(At [A-Za-z]+|[A-Za-z]+ of the stent): ");
+  std::smatch prefix;
+  const std::size_t from = std::regex_search(reason, prefix, where) ? prefix.length(0) : 0;
+  const std::size_t clause = reason.find_first_of(";(", from);
   return clause == std::string::npos ? reason : reason.substr(0, clause);
 }
 
@@ -287,10 +341,12 @@ void SearchPlacements(const std::string& name, vtkPolyData* surface, vtkPolyData
   const vi::TriangleSurface input = vi::ToTriangleSurface(surface);
   const std::vector<vi::CenterlinePath> centerlinePaths = vi::ReadCenterlinePaths(centerlines);
   ASSERT_FALSE(centerlinePaths.empty());
+  const std::vector<vi::BoundaryLoop> openings = vi::ExtractBoundaryLoops(input);
   std::vector<SearchPath> paths;
   for (const vi::CenterlinePath& path : centerlinePaths)
   {
-    paths.push_back(DescribePath(path, surface));
+    paths.push_back(DescribePath(path, surface, openings));
+    std::cout << name << " path " << paths.size() - 1 << ": " << ClearStretches(paths.back()) << "\n";
   }
   std::mt19937 random(20240610u);
   Counts counts;

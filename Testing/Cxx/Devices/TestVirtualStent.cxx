@@ -239,14 +239,45 @@ TEST(VirtualStent, BadInputGivesOneErrorAndAnEmptyOutput)
   StentCase far = c;
   far.Distal = far.Distal + vi::Point3(500.0, 0.0, 0.0);
   ExpectStentError(far, "more than two vessel radii");
+}
 
-  // A device a fifth narrower than the 4 mm Tube, blended in over half a
-  // radius: the transitions would fold the wall (found by a random search).
+// A device a fifth narrower than the 4 mm Tube, blended in over half a
+// radius: refused as folded while the bridge evened the cut contours after
+// the morphs (found by a random search), a valid placement since.
+TEST(VirtualStent, NarrowDeviceOverHalfARadiusKeepsEveryPromise)
+{
   StentCase narrow = PhantomCase(vtkVesselPhantomSource::TUBE);
   const std::vector<vi::CenterlinePath> tube = vi::ReadCenterlinePaths(narrow.Centerlines);
   narrow.Proximal = tube[0].Points[87];
   narrow.Distal = tube[0].Points[191];
   narrow.StentRadius = 3.2;
   narrow.TransitionLength = 2.0;
-  ExpectStentError(narrow, "fold the wall");
+  RunAndCheck(narrow);
+}
+
+// Placements in the CoronaryTree's LAD (path 0: the left main to abscissa
+// 10, the stenosis at 24, a diagonal at 40), default radius and
+// transitions, that were refused as folded while the bridge evened the
+// cut contours after the morphs: each keeps every promise.
+TEST(VirtualStent, CoronaryTreeLadPlacementsOnceRefusedAsFolded)
+{
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::CORONARY_TREE);
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
+  const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
+  const std::pair<double, double> placements[] = { { 16, 27 }, { 16, 30 }, { 16, 34 }, { 18, 28 }, { 18, 34 },
+    { 20, 30 }, { 22, 34 } };
+  for (const auto& [proximal, distal] : placements)
+  {
+    StentCase c;
+    c.Name = "CoronaryTree LAD " + std::to_string(proximal) + "-" + std::to_string(distal);
+    SCOPED_TRACE(c.Name);
+    c.Surface = phantom.Surface;
+    c.Centerlines = phantom.Centerlines;
+    c.Proximal = vi::LocateAbscissa(paths[0].Points, arc, proximal).Point;
+    c.Distal = vi::LocateAbscissa(paths[0].Points, arc, distal).Point;
+    const vi::TubularStentResult stent = stenttest::PlaceStent(c);
+    ASSERT_TRUE(stent.Error.empty()) << stent.Error;
+    stenttest::ExpectEveryPromiseKept(
+      c, stent, vi::MakeSurfacePart(c.Surface, stent, std::vector<char>(stent.Triangles.size(), 1)), false);
+  }
 }
