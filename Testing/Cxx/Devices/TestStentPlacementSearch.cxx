@@ -336,7 +336,8 @@ void Print(const std::string& name, const Counts& counts)
   }
 }
 
-void SearchPlacements(const std::string& name, vtkPolyData* surface, vtkPolyData* centerlines)
+// `validExists`: the input has room for a valid placement.
+void SearchPlacements(const std::string& name, vtkPolyData* surface, vtkPolyData* centerlines, bool validExists = true)
 {
   const vi::TriangleSurface input = vi::ToTriangleSurface(surface);
   const std::vector<vi::CenterlinePath> centerlinePaths = vi::ReadCenterlinePaths(centerlines);
@@ -391,7 +392,10 @@ void SearchPlacements(const std::string& name, vtkPolyData* surface, vtkPolyData
     ++(valid ? counts.ValidKept : counts.InvalidKept);
   }
   Print(name, counts);
-  EXPECT_GE(counts.ValidKept + counts.ValidRefused, PlacementsPerInput / 4) << "too few valid placements drawn";
+  if (validExists)
+  {
+    EXPECT_GE(counts.ValidKept + counts.ValidRefused, PlacementsPerInput / 4) << "too few valid placements drawn";
+  }
 }
 
 } // namespace
@@ -427,5 +431,8 @@ TEST(StentPlacementSearch, RealAbdominalAorta)
   vtkNew<vtkVesselCenterline> centerline;
   centerline->SetInputData(surface);
   centerline->Update();
-  SearchPlacements("abdominal", surface, centerline->GetOutput());
+  // Its aorta is under three diameters long from the inlet to the
+  // bifurcation, its iliacs under five from the carina to the outlets: no
+  // valid placement fits, the search checks the refusals and the results.
+  SearchPlacements("abdominal", surface, centerline->GetOutput(), false);
 }
