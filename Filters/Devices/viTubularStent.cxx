@@ -128,6 +128,40 @@ double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType
   return radius / static_cast<double>(loop.size());
 }
 
+// Whether an edge of the closed loop `contour` crosses or touches the
+// plane (point, normal) within the reach of `section` (its farthest vertex
+// from its centroid) from the section's centroid.
+bool ContourCrossesSection(const std::vector<Point3>& points, const std::vector<vtkIdType>& contour,
+  const std::vector<vtkIdType>& section, const Point3& point, const Point3& normal)
+{
+  Point3 center = Point3::Zero();
+  for (vtkIdType v : section)
+  {
+    center += points[v];
+  }
+  center /= static_cast<double>(section.size());
+  double reach = 0.0;
+  for (vtkIdType v : section)
+  {
+    reach = std::max(reach, (points[v] - center).norm());
+  }
+  for (std::size_t k = 0; k < contour.size(); ++k)
+  {
+    const Point3 &a = points[contour[k]], &b = points[contour[(k + 1) % contour.size()]];
+    const double ha = normal.dot(a - point), hb = normal.dot(b - point);
+    if ((ha > 0.0 && hb > 0.0) || (ha < 0.0 && hb < 0.0))
+    {
+      continue;
+    }
+    const Point3 crossing = ha == hb ? a : Point3(a + (ha / (ha - hb)) * (b - a));
+    if ((crossing - center).norm() <= reach)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // Boundary edges of a set of triangles: edges that occur once.
 std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
 {
@@ -218,8 +252,8 @@ TubularStentResult PlaceTubularStent(
   {
     std::ostringstream message;
     message << "ProximalPoint and DistalPoint are only " << distal.Abscissa - proximal.Abscissa
-            << " apart along the centerline; their cuts and transitions would overlap: place them at least "
-            << radiusAtProximal + radiusAtDistal << " apart.";
+            << " apart along the centerline; their cuts and transitions would overlap: move them apart to at least "
+            << radiusAtProximal + radiusAtDistal << ".";
     return Failure(message.str());
   }
 
@@ -261,13 +295,15 @@ TubularStentResult PlaceTubularStent(
                    "of the vessel); a tubular stent would close it: move the points closer together, onto one stretch "
                    "between branches, or use a side-branch stent.");
   }
-  // The second cut must lie wholly beyond the first.
-  for (vtkIdType v : second.Contour)
+  // The removed segment is a tube when neither cut's section crosses the
+  // other's: no edge of one contour passes through the other's plane within
+  // that contour's reach. (Beyond it the planes may well cross, as two cuts
+  // square to an arch do; the transitions and the device are checked for
+  // intersections below.)
+  if (ContourCrossesSection(second.Points, second.Contour, first.Contour, first.PlanePoint, first.Normal) ||
+    ContourCrossesSection(second.Points, first.Contour, second.Contour, second.PlanePoint, second.Normal))
   {
-    if (first.Normal.dot(second.Points[v] - first.PlanePoint) <= 0.0)
-    {
-      return Failure("The cuts at ProximalPoint and DistalPoint cross each other; move the points further apart.");
-    }
+    return Failure("The cuts at ProximalPoint and DistalPoint cross each other; move the points further apart.");
   }
 
   TubularStentResult result;

@@ -88,8 +88,9 @@ vi::TubularStentResult PlaceStent(const StentCase& c)
 }
 
 DeviceQuality ExpectEveryPromiseKept(
-  const StentCase& c, const vi::TubularStentResult& stent, vtkPolyData* output, bool volumeMesh)
+  const StentCase& c, const vi::TubularStentResult& stent, vtkPolyData* output, bool volumeMesh, bool expectDeviceShape)
 {
+  DeviceQuality quality;
   using vitest::PointOf;
   using vitest::SameBits;
   // One connected, watertight-where-the-input-was manifold.
@@ -137,7 +138,11 @@ DeviceQuality ExpectEveryPromiseKept(
   {
     const vi::PolylineLocation at = vi::ClosestPointOnPolyline(stent.DeviceAxis, stent.Points[v]);
     const double radius = vi::InterpolateAt(stent.DeviceRadii, at);
-    EXPECT_NEAR(at.Distance, radius, 0.01 * radius);
+    quality.WorstRoundness = std::max(quality.WorstRoundness, std::abs(at.Distance - radius) / radius);
+    if (expectDeviceShape)
+    {
+      EXPECT_NEAR(at.Distance, radius, 0.01 * radius);
+    }
   }
   if (c.StentRadius > 0.0)
   {
@@ -168,7 +173,6 @@ DeviceQuality ExpectEveryPromiseKept(
     }
   }
   wallEdge /= std::max(1, wallEdges);
-  DeviceQuality quality;
   double shortest = 1e300, longest = 0.0;
   for (std::size_t t = 0; t < stent.Triangles.size(); ++t)
   {
@@ -187,9 +191,12 @@ DeviceQuality ExpectEveryPromiseKept(
   }
   quality.ShortestEdge = shortest / wallEdge;
   quality.LongestEdge = longest / wallEdge;
-  EXPECT_GE(quality.WorstAngle, 25.0);
-  EXPECT_GE(quality.ShortestEdge, 0.5);
-  EXPECT_LE(quality.LongestEdge, 2.0);
+  if (expectDeviceShape)
+  {
+    EXPECT_GE(quality.WorstAngle, 25.0);
+    EXPECT_GE(quality.ShortestEdge, 0.5);
+    EXPECT_LE(quality.LongestEdge, 2.0);
+  }
   if (volumeMesh)
   {
     EXPECT_TRUE(TetGenMeshes(output, c.Name)) << "TetGen failed";

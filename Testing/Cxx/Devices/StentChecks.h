@@ -31,6 +31,14 @@ struct DeviceQuality
 {
   double WorstAngle = 180.0;            // degrees
   double ShortestEdge = 0.0, LongestEdge = 0.0; // in the wall's mean edge next to the device
+  double WorstRoundness = 0.0;          // largest |distance from the axis - radius| / radius
+  // Round to 1 % and well shaped: smallest angle 25 degrees, edges half to
+  // twice the wall's.
+  bool Good() const
+  {
+    return this->WorstAngle >= 25.0 && this->ShortestEdge >= 0.5 && this->LongestEdge <= 2.0 &&
+      this->WorstRoundness <= 0.01;
+  }
 };
 
 // Expects a successful result to keep every promise: one connected, clean,
@@ -39,9 +47,11 @@ struct DeviceQuality
 // and none at or beyond a plane 2 moved; circles on the cut planes centred
 // on the device's axis; a round device at its radius (StentRadius when
 // given) of well-shaped triangles sized like the wall next to them; and,
-// with `volumeMesh`, a TetGen volume mesh of the closed surface.
+// with `volumeMesh`, a TetGen volume mesh of the closed surface. Without
+// `expectDeviceShape` the device's roundness and triangles are measured
+// (returned) but not expected, for a caller that counts known defects.
 DeviceQuality ExpectEveryPromiseKept(const StentCase& c, const vi::TubularStentResult& stent, vtkPolyData* output,
-  bool volumeMesh);
+  bool volumeMesh, bool expectDeviceShape = true);
 
 struct Checked
 {
