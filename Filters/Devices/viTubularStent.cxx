@@ -128,6 +128,40 @@ double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType
   return radius / static_cast<double>(loop.size());
 }
 
+// Whether an edge of the closed loop `contour` crosses or touches the
+// plane (point, normal) within the reach of `section` (its farthest vertex
+// from its centroid) from the section's centroid.
+bool ContourCrossesSection(const std::vector<Point3>& points, const std::vector<vtkIdType>& contour,
+  const std::vector<vtkIdType>& section, const Point3& point, const Point3& normal)
+{
+  Point3 center = Point3::Zero();
+  for (vtkIdType v : section)
+  {
+    center += points[v];
+  }
+  center /= static_cast<double>(section.size());
+  double reach = 0.0;
+  for (vtkIdType v : section)
+  {
+    reach = std::max(reach, (points[v] - center).norm());
+  }
+  for (std::size_t k = 0; k < contour.size(); ++k)
+  {
+    const Point3 &a = points[contour[k]], &b = points[contour[(k + 1) % contour.size()]];
+    const double ha = normal.dot(a - point), hb = normal.dot(b - point);
+    if ((ha > 0.0 && hb > 0.0) || (ha < 0.0 && hb < 0.0))
+    {
+      continue;
+    }
+    const Point3 crossing = ha == hb ? a : Point3(a + (ha / (ha - hb)) * (b - a));
+    if ((crossing - center).norm() <= reach)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // Boundary edges of a set of triangles: edges that occur once.
 std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
 {
@@ -156,18 +190,18 @@ std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
   return boundary;
 }
 
-// Intersecting pairs among the transitions' triangles: where a short
-// transition between different radii folds the wall. The device tube
-// cannot cut into itself (the bridge refuses such a bend), and the
-// untouched wall is the input's.
-vtkIdType CountTransitionIntersections(const TubularStentResult& result)
+// Intersecting pairs among the triangles `chosen` picks (by index): where
+// a transition folds the wall, or the device cuts through a transition.
+// The untouched wall is the input's.
+template <typename Chosen>
+vtkIdType CountIntersections(const TubularStentResult& result, Chosen chosen)
 {
   TriangleSurface subset;
   std::vector<vtkIdType> local(result.Points.size(), -1);
   for (std::size_t t = 0; t < result.Triangles.size(); ++t)
   {
     const Triangle& tri = result.Triangles[t];
-    if (result.Region[t] != RegionValue(Region::Transition))
+    if (!chosen(t))
     {
       continue;
     }
@@ -218,8 +252,8 @@ TubularStentResult PlaceTubularStent(
   {
     std::ostringstream message;
     message << "ProximalPoint and DistalPoint are only " << distal.Abscissa - proximal.Abscissa
-            << " apart along the centerline; their cuts and transitions would overlap: place them at least "
-            << radiusAtProximal + radiusAtDistal << " apart.";
+            << " apart along the centerline; their cuts and transitions would overlap: move them apart to at least "
+            << radiusAtProximal + radiusAtDistal << ".";
     return Failure(message.str());
   }
 
@@ -258,15 +292,18 @@ TubularStentResult PlaceTubularStent(
   if (CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size())
   {
     return Failure("The segment between ProximalPoint and DistalPoint has another opening (a side branch, or an end "
-                   "of the vessel); a tubular stent would close it: move the points, or use a side-branch stent.");
+                   "of the vessel); a tubular stent would close it: move the points closer together, onto one stretch "
+                   "between branches, or use a side-branch stent.");
   }
-  // The second cut must lie wholly beyond the first.
-  for (vtkIdType v : second.Contour)
+  // The removed segment is a tube when neither cut's section crosses the
+  // other's: no edge of one contour passes through the other's plane within
+  // that contour's reach. (Beyond it the planes may well cross, as two cuts
+  // square to an arch do; the transitions and the device are checked for
+  // intersections below.)
+  if (ContourCrossesSection(second.Points, second.Contour, first.Contour, first.PlanePoint, first.Normal) ||
+    ContourCrossesSection(second.Points, first.Contour, second.Contour, second.PlanePoint, second.Normal))
   {
-    if (first.Normal.dot(second.Points[v] - first.PlanePoint) <= 0.0)
-    {
-      return Failure("The cuts at ProximalPoint and DistalPoint cross each other; move the points further apart.");
-    }
+    return Failure("The cuts at ProximalPoint and DistalPoint cross each other; move the points further apart.");
   }
 
   TubularStentResult result;
@@ -367,14 +404,32 @@ TubularStentResult PlaceTubularStent(
     result.CellDataFrom.push_back(wallAtCut);
     result.Region.push_back(RegionValue(Region::Device));
   }
-  if (CountTransitionIntersections(result) > 0)
-  {
+  // Each transition on its own, then both with the device between them.
+  const std::size_t upstreamCount = upstream.Triangles.size(), partCount = upstreamCount + downstream.Triangles.size();
+  const unsigned char transition = RegionValue(Region::Transition);
+  auto foldMessage = [](const char* side, const char* point, double vessel, const TransitionResult& morphed) {
     std::ostringstream message;
-    message << "The transitions fold the wall onto itself (transitions of length " << upstreamMorph.TransitionLength
-            << " and " << downstreamMorph.TransitionLength << " are too short to blend the vessel's radii "
-            << proximalContourRadius << " and " << distalContourRadius << " into the device's " << upstreamMorph.Radius << " and " << downstreamMorph.Radius
-            << "); lengthen TransitionLength or give a StentRadius nearer the vessel's.";
-    return Failure(message.str());
+    message << "The transition " << side << " of the stent folds the wall onto itself (the vessel's radius " << vessel
+            << " at the cut blended into the device's " << morphed.Radius << " over " << morphed.TransitionLength
+            << "); lengthen TransitionLength, or move " << point << " to where the vessel's radius is nearer the "
+            << "device's.";
+    return message.str();
+  };
+  if (CountIntersections(result, [&](std::size_t t) { return t < upstreamCount && result.Region[t] == transition; }) > 0)
+  {
+    return Failure(foldMessage("upstream", "ProximalPoint", proximalContourRadius, upstreamMorph));
+  }
+  if (CountIntersections(result, [&](std::size_t t) {
+        return t >= upstreamCount && t < partCount && result.Region[t] == transition;
+      }) > 0)
+  {
+    return Failure(foldMessage("downstream", "DistalPoint", distalContourRadius, downstreamMorph));
+  }
+  if (CountIntersections(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) > 0)
+  {
+    return Failure("The device cuts through a transition (the vessel bends or narrows too sharply between the "
+                   "points for a straight-ended tube); move ProximalPoint and DistalPoint further apart, or onto a "
+                   "straighter stretch of the vessel.");
   }
   result.DeviceAxis = tube.Axis;
   result.DeviceRadii = tube.Radii;

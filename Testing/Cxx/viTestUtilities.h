@@ -10,12 +10,14 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
 class vtkObject;
 class vtkPolyData;
 class vtkStaticCellLocator;
+class vtkVesselPhantomSource;
 
 namespace vitest
 {
