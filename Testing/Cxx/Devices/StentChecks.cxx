@@ -152,8 +152,23 @@ DeviceQuality ExpectEveryPromiseKept(
     }
   }
 
-  // New triangles: well shaped, sized like the patient's wall next to them
-  // (the input's triangles within two radii of the device's ends).
+  // New triangles: well shaped; no edge shorter than half the cut
+  // contours' (the rings the device is stitched to) nor longer than twice
+  // the patient's wall next to it (its triangles within two radii of the
+  // device's ends). One reference would not do for both: on a lofted mesh
+  // the wall's mean edge mixes the ring spacing with axial edges three
+  // times as long, and the device rightly takes the ring spacing.
+  double contourEdge = 0.0;
+  int contourEdges = 0;
+  for (const std::vector<vtkIdType>* contour : { &stent.ProximalContour, &stent.DistalContour })
+  {
+    for (std::size_t k = 0; k < contour->size(); ++k)
+    {
+      contourEdge += (stent.Points[(*contour)[k]] - stent.Points[(*contour)[(k + 1) % contour->size()]]).norm();
+      ++contourEdges;
+    }
+  }
+  contourEdge /= std::max(1, contourEdges);
   double wallEdge = 0.0;
   int wallEdges = 0;
   for (vtkIdType cell = 0; cell < c.Surface->GetNumberOfCells(); ++cell)
@@ -189,7 +204,7 @@ DeviceQuality ExpectEveryPromiseKept(
       longest = std::max(longest, edge.norm());
     }
   }
-  quality.ShortestEdge = shortest / wallEdge;
+  quality.ShortestEdge = shortest / contourEdge;
   quality.LongestEdge = longest / wallEdge;
   if (expectDeviceShape)
   {
@@ -219,7 +234,7 @@ Checked RunAndCheck(const StentCase& c)
   const DeviceQuality quality = ExpectEveryPromiseKept(c, stent, checked.Output, true);
   std::cout << c.Name << ": " << checked.Output->GetNumberOfCells() << " triangles, device "
             << stent.DevicePoints.size() << " vertices, worst angle " << quality.WorstAngle << " deg, edges "
-            << quality.ShortestEdge << "-" << quality.LongestEdge << " of the wall's\n";
+            << quality.ShortestEdge << " of the contours' - " << quality.LongestEdge << " of the wall's\n";
   return checked;
 }
 

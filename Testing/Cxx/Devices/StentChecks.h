@@ -30,7 +30,8 @@ vi::TubularStentResult PlaceStent(const StentCase& c);
 struct DeviceQuality
 {
   double WorstAngle = 180.0;            // degrees
-  double ShortestEdge = 0.0, LongestEdge = 0.0; // in the wall's mean edge next to the device
+  double ShortestEdge = 0.0; // in the cut contours' mean edge
+  double LongestEdge = 0.0;  // in the wall's mean edge next to the device
   double WorstRoundness = 0.0;          // largest |distance from the axis - radius| / radius
   // Round to 1 % and well shaped: smallest angle 25 degrees, edges half to
   // twice the wall's.

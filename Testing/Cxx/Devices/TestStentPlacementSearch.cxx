@@ -357,15 +357,18 @@ void Print(const std::string& name, const Counts& counts)
 // KNOWN DEFECT, counted exactly so that the test fails when it gets worse
 // or better (then update the count): kept results whose device is not
 // round to 1 % or has triangles with a smallest angle under 25 degrees or
-// edges outside half to twice the wall's (StentChecks' DeviceQuality).
-// They come from the bridge (viBridgeTube): its rings take the cut
-// contours' vertex counts, which differ up to threefold between the ends
-// and are about 1.7 per wall edge, so that the rings crowd to under half a
-// wall edge on the inside of a bend or near the denser contour.
+// edges shorter than half the cut contours' or longer than twice the
+// wall's (StentChecks' DeviceQuality). Five are devices of valid
+// placements with a worst angle of 23-24.5 degrees, from the bridge
+// (viBridgeTube), whose rings take the cut contours' vertex counts (up to
+// threefold apart between the ends). The CoronaryTree's (both
+// triangulations) is an invalid placement whose distal cut falls where its
+// path turns from the circumflex into the first marginal: it should be
+// refused, and is kept with 5-degree triangles, 4 % out of round.
 int KnownMisshapenDevices(const std::string& name)
 {
   static const std::map<std::string, int> known{ { "thoracic", 3 }, { "abdominal", 1 },
-    { "ThoracicAneurysmSegmentation", 1 }, { "CoarctationSegmentation", 1 }, { "CoronaryTreeSegmentation", 1 } };
+    { "CoarctationSegmentation", 1 }, { "CoronaryTreeSegmentation", 1 }, { "CoronaryTreeLofted", 1 } };
   const auto found = known.find(name);
   return found == known.end() ? 0 : found->second;
 }
@@ -427,7 +430,7 @@ void SearchPlacements(const std::string& name, vtkPolyData* surface, vtkPolyData
     {
       ++counts.MisshapenDevices;
       std::cout << name << " misshapen device (known defect): " << Describe(p) << (valid ? " (valid)" : " (invalid)")
-                << ": worst angle " << quality.WorstAngle << ", edges " << quality.ShortestEdge << "-"
+                << ": worst angle " << quality.WorstAngle << ", edges " << quality.ShortestEdge << " of the contours' - "
                 << quality.LongestEdge << " of the wall's, roundness " << quality.WorstRoundness << "\n";
     }
     ++(valid ? counts.ValidKept : counts.InvalidKept);
