@@ -112,14 +112,19 @@ std::vector<vtkIdType> OrientedLike(const std::vector<vtkIdType>& loop, const st
   return loop;
 }
 
-double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+Point3 Centroid(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
 {
   Point3 center = Point3::Zero();
   for (vtkIdType v : loop)
   {
     center += points[v];
   }
-  center /= static_cast<double>(loop.size());
+  return center / static_cast<double>(loop.size());
+}
+
+double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+{
+  const Point3 center = Centroid(points, loop);
   double radius = 0.0;
   for (vtkIdType v : loop)
   {
@@ -134,12 +139,7 @@ double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType
 bool ContourCrossesSection(const std::vector<Point3>& points, const std::vector<vtkIdType>& contour,
   const std::vector<vtkIdType>& section, const Point3& point, const Point3& normal)
 {
-  Point3 center = Point3::Zero();
-  for (vtkIdType v : section)
-  {
-    center += points[v];
-  }
-  center /= static_cast<double>(section.size());
+  const Point3 center = Centroid(points, section);
   double reach = 0.0;
   for (vtkIdType v : section)
   {

@@ -5,6 +5,8 @@
 #include "viTestUtilities.h"
 #include "viTriangleSurface.h"
 
+#include <vtkVirtualStent.h>
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkIdTypeArray.h>
@@ -85,6 +87,21 @@ vi::TubularStentResult PlaceStent(const StentCase& c)
   parameters.StentRadius = c.StentRadius;
   parameters.TransitionLength = c.TransitionLength;
   return vi::PlaceTubularStent(vi::ToTriangleSurface(c.Surface), vi::ReadCenterlinePaths(c.Centerlines), parameters);
+}
+
+FilterRun RunFilter(const StentCase& c)
+{
+  vtkNew<vtkVirtualStent> stent;
+  vtkNew<vitest::MessageCapture> messages;
+  messages->Watch(stent);
+  stent->SetInputData(c.Surface);
+  stent->SetCenterlineData(c.Centerlines);
+  stent->SetProximalPoint(c.Proximal.data());
+  stent->SetDistalPoint(c.Distal.data());
+  stent->SetStentRadius(c.StentRadius);
+  stent->SetTransitionLength(c.TransitionLength);
+  stent->Update();
+  return { messages->Errors, stent->GetOutput() };
 }
 
 DeviceQuality ExpectEveryPromiseKept(

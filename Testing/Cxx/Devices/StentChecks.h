@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 namespace stenttest
 {
@@ -25,6 +26,15 @@ struct StentCase
 
 // The core on the case's input.
 vi::TubularStentResult PlaceStent(const StentCase& c);
+
+// vtkVirtualStent on the case's input: the error sentences it reported
+// and its output.
+struct FilterRun
+{
+  std::vector<std::string> Errors;
+  vtkSmartPointer<vtkPolyData> Output;
+};
+FilterRun RunFilter(const StentCase& c);
 
 // What the checks measured on the device's triangles, for the log.
 struct DeviceQuality

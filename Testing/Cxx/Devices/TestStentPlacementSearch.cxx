@@ -305,19 +305,10 @@ void ExpectOneSentenceWithADirection(const std::string& error)
 // an empty output.
 void ExpectTheFilterRefuses(const StentCase& c, const std::string& error)
 {
-  vtkNew<vtkVirtualStent> stent;
-  vtkNew<vitest::MessageCapture> messages;
-  messages->Watch(stent);
-  stent->SetInputData(c.Surface);
-  stent->SetCenterlineData(c.Centerlines);
-  stent->SetProximalPoint(c.Proximal.data());
-  stent->SetDistalPoint(c.Distal.data());
-  stent->SetStentRadius(c.StentRadius);
-  stent->SetTransitionLength(c.TransitionLength);
-  stent->Update();
-  ASSERT_EQ(messages->Errors.size(), 1u);
-  EXPECT_EQ(vitest::MessageCapture::Sentence(messages->Errors[0]), error);
-  EXPECT_EQ(stent->GetOutput()->GetNumberOfPoints(), 0);
+  const stenttest::FilterRun run = stenttest::RunFilter(c);
+  ASSERT_EQ(run.Errors.size(), 1u);
+  EXPECT_EQ(vitest::MessageCapture::Sentence(run.Errors[0]), error);
+  EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
 }
 
 int FailedParts()

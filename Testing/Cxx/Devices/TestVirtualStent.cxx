@@ -226,19 +226,10 @@ namespace
 {
 void ExpectStentError(const StentCase& c, const std::string& mentions)
 {
-  vtkNew<vtkVirtualStent> stent;
-  vtkNew<vitest::MessageCapture> messages;
-  messages->Watch(stent);
-  stent->SetInputData(c.Surface);
-  stent->SetCenterlineData(c.Centerlines);
-  stent->SetProximalPoint(c.Proximal.data());
-  stent->SetDistalPoint(c.Distal.data());
-  stent->SetStentRadius(c.StentRadius);
-  stent->SetTransitionLength(c.TransitionLength);
-  stent->Update();
-  ASSERT_EQ(messages->Errors.size(), 1u);
-  EXPECT_NE(messages->Errors[0].find(mentions), std::string::npos) << messages->Errors[0];
-  EXPECT_EQ(stent->GetOutput()->GetNumberOfPoints(), 0);
+  const stenttest::FilterRun run = stenttest::RunFilter(c);
+  ASSERT_EQ(run.Errors.size(), 1u);
+  EXPECT_NE(run.Errors[0].find(mentions), std::string::npos) << run.Errors[0];
+  EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
 }
 } // namespace
 
