@@ -38,17 +38,17 @@ using vitest::PointOf;
 using vitest::SameBits;
 using vitest::Landmark;
 
-constexpr double Pi = 3.14159265358979323846;
+using vi::Pi;
 
 using stenttest::Checked;
 using stenttest::RunAndCheck;
 using stenttest::StentCase;
 
-StentCase PhantomCase(int model, double stentRadius = 0.0)
+StentCase PhantomCase(int model, double stentRadius = 0.0, int triangulation = vtkVesselPhantomSource::SEGMENTATION)
 {
-  const vitest::Phantom phantom = vitest::MakePhantom(model);
+  const vitest::Phantom phantom = vitest::MakePhantom(model, 1.0, 0, 1.0, { triangulation });
   StentCase c;
-  c.Name = vitest::ModelName(model);
+  c.Name = vitest::ModelName(model) + vitest::TriangulationName(triangulation); // a file name for TetGen
   c.Surface = phantom.Surface;
   c.Centerlines = phantom.Centerlines;
   if (!phantom.Surface->GetFieldData()->GetArray("ProximalPoint"))
@@ -99,14 +99,17 @@ StentCase RealCase(const std::string& name)
 
 } // namespace
 
-class StentOfPhantom : public ::testing::TestWithParam<int>
+// At the landmarks of every phantom with a tubular segment, meshed both
+// ways.
+class StentOfPhantom : public ::testing::TestWithParam<std::tuple<int, int>>
 {
 };
 
 TEST_P(StentOfPhantom, KeepsEveryPromise)
 {
-  StentCase c = PhantomCase(GetParam());
-  if (GetParam() == vtkVesselPhantomSource::CORONARY_STENOSIS)
+  const auto [model, triangulation] = GetParam();
+  StentCase c = PhantomCase(model, 0.0, triangulation);
+  if (model == vtkVesselPhantomSource::CORONARY_STENOSIS)
   {
     // Across the stenosis (18 mm) and short of the side branch (24 mm).
     const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(c.Centerlines);
@@ -119,9 +122,13 @@ TEST_P(StentOfPhantom, KeepsEveryPromise)
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, StentOfPhantom,
-  ::testing::Values(vtkVesselPhantomSource::THORACIC_ANEURYSM, vtkVesselPhantomSource::COARCTATION,
-    vtkVesselPhantomSource::CORONARY_STENOSIS),
-  [](const ::testing::TestParamInfo<int>& info) { return vitest::ModelName(info.param); });
+  ::testing::Combine(::testing::Values(vtkVesselPhantomSource::TUBE, vtkVesselPhantomSource::THORACIC_ANEURYSM,
+                       vtkVesselPhantomSource::COARCTATION, vtkVesselPhantomSource::CORONARY_STENOSIS,
+                       vtkVesselPhantomSource::CORONARY_TREE),
+    ::testing::Range(0, vitest::NumberOfPhantomTriangulations)),
+  [](const ::testing::TestParamInfo<std::tuple<int, int>>& info) {
+    return vitest::ModelName(std::get<0>(info.param)) + vitest::TriangulationName(std::get<1>(info.param));
+  });
 
 TEST(VirtualStent, RealThoracicAortaDescendingSegment)
 {
