@@ -32,8 +32,12 @@ cp "$VI_SANITIZE_BUILD_DIR/Testing/Temporary/LastTest.log" "$log_dir/cxx.log"
 echo "== Python tests (ASan runtime preloaded into the interpreter)"
 # The wrapped module is instrumented but python3 is not: the ASan runtime
 # has to be loaded first, and the interpreter's deliberate leaks (interned
-# objects, module state kept until exit) are not ours to report.
-LD_PRELOAD="$(gcc -print-file-name=libasan.so)" ASAN_OPTIONS="detect_leaks=0" \
+# objects, module state kept until exit) are not ours to report. libstdc++
+# is preloaded too: python3 does not link it, and ASan resolves the real
+# __cxa_throw behind its interceptor when it starts, so the first C++
+# exception (CGAL's filtered predicates throw and catch one on purpose)
+# would otherwise stop it with "CHECK failed ... real___cxa_throw".
+LD_PRELOAD="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libstdc++.so)" ASAN_OPTIONS="detect_leaks=0" \
   ctest --test-dir "$VI_SANITIZE_BUILD_DIR" -R '^Python\.' --output-on-failure || status=1
 cp "$VI_SANITIZE_BUILD_DIR/Testing/Temporary/LastTest.log" "$log_dir/python.log"
 
