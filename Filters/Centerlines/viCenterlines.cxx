@@ -99,14 +99,14 @@ std::string UnreachedOutlet(const OpeningsResult& openings, std::size_t outlet, 
 }
 } // namespace
 
-double AutomaticVoxelSize(const TriangleSurface& surface, const OpeningsResult& openings)
+double AutomaticVoxelSize(double meanEdgeLength, const OpeningsResult& openings)
 {
   double smallest = std::numeric_limits<double>::infinity();
   for (const Opening& opening : openings.Openings)
   {
     smallest = std::min(smallest, 2.0 * opening.Rim.MeanRadius);
   }
-  return std::min(MeanEdgeLength(surface), smallest / VoxelsAcrossSmallestOpening);
+  return std::min(meanEdgeLength, smallest / VoxelsAcrossSmallestOpening);
 }
 
 Centerlines ComputeCenterlines(
@@ -137,14 +137,19 @@ Centerlines ComputeCenterlines(
   // Refined by halving: each try costs about a sixth of the next (time
   // goes with voxel size^-2.5), so the tries before the last add a fifth.
   const bool automatic = options.VoxelSize == 0.0;
-  const double lumen = std::abs(SignedVolume(CloseOpenings(surface, openings)));
   // Voxels finer than a quarter of the mean edge resolve nothing that the
   // mesh does (an opening smaller than that is a fin of a broken mesh), and
-  // the memory bound.
-  const double meshFloor = 0.25 * MeanEdgeLength(surface);
-  const double memoryFloor = std::cbrt(lumen / options.MaximumVoxels);
+  // the memory bound; a VoxelSize given is used as given and needs neither.
+  double meshFloor = 0.0, memoryFloor = 0.0;
+  double voxelSize = options.VoxelSize;
+  if (automatic)
+  {
+    const double meanEdge = MeanEdgeLength(surface);
+    meshFloor = 0.25 * meanEdge;
+    memoryFloor = std::cbrt(std::abs(SignedVolume(CloseOpenings(surface, openings))) / options.MaximumVoxels);
+    voxelSize = std::max(AutomaticVoxelSize(meanEdge, openings), std::max(meshFloor, memoryFloor));
+  }
   const double finest = std::max(meshFloor, memoryFloor);
-  double voxelSize = automatic ? std::max(AutomaticVoxelSize(surface, openings), finest) : options.VoxelSize;
   for (;;)
   {
     result.VoxelSizeUsed = voxelSize;

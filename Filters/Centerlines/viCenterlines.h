@@ -53,9 +53,10 @@ struct Centerlines
 // The first voxel size tried when VoxelSize is 0: the mean edge length (a
 // vessel meshed with ten edges across its radius has ten voxels across it
 // too), or less where the smallest opening would have fewer than
-// VoxelsAcrossSmallestOpening voxels across it.
+// VoxelsAcrossSmallestOpening voxels across it. `meanEdgeLength` is the
+// surface's (MeanEdgeLength), which the caller needs as well.
 constexpr double VoxelsAcrossSmallestOpening = 2.5;
-VIRTUALINTERVENTIONFILTERS_EXPORT double AutomaticVoxelSize(const TriangleSurface& surface, const OpeningsResult& openings);
+VIRTUALINTERVENTIONFILTERS_EXPORT double AutomaticVoxelSize(double meanEdgeLength, const OpeningsResult& openings);
 
 // `surface`: triangles (as PrepareSurface gives them). Fails with one
 // sentence on a bad VoxelSize, several connected parts, no openings (see
