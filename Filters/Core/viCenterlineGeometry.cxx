@@ -27,7 +27,7 @@ std::vector<double> ArcLengths(const std::vector<Point3>& points)
   return s;
 }
 
-PolylineLocation ClosestPointOnPolyline(const std::vector<Point3>& points, const Point3& query)
+PolylineLocation ClosestPointOnPolyline(const std::vector<Point3>& points, const Point3& query, double tie)
 {
   PolylineLocation best;
   best.Point = points.front();
@@ -41,7 +41,7 @@ PolylineLocation ClosestPointOnPolyline(const std::vector<Point3>& points, const
     const Point3 p = points[i] + t * d;
     const double distance = (query - p).norm();
     const double length = std::sqrt(length2);
-    if (distance < best.Distance)
+    if (i == 0 ? distance < best.Distance : distance < best.Distance - tie)
     {
       best.Segment = i;
       best.T = t;

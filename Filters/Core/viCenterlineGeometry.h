@@ -39,9 +39,13 @@ struct PolylineLocation
 };
 
 // Closest point of the polyline to `query` (a single point is its own
-// polyline). Requires at least one point.
+// polyline). Requires at least one point. On the inside of a bend two
+// segments can be equally near (a lofted mesh puts whole rings of vertices
+// in the plane that bisects a joint); a later segment wins only when it is
+// nearer by more than `tie`, so that such vertices all take the earlier one
+// instead of whichever rounding favours.
 VIRTUALINTERVENTIONFILTERS_EXPORT PolylineLocation ClosestPointOnPolyline(
-  const std::vector<Point3>& points, const Point3& query);
+  const std::vector<Point3>& points, const Point3& query, double tie = 0.0);
 
 // The point at arc length `abscissa` (clamped to the polyline).
 VIRTUALINTERVENTIONFILTERS_EXPORT PolylineLocation LocateAbscissa(

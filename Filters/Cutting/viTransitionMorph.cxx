@@ -373,7 +373,7 @@ TransitionResult MorphTransition(
     const double d1 = std::max(0.0, normal.dot(p - center));
     const double d2 = std::max(0.0, -secondNormal.dot(p - secondPoint));
     const double w = d1 + d2 > 0.0 ? d1 / (d1 + d2) : 1.0;
-    const PolylineLocation at = ClosestPointOnPolyline(nearby, p);
+    const PolylineLocation at = ClosestPointOnPolyline(nearby, p, 1e-9 * radius);
     const Point3 out = p - at.Point;
     if (!(out.norm() > 0.0))
     {

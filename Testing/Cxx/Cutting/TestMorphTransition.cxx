@@ -114,10 +114,7 @@ struct MorphCase
   double TransitionLength = 0.0;           // as set on the filter (0: one diameter)
   double RadiusFactor = 0.0;               // Radius = this times the contour's (0: leave Radius at 0)
   // How exactly the paper's blend formula must hold (turn shares, the
-  // weight's linearity), relative to the radius. KNOWN DEFECT: on a lofted
-  // tube the weight departs from linear by up to 1e-4 of the radius and
-  // vertices turn up to 5e-5 rad past their share, where the plane 2 found
-  // between rings is moved onto c2; the cause is not found yet.
+  // weight's linearity), relative to the radius.
   double FormulaTolerance = 1e-6;
 };
 
@@ -137,8 +134,37 @@ MorphCase PhantomCase(
   c.IntoPart = part == 1 ? split.Normal : vi::Point3(-split.Normal);
   c.TransitionLength = transitionLength;
   c.RadiusFactor = radiusFactor;
-  c.FormulaTolerance = triangulation == vtkVesselPhantomSource::LOFTED ? 1e-3 : 1e-6;
   return c;
+}
+
+// The centerline point a vertex was blended from: the one nearest to it
+// before; where two segments are nearest to rounding (a lofted ring lies
+// in the plane that bisects a joint of the centerline), either is nearest,
+// (the morph breaks such ties at 1e-9 of the radius), and the one on
+// whose ray the vertex stayed is the one the morph took.
+vi::PolylineLocation BlendedFrom(const std::vector<vi::Point3>& line, const vi::Point3& before, const vi::Point3& after)
+{
+  const vi::PolylineLocation nearest = vi::ClosestPointOnPolyline(line, before);
+  vi::PolylineLocation best = nearest;
+  double bestTurn = 10.0;
+  double abscissa = 0.0;
+  for (std::size_t k = 0; k + 1 < line.size(); ++k)
+  {
+    vi::PolylineLocation at = vi::ClosestPointOnPolyline({ line[k], line[k + 1] }, before);
+    if (at.Distance <= nearest.Distance * (1.0 + 2e-9))
+    {
+      const double turn = std::acos(std::clamp((after - at.Point).normalized().dot((before - at.Point).normalized()), -1.0, 1.0));
+      if (turn < bestTurn)
+      {
+        at.Segment = k;
+        at.Abscissa += abscissa;
+        best = at;
+        bestTurn = turn;
+      }
+    }
+    abscissa += (line[k + 1] - line[k]).norm();
+  }
+  return best;
 }
 
 // The part's cut contour (the vertices CutContour marks), in input ids.
@@ -274,7 +300,7 @@ void CheckMorph(const MorphCase& c)
     ++blended;
     const double d1 = normal.dot(before - center);
     EXPECT_GT(d1, 0.0) << "vertex " << v << " behind the cut plane moved";
-    const vi::PolylineLocation at = vi::ClosestPointOnPolyline(line, before);
+    const vi::PolylineLocation at = BlendedFrom(line, before, after);
     const double along = alongFromCut(at);
     farthestMoved = std::max(farthestMoved, along);
     if (!(along > 0.0))
