@@ -237,18 +237,38 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
     return product > 0.0 ? 2.0 * (b - a).cross(c - a).norm() / product : 0.0;
   };
   auto radiusAt = [&](double s) { return r0 + (r1 - r0) * s / length; };
+  auto tangentAt = [&](double s) { return TangentAt(axis, LocateAbscissa(axis, arc, s)); };
+  // Vertices per ring, linear from one contour's count to the other's.
+  auto countAt = [&](double s) {
+    return std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(n0 + (n1 - n0) * s / length)));
+  };
 
-  // Rings one contour edge apart on a straight tube (with every other ring
-  // turned by half a step, near equilateral triangles). Where the axis
-  // bends, rings crowd on the inside by 1 - r k and spread on the outside by
-  // 1 + r k; the spacing grows by 1 / sqrt(1 - (r k)^2), so that both sides
-  // stay equally far from the edge length, in ratio.
+  // Rings one ring edge apart on a straight tube (with every other ring
+  // turned by half a step, near equilateral triangles): the edge of the
+  // ring where they are, since contours of unlike vertex counts give the
+  // ends unlike edges, and one spacing for both would stretch the triangles
+  // at the finer end. Where the axis bends, rings crowd on the inside by
+  // 1 - r k and spread on the outside by 1 + r k; the spacing grows by
+  // 1 / sqrt(1 - (r k)^2), so that both sides stay equally far from the
+  // edge length, in ratio, but never so far that the outside opens beyond
+  // 1.8 ring edges (its stitched edges would pass twice the ring's, from
+  // r k = 0.55 on). The bend is the larger of the one over a radius and
+  // the turn over the step itself: near the ends, where the axis is bent
+  // onto the contours' normals, it turns more sharply than a radius-wide
+  // measure sees.
   std::vector<double> stations{ 0.0 };
   while (stations.back() < length)
   {
     const double s = stations.back();
-    const double crowding = std::min(0.8, radiusAt(s) * curvature(s));
-    stations.push_back(s + edge / std::sqrt(1.0 - crowding * crowding));
+    const double ringEdge = 2.0 * radiusAt(s) * std::sin(Pi / static_cast<double>(countAt(s)));
+    double step = ringEdge;
+    for (int iteration = 0; iteration < 3; ++iteration)
+    {
+      const double turn = std::acos(std::clamp(tangentAt(s).dot(tangentAt(std::min(length, s + step))), -1.0, 1.0));
+      const double crowding = std::min(0.8, radiusAt(s) * std::max(curvature(s), turn / step));
+      step = ringEdge * std::min(1.0 / std::sqrt(1.0 - crowding * crowding), 1.8 / (1.0 + crowding));
+    }
+    stations.push_back(s + step);
   }
   const double overshoot = stations.back() - length, lastStep = stations.back() - stations[stations.size() - 2];
   if (overshoot > 0.5 * lastStep && stations.size() > 2)
@@ -268,12 +288,15 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
   }
   centers.front() = first.Center;
   centers.back() = second.Center;
+  // Each ring square to the axis where it is; the end rings are the
+  // contours, in their own planes (the axis leaves and meets them square).
   std::vector<Point3> normals(segments + 1);
-  for (std::size_t i = 0; i < segments; ++i)
+  for (std::size_t i = 0; i <= segments; ++i)
   {
-    normals[i] = (centers[i + 1] - centers[i]).normalized();
+    normals[i] = tangentAt(stations[i]);
   }
-  normals[segments] = normals[segments - 1];
+  normals.front() = first.Normal.dot(normals.front()) >= 0.0 ? first.Normal : Point3(-first.Normal);
+  normals.back() = second.Normal.dot(normals.back()) >= 0.0 ? second.Normal : Point3(-second.Normal);
   result.Axis = centers;
   result.Radii.resize(segments + 1);
   for (std::size_t i = 0; i <= segments; ++i)
@@ -372,7 +395,7 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
   for (std::size_t i = 1; i < segments; ++i)
   {
     const double t = stations[i] / length;
-    const std::size_t count = std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(n0 + (n1 - n0) * t)));
+    const std::size_t count = countAt(stations[i]);
     for (std::size_t j = 0; j < count; ++j)
     {
       // Every other ring turned by half a step, so that stitched triangles

@@ -105,7 +105,7 @@ FilterRun RunFilter(const StentCase& c)
 }
 
 DeviceQuality ExpectEveryPromiseKept(
-  const StentCase& c, const vi::TubularStentResult& stent, vtkPolyData* output, bool volumeMesh, bool expectDeviceShape)
+  const StentCase& c, const vi::TubularStentResult& stent, vtkPolyData* output, bool volumeMesh)
 {
   DeviceQuality quality;
   using vitest::PointOf;
@@ -156,10 +156,7 @@ DeviceQuality ExpectEveryPromiseKept(
     const vi::PolylineLocation at = vi::ClosestPointOnPolyline(stent.DeviceAxis, stent.Points[v]);
     const double radius = vi::InterpolateAt(stent.DeviceRadii, at);
     quality.WorstRoundness = std::max(quality.WorstRoundness, std::abs(at.Distance - radius) / radius);
-    if (expectDeviceShape)
-    {
-      EXPECT_NEAR(at.Distance, radius, 0.01 * radius);
-    }
+    EXPECT_NEAR(at.Distance, radius, 0.01 * radius);
   }
   if (c.StentRadius > 0.0)
   {
@@ -169,23 +166,27 @@ DeviceQuality ExpectEveryPromiseKept(
     }
   }
 
-  // New triangles: well shaped; no edge shorter than half the cut
-  // contours' (the rings the device is stitched to) nor longer than twice
-  // the patient's wall next to it (its triangles within two radii of the
-  // device's ends). One reference would not do for both: on a lofted mesh
-  // the wall's mean edge mixes the ring spacing with axial edges three
-  // times as long, and the device rightly takes the ring spacing.
-  double contourEdge = 0.0;
-  int contourEdges = 0;
+  // New triangles: well shaped, and sized to what they are stitched to:
+  // no edge shorter than half the finer cut contour's (the device's end
+  // rings: the bridge refines towards the finer, and crowds rings on the
+  // inside of a bend), nor longer than twice the wall's next to it (its
+  // triangles within two radii of the device's ends) or the coarser
+  // contour's, where the morph has stretched a contour onto a larger
+  // device. One reference would not do for both: on a lofted mesh the
+  // wall's mean edge mixes the ring spacing with axial edges three times as
+  // long, and the device rightly takes the ring spacing.
+  double finerContourEdge = 1e300, coarserContourEdge = 0.0;
   for (const std::vector<vtkIdType>* contour : { &stent.ProximalContour, &stent.DistalContour })
   {
+    double edge = 0.0;
     for (std::size_t k = 0; k < contour->size(); ++k)
     {
-      contourEdge += (stent.Points[(*contour)[k]] - stent.Points[(*contour)[(k + 1) % contour->size()]]).norm();
-      ++contourEdges;
+      edge += (stent.Points[(*contour)[k]] - stent.Points[(*contour)[(k + 1) % contour->size()]]).norm();
     }
+    edge /= static_cast<double>(std::max<std::size_t>(1, contour->size()));
+    finerContourEdge = std::min(finerContourEdge, edge);
+    coarserContourEdge = std::max(coarserContourEdge, edge);
   }
-  contourEdge /= std::max(1, contourEdges);
   double wallEdge = 0.0;
   int wallEdges = 0;
   for (vtkIdType cell = 0; cell < c.Surface->GetNumberOfCells(); ++cell)
@@ -221,14 +222,11 @@ DeviceQuality ExpectEveryPromiseKept(
       longest = std::max(longest, edge.norm());
     }
   }
-  quality.ShortestEdge = shortest / contourEdge;
-  quality.LongestEdge = longest / wallEdge;
-  if (expectDeviceShape)
-  {
-    EXPECT_GE(quality.WorstAngle, 25.0);
-    EXPECT_GE(quality.ShortestEdge, 0.5);
-    EXPECT_LE(quality.LongestEdge, 2.0);
-  }
+  quality.ShortestEdge = shortest / finerContourEdge;
+  quality.LongestEdge = longest / std::max(wallEdge, coarserContourEdge);
+  EXPECT_GE(quality.WorstAngle, 25.0);
+  EXPECT_GE(quality.ShortestEdge, 0.5);
+  EXPECT_LE(quality.LongestEdge, 2.0);
   if (volumeMesh)
   {
     EXPECT_TRUE(TetGenMeshes(output, c.Name)) << "TetGen failed";
@@ -251,7 +249,7 @@ Checked RunAndCheck(const StentCase& c)
   const DeviceQuality quality = ExpectEveryPromiseKept(c, stent, checked.Output, true);
   std::cout << c.Name << ": " << checked.Output->GetNumberOfCells() << " triangles, device "
             << stent.DevicePoints.size() << " vertices, worst angle " << quality.WorstAngle << " deg, edges "
-            << quality.ShortestEdge << " of the contours' - " << quality.LongestEdge << " of the wall's\n";
+            << quality.ShortestEdge << " of the finer contour's - " << quality.LongestEdge << " of the wall's or coarser contour's\n";
   return checked;
 }
 

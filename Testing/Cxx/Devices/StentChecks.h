@@ -40,16 +40,9 @@ FilterRun RunFilter(const StentCase& c);
 struct DeviceQuality
 {
   double WorstAngle = 180.0;            // degrees
-  double ShortestEdge = 0.0; // in the cut contours' mean edge
-  double LongestEdge = 0.0;  // in the wall's mean edge next to the device
+  double ShortestEdge = 0.0; // in the finer cut contour's mean edge
+  double LongestEdge = 0.0;  // in the larger of the wall's mean edge next to the device and the coarser contour's
   double WorstRoundness = 0.0;          // largest |distance from the axis - radius| / radius
-  // Round to 1 % and well shaped: smallest angle 25 degrees, edges half to
-  // twice the wall's.
-  bool Good() const
-  {
-    return this->WorstAngle >= 25.0 && this->ShortestEdge >= 0.5 && this->LongestEdge <= 2.0 &&
-      this->WorstRoundness <= 0.01;
-  }
 };
 
 // Expects a successful result to keep every promise: one connected, clean,
@@ -58,11 +51,9 @@ struct DeviceQuality
 // and none at or beyond a plane 2 moved; circles on the cut planes centred
 // on the device's axis; a round device at its radius (StentRadius when
 // given) of well-shaped triangles sized like the wall next to them; and,
-// with `volumeMesh`, a TetGen volume mesh of the closed surface. Without
-// `expectDeviceShape` the device's roundness and triangles are measured
-// (returned) but not expected, for a caller that counts known defects.
-DeviceQuality ExpectEveryPromiseKept(const StentCase& c, const vi::TubularStentResult& stent, vtkPolyData* output,
-  bool volumeMesh, bool expectDeviceShape = true);
+// with `volumeMesh`, a TetGen volume mesh of the closed surface.
+DeviceQuality ExpectEveryPromiseKept(
+  const StentCase& c, const vi::TubularStentResult& stent, vtkPolyData* output, bool volumeMesh);
 
 struct Checked
 {

@@ -325,7 +325,6 @@ int FailedParts()
 struct Counts
 {
   int Tried = 0, ValidKept = 0, ValidRefused = 0, InvalidKept = 0, InvalidRefused = 0, BrokenPromises = 0;
-  int MisshapenDevices = 0;
   std::map<std::string, int> ValidReasons, InvalidReasons;
 };
 
@@ -333,8 +332,7 @@ void Print(const std::string& name, const Counts& counts)
 {
   std::cout << name << ": " << counts.Tried << " placements; valid " << counts.ValidKept << " kept, "
             << counts.ValidRefused << " refused; invalid " << counts.InvalidKept << " kept, " << counts.InvalidRefused
-            << " refused; " << counts.BrokenPromises << " kept a broken promise; " << counts.MisshapenDevices
-            << " kept a misshapen device\n";
+            << " refused; " << counts.BrokenPromises << " kept a broken promise\n";
   for (const auto& [reason, count] : counts.ValidReasons)
   {
     std::cout << "  valid refused " << count << ": " << reason << "\n";
@@ -343,25 +341,6 @@ void Print(const std::string& name, const Counts& counts)
   {
     std::cout << "  invalid refused " << count << ": " << reason << "\n";
   }
-}
-
-// KNOWN DEFECT, counted exactly so that the test fails when it gets worse
-// or better (then update the count): kept results whose device is not
-// round to 1 % or has triangles with a smallest angle under 25 degrees or
-// edges shorter than half the cut contours' or longer than twice the
-// wall's (StentChecks' DeviceQuality). Five are devices of valid
-// placements with a worst angle of 23-24.5 degrees, from the bridge
-// (viBridgeTube), whose rings take the cut contours' vertex counts (up to
-// threefold apart between the ends). The CoronaryTree's (both
-// triangulations) is an invalid placement whose distal cut falls where its
-// path turns from the circumflex into the first marginal: it should be
-// refused, and is kept with 5-degree triangles, 4 % out of round.
-int KnownMisshapenDevices(const std::string& name)
-{
-  static const std::map<std::string, int> known{ { "thoracic", 3 }, { "abdominal", 1 },
-    { "CoarctationSegmentation", 1 }, { "CoronaryTreeSegmentation", 1 }, { "CoronaryTreeLofted", 1 } };
-  const auto found = known.find(name);
-  return found == known.end() ? 0 : found->second;
 }
 
 // `validExists`: the input has room for a valid placement.
@@ -412,22 +391,14 @@ void SearchPlacements(const std::string& name, vtkPolyData* surface, vtkPolyData
     const int failedBefore = FailedParts();
     const vtkSmartPointer<vtkPolyData> output =
       vi::MakeSurfacePart(surface, stent, std::vector<char>(stent.Triangles.size(), 1));
-    const stenttest::DeviceQuality quality = stenttest::ExpectEveryPromiseKept(c, stent, output, false, false);
+    stenttest::ExpectEveryPromiseKept(c, stent, output, false);
     if (FailedParts() > failedBefore)
     {
       ++counts.BrokenPromises;
     }
-    if (!quality.Good())
-    {
-      ++counts.MisshapenDevices;
-      std::cout << name << " misshapen device (known defect): " << Describe(p) << (valid ? " (valid)" : " (invalid)")
-                << ": worst angle " << quality.WorstAngle << ", edges " << quality.ShortestEdge << " of the contours' - "
-                << quality.LongestEdge << " of the wall's, roundness " << quality.WorstRoundness << "\n";
-    }
     ++(valid ? counts.ValidKept : counts.InvalidKept);
   }
   Print(name, counts);
-  EXPECT_EQ(counts.MisshapenDevices, KnownMisshapenDevices(name)) << "the known defect's count changed";
   if (validExists)
   {
     EXPECT_GE(counts.ValidKept + counts.ValidRefused, PlacementsPerInput / 4) << "too few valid placements drawn";
