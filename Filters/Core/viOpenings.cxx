@@ -46,8 +46,9 @@ void EachEdgeNeighbour(const TriangleSurface& surface, const VertexStars& stars,
   }
 }
 
-// The border of a set of triangles, as a loop, or empty when it is not one
-// loop.
+// The border of a set of triangles, as one closed walk, or empty when it
+// is not one: a region that meets itself at a vertex (a flat fringe of the
+// wall joined to a cap through a corner) passes that vertex twice.
 BoundaryLoop BorderOf(const TriangleSurface& surface, const std::vector<vtkIdType>& cells)
 {
   auto key = [](vtkIdType a, vtkIdType b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
@@ -62,36 +63,41 @@ BoundaryLoop BorderOf(const TriangleSurface& surface, const std::vector<vtkIdTyp
       ++uses[key(tri[k], tri[(k + 1) % 3])];
     }
   }
-  std::map<vtkIdType, vtkIdType> next;
+  std::multimap<vtkIdType, vtkIdType> next;
   for (const auto& [a, b] : halfEdges)
   {
     if (uses[key(a, b)] == 1)
     {
       // The wall next to the cap runs the other way: follow its direction.
-      next[b] = a;
+      next.emplace(b, a);
     }
   }
-  BoundaryLoop loop;
   if (next.empty())
   {
-    return loop;
+    return BoundaryLoop{};
   }
-  const vtkIdType start = next.begin()->first;
-  vtkIdType current = start;
-  do
+  const std::size_t edges = next.size();
+  // Hierholzer's walk: every border edge once, the detours from a pinched
+  // vertex spliced in where they leave.
+  std::vector<vtkIdType> stack{ next.begin()->first }, walk;
+  while (!stack.empty())
   {
-    loop.PointIds.push_back(current);
-    auto it = next.find(current);
-    if (it == next.end())
+    auto out = next.find(stack.back());
+    if (out == next.end())
     {
-      return BoundaryLoop{};
+      walk.push_back(stack.back());
+      stack.pop_back();
+      continue;
     }
-    current = it->second;
-  } while (current != start && loop.PointIds.size() <= next.size());
-  if (loop.PointIds.size() != next.size())
-  {
-    return BoundaryLoop{}; // several loops: not a cap
+    stack.push_back(out->second);
+    next.erase(out);
   }
+  if (walk.size() != edges + 1 || walk.front() != walk.back())
+  {
+    return BoundaryLoop{}; // several loops, or a border that does not close: not a cap
+  }
+  BoundaryLoop loop;
+  loop.PointIds.assign(walk.rbegin(), walk.rend() - 1);
   MeasureLoop(surface.Points, loop);
   return loop;
 }
@@ -118,35 +124,70 @@ std::vector<std::vector<vtkIdType>> LabelledCaps(const std::vector<int>& labels)
   return groups;
 }
 
-// Edge-connected regions of triangles whose normals are within a few
-// degrees of their seed's (a cap that a hole filler triangulated over a rim
-// not quite in one plane stays one region); `region` receives each
-// triangle's region.
+// Edge-connected regions of triangles that lie flat in their region's
+// plane: a neighbour across an edge joins when its third vertex is within
+// 5 degrees of that plane seen from the edge, give or take a tenth of the
+// edge. The allowance is for the slivers a hole filler makes when it fans
+// a rim that is not quite in one plane (a real vessel's: 3 % of its radius
+// out of plane gives slivers tilted by up to 80 degrees, whose normals say
+// nothing about the cap); a wall triangle at the crease stands most of its
+// height off the plane. The plane is the area-weighted one of the region
+// so far, and seeds are taken largest first, so that a region starts from
+// a triangle whose normal is its plane's, not from a sliver.
+// `region` receives each triangle's region.
 std::vector<std::vector<vtkIdType>> FlatRegions(const TriangleSurface& surface, const VertexStars& stars,
   const std::vector<Point3>& normals, std::vector<int>& region)
 {
   const vtkIdType count = static_cast<vtkIdType>(surface.Triangles.size());
-  const double flat = std::cos(5.0 * Pi / 180.0);
+  const double slope = std::tan(5.0 * Pi / 180.0);
+  const double noise = 0.1; // of the shared edge
+  std::vector<double> areas(count);
+  for (vtkIdType t = 0; t < count; ++t)
+  {
+    UnitNormal(surface, t, &areas[t]);
+  }
+  std::vector<vtkIdType> seeds(count);
+  for (vtkIdType t = 0; t < count; ++t)
+  {
+    seeds[t] = t;
+  }
+  std::stable_sort(seeds.begin(), seeds.end(), [&](vtkIdType a, vtkIdType b) { return areas[a] > areas[b]; });
   std::vector<std::vector<vtkIdType>> groups;
   region.assign(count, -1);
-  for (vtkIdType seed = 0; seed < count; ++seed)
+  for (vtkIdType seed : seeds)
   {
-    if (region[seed] >= 0)
+    if (region[seed] >= 0 || !(areas[seed] > 0.0))
     {
       continue;
     }
     std::vector<vtkIdType> members{ seed };
     region[seed] = static_cast<int>(groups.size());
+    Point3 plane = areas[seed] * normals[seed]; // the region's area-weighted normal
     for (std::size_t i = 0; i < members.size(); ++i)
     {
       const Triangle& tri = surface.Triangles[members[i]];
       for (int k = 0; k < 3; ++k)
       {
+        const Point3& a = surface.Points[tri[k]];
+        const Point3& b = surface.Points[tri[(k + 1) % 3]];
         EachEdgeNeighbour(surface, stars, members[i], tri[k], tri[(k + 1) % 3], [&](vtkIdType other) {
-          if (region[other] < 0 && normals[other].dot(normals[seed]) > flat)
+          if (region[other] >= 0)
+          {
+            return;
+          }
+          const Triangle& next = surface.Triangles[other];
+          const vtkIdType third = next[0] != tri[k] && next[0] != tri[(k + 1) % 3]
+            ? next[0]
+            : (next[1] != tri[k] && next[1] != tri[(k + 1) % 3] ? next[1] : next[2]);
+          const Point3 edge = b - a;
+          const Point3 offset = surface.Points[third] - 0.5 * (a + b);
+          const double height = std::abs(offset.dot(plane.normalized()));
+          const double across = edge.norm() > 0.0 ? offset.cross(edge).norm() / edge.norm() : offset.norm();
+          if (height <= slope * across + noise * edge.norm())
           {
             region[other] = region[seed];
             members.push_back(other);
+            plane += areas[other] * normals[other];
           }
         });
       }

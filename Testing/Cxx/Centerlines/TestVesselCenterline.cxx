@@ -33,6 +33,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -597,13 +598,30 @@ TEST(VesselCenterline, AtTheVoxelBoundTheErrorNamesAFinerVoxelSize)
   EXPECT_EQ(*given.VoxelSizeUsed, named);
 }
 
-TEST(VesselCenterline, RealAbdominalAortaCappedByFillHolesHasTwoPaths)
+TEST(VesselCenterline, RealMeshesCappedByFillHolesHaveOnePathPerOutlet)
 {
-  vtkSmartPointer<vtkPolyData> open = vitest::ReadTestSurface("abdominal_aorta_open_ends.stl");
-  vtkSmartPointer<vtkPolyData> capped = vitest::FillHoles(open);
-  ASSERT_EQ(vi::ExtractBoundaryLoops(vi::ToTriangleSurface(capped)).size(), 0u) << "not closed";
-  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(Centerline(capped));
-  ExpectPathsThroughTheLumen(capped, paths, 3);
+  // The thoracic aorta's descending end is cut 3 % of its radius out of
+  // one plane: the hole filler's slivers there tilt by up to 80 degrees,
+  // and the cap is still one. The abdominal aorta's marching-cubes wall has
+  // flat patches that are no caps.
+  for (const char* file : { "thoracic_aorta_arch.vtp", "abdominal_aorta_open_ends.stl" })
+  {
+    SCOPED_TRACE(file);
+    vtkSmartPointer<vtkPolyData> open = vitest::ReadTestSurface(file);
+    const std::vector<vi::BoundaryLoop> rims = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(open));
+    vtkSmartPointer<vtkPolyData> capped = vitest::FillHoles(open);
+    ASSERT_EQ(vi::ExtractBoundaryLoops(vi::ToTriangleSurface(capped)).size(), 0u) << "not closed";
+    // Each cap is found where a rim was, about as large.
+    for (const vi::Opening& cap : vi::FindOpenings(vi::ToTriangleSurface(capped), nullptr).Openings)
+    {
+      const auto rim = std::min_element(rims.begin(), rims.end(), [&](const auto& a, const auto& b) {
+        return (a.Centroid - cap.Rim.Centroid).norm() < (b.Centroid - cap.Rim.Centroid).norm();
+      });
+      EXPECT_LT((rim->Centroid - cap.Rim.Centroid).norm(), 0.05 * rim->MeanRadius);
+      EXPECT_NEAR(cap.Rim.Area, rim->Area, 0.02 * rim->Area);
+    }
+    ExpectPathsThroughTheLumen(capped, vi::ReadCenterlinePaths(Centerline(capped)), rims.size());
+  }
 }
 
 TEST(VesselCenterline, PhantomsCappedByFillHolesHaveOnePathPerOutlet)
