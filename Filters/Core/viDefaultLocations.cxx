@@ -22,7 +22,7 @@ struct PathBranches
   std::vector<double> Breaks;
 };
 
-// How far a point may be from the longest path to count as on it.
+// How far a point may be from `path` to count as on it.
 double Tolerance(const CenterlinePath& path, const PolylineLocation& location, double length)
 {
   const double radius = path.Radii.size() == path.Points.size() ? InterpolateAt(path.Radii, location) : 0.0;
@@ -46,21 +46,28 @@ std::optional<PathBranches> AnalyzeBranches(const std::vector<CenterlinePath>& p
       result = PathBranches{ p, std::move(arc), {} };
     }
   }
-  if (!result)
+  if (result)
   {
-    return result;
+    result->Breaks = BranchAbscissas(paths, result->Path);
   }
-  const CenterlinePath& main = paths[result->Path];
-  const double length = result->Arc.back();
-  result->Breaks = { 0.0, length };
+  return result;
+}
+
+} // namespace
+
+std::vector<double> BranchAbscissas(const std::vector<CenterlinePath>& paths, std::size_t path)
+{
+  const CenterlinePath& main = paths[path];
+  const double length = ArcLengths(main.Points).back();
+  std::vector<double> breaks{ 0.0, length };
   for (std::size_t p = 0; p < paths.size(); ++p)
   {
-    if (p == result->Path)
+    if (p == path)
     {
       continue;
     }
-    // Where the path goes from near the longest one to far from it, or
-    // back: the near point's projection is a break.
+    // Where the path goes from near this one to far from it, or back: the
+    // near point's projection is a break.
     std::optional<PolylineLocation> previous;
     bool previousNear = false;
     for (const Point3& point : paths[p].Points)
@@ -69,17 +76,15 @@ std::optional<PathBranches> AnalyzeBranches(const std::vector<CenterlinePath>& p
       const bool near = location.Distance <= Tolerance(main, location, length);
       if (previous && near != previousNear)
       {
-        result->Breaks.push_back(near ? location.Abscissa : previous->Abscissa);
+        breaks.push_back(near ? location.Abscissa : previous->Abscissa);
       }
       previous = location;
       previousNear = near;
     }
   }
-  std::sort(result->Breaks.begin(), result->Breaks.end());
-  return result;
+  std::sort(breaks.begin(), breaks.end());
+  return breaks;
 }
-
-} // namespace
 
 std::optional<Point3> ReadLandmark(vtkDataObject* data, const char* name)
 {

@@ -38,10 +38,16 @@ struct PathStretch
   double To = 0.0;
 };
 
+// The abscissas along paths[path] (of two or more points) where it starts
+// and ends and where another path parts from it or joins it (where that
+// path's points get farther from it than its radius there, or than a
+// hundredth of its length where it has no radii), sorted.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<double> BranchAbscissas(
+  const std::vector<CenterlinePath>& paths, std::size_t path);
+
 // The longest stretch of the longest path (by arc length) between its ends
-// and the places where other paths part from it (where a path's points get
-// farther from it than its radius there, or than a hundredth of its length
-// where it has no radii). Unset without a path of two or more points.
+// and the places where other paths part from it (BranchAbscissas). Unset
+// without a path of two or more points.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<PathStretch> LongestBranchFreeStretch(
   const std::vector<CenterlinePath>& paths);
 

@@ -2,6 +2,7 @@
 
 #include "viBridgeTube.h"
 #include "viConventions.h"
+#include "viDefaultLocations.h"
 #include "viMeshIntegrity.h"
 #include "viPlaneSplit.h"
 #include "viTransitionMorph.h"
@@ -220,6 +221,18 @@ vtkIdType CountIntersections(const TubularStentResult& result, Chosen chosen)
   return CountSelfIntersections(subset);
 }
 
+// The transition on one side when TransitionLength is 0: one vessel
+// diameter (twice the cut contour's mean radius), or, where that does not
+// fit in the `room` along the centerline between the cut and the next
+// opening or branch, the room less a radius to spare (less half the room,
+// where that is less than a radius). The second plane of a transition
+// tilts to the least section area, by up to 20 degrees, and must cross the
+// vessel as one loop: right at an opening or branch it does not.
+double DefaultTransitionLength(double radius, double room)
+{
+  return std::min(2.0 * radius, room - std::min(radius, 0.5 * room));
+}
+
 } // namespace
 
 TubularStentResult PlaceTubularStent(
@@ -256,6 +269,15 @@ TubularStentResult PlaceTubularStent(
             << radiusAtProximal + radiusAtDistal << ".";
     return Failure(message.str());
   }
+
+  // Where openings and branches are along the path (from 0 to its length).
+  const std::vector<double> breaks = BranchAbscissas(centerlines, static_cast<std::size_t>(pathIndex));
+  const auto pastProximal = std::upper_bound(breaks.begin(), breaks.end(), proximal.Abscissa);
+  const auto atDistal = std::lower_bound(breaks.begin(), breaks.end(), distal.Abscissa);
+  // The room for each transition: from the cut back to the last opening or
+  // branch before it, and on to the first after the other.
+  const double roomUpstream = proximal.Abscissa - *(pastProximal - 1);
+  const double roomDownstream = *atDistal - distal.Abscissa;
 
   // Two cuts: upstream part | diseased segment | downstream part.
   PlaneSplitParameters cut;
@@ -330,7 +352,9 @@ TubularStentResult PlaceTubularStent(
   morph.Radius = parameters.StentRadius;
   morph.Contour = first.Contour;
   morph.Centerline = PathFrom(path.Points, proximal.Abscissa, false);
-  morph.TransitionLength = parameters.TransitionLength;
+  morph.TransitionLength = parameters.TransitionLength > 0.0
+    ? parameters.TransitionLength
+    : DefaultTransitionLength(proximalContourRadius, roomUpstream);
   morph.PointsBeforeCut = &surface.Points;
   const TransitionResult upstreamMorph = MorphTransition(points, upstream.Triangles, morph);
   if (!upstreamMorph.Error.empty())
@@ -339,6 +363,9 @@ TubularStentResult PlaceTubularStent(
   }
   morph.Contour = second.Contour;
   morph.Centerline = PathFrom(path.Points, distal.Abscissa, true);
+  morph.TransitionLength = parameters.TransitionLength > 0.0
+    ? parameters.TransitionLength
+    : DefaultTransitionLength(distalContourRadius, roomDownstream);
   const TransitionResult downstreamMorph = MorphTransition(points, downstream.Triangles, morph);
   if (!downstreamMorph.Error.empty())
   {
@@ -442,6 +469,8 @@ TubularStentResult PlaceTubularStent(
   result.DistalEndNormal = downstreamMorph.SecondNormal;
   result.ProximalRadius = upstreamMorph.Radius;
   result.DistalRadius = downstreamMorph.Radius;
+  result.ProximalTransitionLength = upstreamMorph.TransitionLength;
+  result.DistalTransitionLength = downstreamMorph.TransitionLength;
   progress(1.0);
   return result;
 }

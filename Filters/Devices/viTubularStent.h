@@ -21,7 +21,9 @@ struct TubularStentParameters
   Point3 ProximalPoint = Point3::Zero();
   Point3 DistalPoint = Point3::Zero(); // either order: the centerline decides which is upstream
   double StentRadius = 0.0;      // <= 0: each end keeps its contour's radius, linear in between
-  double TransitionLength = 0.0; // <= 0: one vessel diameter at each end
+  // <= 0: at each end one vessel diameter, or where that does not fit
+  // before the next opening or branch, the room there less a radius
+  double TransitionLength = 0.0;
 };
 
 // The post-operative surface in the input's index space (see
@@ -36,6 +38,8 @@ struct TubularStentResult : TriangleSurface
   std::vector<vtkIdType> DevicePoints; // the tube's own vertices (not the contours')
   std::vector<vtkIdType> ProximalContour, DistalContour; // the circles on the cut planes
   double ProximalRadius = 0.0, DistalRadius = 0.0;
+  // Along the centerline, as used (TransitionLength, or its default).
+  double ProximalTransitionLength = 0.0, DistalTransitionLength = 0.0;
   // Every vertex each morph moved, its contour included.
   std::vector<vtkIdType> ProximalTransitionPoints, DistalTransitionPoints;
   // Where each transition ends (plane 2): a point on it and its normal,

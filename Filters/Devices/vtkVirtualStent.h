@@ -30,7 +30,13 @@
  *
  * StentRadius <= 0 keeps each contour's radius, varying linearly along the
  * device; > 0 is the device radius (for example to open a coarctation).
- * TransitionLength <= 0 takes one vessel diameter at each end.
+ * TransitionLength <= 0 takes one vessel diameter at each end (twice the
+ * cut contour's mean radius), or, where that does not fit along the
+ * centerline between the cut and the next opening or branch beyond it,
+ * that room less a vessel radius and at least half of it: the plane where
+ * a transition ends must still cross the vessel as one loop. So the
+ * transitions from the default points (a third and two thirds of a stretch
+ * between branches) stop short of the stretch's ends.
  *
  * The output carries the input's point and cell data (interpolated on new
  * points), vtkOriginalPointIds and vtkOriginalCellIds (-1 on new ones), and
@@ -89,7 +95,8 @@ public:
   ///@{
   /**
    * Length of each transition along the centerline (default 0: one vessel
-   * diameter).
+   * diameter, shortened where the next opening or branch leaves less room;
+   * see above).
    */
   vtkSetMacro(TransitionLength, double);
   vtkGetMacro(TransitionLength, double);

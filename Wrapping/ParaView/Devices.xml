@@ -59,7 +59,9 @@
         <Documentation>Device radius; 0: each end keeps its contour's radius.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TransitionLength" command="SetTransitionLength" number_of_elements="1" default_values="0">
-        <Documentation>Length of each transition; 0: one vessel diameter.</Documentation>
+        <Documentation>Length of each transition along the centerline; 0: one vessel diameter, or, where that
+          does not fit between the cut and the next opening or branch, that room less a vessel radius (and at least
+          half of it).</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Virtual Intervention"/>
