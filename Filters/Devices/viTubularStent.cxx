@@ -20,6 +20,11 @@ namespace vi
 namespace
 {
 
+const char* const SegmentWithAnotherOpening =
+  "The segment between ProximalPoint and DistalPoint has another opening (a side branch, or an end of the vessel); a "
+  "tubular stent would close it: move the points closer together, onto one stretch between branches, or use a "
+  "side-branch stent.";
+
 TubularStentResult Failure(const std::string& error)
 {
   TubularStentResult result;
@@ -270,10 +275,16 @@ TubularStentResult PlaceTubularStent(
     return Failure(message.str());
   }
 
-  // Where openings and branches are along the path (from 0 to its length).
+  // A side branch that leaves between the points: seen on the centerline
+  // too, for a capped one, whose cap leaves no boundary in the segment.
   const std::vector<double> breaks = BranchAbscissas(centerlines, static_cast<std::size_t>(pathIndex));
+  // (They begin with 0 and end with the path's length.)
   const auto pastProximal = std::upper_bound(breaks.begin(), breaks.end(), proximal.Abscissa);
   const auto atDistal = std::lower_bound(breaks.begin(), breaks.end(), distal.Abscissa);
+  if (atDistal > pastProximal)
+  {
+    return Failure(SegmentWithAnotherOpening);
+  }
   // The room for each transition: from the cut back to the last opening or
   // branch before it, and on to the first after the other.
   const double roomUpstream = proximal.Abscissa - *(pastProximal - 1);
@@ -313,9 +324,7 @@ TubularStentResult PlaceTubularStent(
   const SplitSide downstream = SideOf(second, 1, restSide.Source);
   if (CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size())
   {
-    return Failure("The segment between ProximalPoint and DistalPoint has another opening (a side branch, or an end "
-                   "of the vessel); a tubular stent would close it: move the points closer together, onto one stretch "
-                   "between branches, or use a side-branch stent.");
+    return Failure(SegmentWithAnotherOpening);
   }
   // The removed segment is a tube when neither cut's section crosses the
   // other's: no edge of one contour passes through the other's plane within

@@ -45,7 +45,8 @@
  *
  * Bad input gets one error and an empty output: points on different vessel
  * paths or far from every vessel, points so close that the cuts overlap, a
- * transition that reaches an opening, a segment with a side branch, a
+ * transition that reaches an opening, a segment with a side branch (open,
+ * or capped: a centerline path parting between the points), a
  * device radius far from the vessel's, a radius that makes the tube cut
  * into itself.
  */
