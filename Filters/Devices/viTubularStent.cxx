@@ -226,6 +226,80 @@ vtkIdType CountIntersections(const TubularStentResult& result, Chosen chosen)
   return CountSelfIntersections(subset);
 }
 
+// How far the contour's vertices are from the circle of their mean radius
+// about their centroid, at most: what making it round moves them.
+double OutOfRound(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+{
+  const Point3 center = Centroid(points, loop);
+  const double radius = MeanRadius(points, loop);
+  double departure = 0.0;
+  for (vtkIdType v : loop)
+  {
+    departure = std::max(departure, std::abs((points[v] - center).norm() - radius));
+  }
+  return departure;
+}
+
+// One side of the stent, for the sentence that says why its transition
+// folds.
+struct SideMeasures
+{
+  const char* Side;  // "upstream"
+  const char* Point; // "ProximalPoint"
+  double ContourRadius = 0.0;
+  double OutOfRound = 0.0;
+  double Bend = 0.0; // radians the centerline turns over the transition
+  // The room to the next opening or branch when it shortened the default
+  // transition, else 0.
+  double ShortenedBy = 0.0;
+};
+
+// Why the transition of `side` folds the wall, in one sentence: the room
+// that shortened its default length, else the largest of what the blend
+// has to do over its length: change the radius, make the contour round,
+// or turn the wall with a bend of the centerline (by about its radius
+// times the sine of the turn).
+std::string FoldSentence(const SideMeasures& side, const TransitionResult& morphed)
+{
+  std::ostringstream message;
+  message << "The transition " << side.Side << " of the stent folds the wall onto itself (";
+  const double resize = std::abs(side.ContourRadius - morphed.Radius);
+  const double turn = side.ContourRadius * std::sin(std::min(side.Bend, 0.5 * Pi));
+  if (side.ShortenedBy > 0.0)
+  {
+    message << "an opening or branch " << side.ShortenedBy << " along the centerline from the cut leaves it "
+            << morphed.TransitionLength << " instead of the vessel's diameter " << 2.0 * side.ContourRadius << "); move "
+            << side.Point << " farther from that opening or branch.";
+  }
+  else if (resize >= side.OutOfRound && resize >= turn)
+  {
+    message << "the vessel's radius " << side.ContourRadius << " at the cut blended into the device's "
+            << morphed.Radius << " over " << morphed.TransitionLength << "); lengthen TransitionLength, or move "
+            << side.Point << " to where the vessel's radius is nearer the device's.";
+  }
+  else if (side.OutOfRound >= turn)
+  {
+    message << "the cut's contour, up to " << side.OutOfRound << " out of round at radius " << side.ContourRadius
+            << ", made circular over " << morphed.TransitionLength << "); lengthen TransitionLength, or move "
+            << side.Point << " to where the vessel is rounder.";
+  }
+  else
+  {
+    message << "the centerline turns by " << side.Bend * 180.0 / Pi << " degrees over its "
+            << morphed.TransitionLength << " at the vessel's radius " << side.ContourRadius << "); move "
+            << side.Point << " onto a straighter stretch of the vessel.";
+  }
+  return message.str();
+}
+
+// The angle between the centerline's tangents at two abscissas.
+double TurnBetween(const std::vector<Point3>& points, const std::vector<double>& arc, double from, double to)
+{
+  const Point3 a = TangentAt(points, LocateAbscissa(points, arc, from));
+  const Point3 b = TangentAt(points, LocateAbscissa(points, arc, to));
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+}
+
 // The transition on one side when TransitionLength is 0: one vessel
 // diameter (twice the cut contour's mean radius), or, where that does not
 // fit in the `room` along the centerline between the cut and the next
@@ -345,6 +419,8 @@ TubularStentResult PlaceTubularStent(
 
   const double proximalContourRadius = MeanRadius(points, first.Contour);
   const double distalContourRadius = MeanRadius(points, second.Contour);
+  const double proximalOutOfRound = OutOfRound(points, first.Contour);
+  const double distalOutOfRound = OutOfRound(points, second.Contour);
   if (parameters.StentRadius > 0.0 &&
     (parameters.StentRadius > 2.5 * std::max(proximalContourRadius, distalContourRadius) ||
       parameters.StentRadius < 0.25 * std::min(proximalContourRadius, distalContourRadius)))
@@ -443,23 +519,24 @@ TubularStentResult PlaceTubularStent(
   // Each transition on its own, then both with the device between them.
   const std::size_t upstreamCount = upstream.Triangles.size(), partCount = upstreamCount + downstream.Triangles.size();
   const unsigned char transition = RegionValue(Region::Transition);
-  auto foldMessage = [](const char* side, const char* point, double vessel, const TransitionResult& morphed) {
-    std::ostringstream message;
-    message << "The transition " << side << " of the stent folds the wall onto itself (the vessel's radius " << vessel
-            << " at the cut blended into the device's " << morphed.Radius << " over " << morphed.TransitionLength
-            << "); lengthen TransitionLength, or move " << point << " to where the vessel's radius is nearer the "
-            << "device's.";
-    return message.str();
+  auto shortenedBy = [&](double radius, double room) {
+    return parameters.TransitionLength > 0.0 || DefaultTransitionLength(radius, room) >= 2.0 * radius ? 0.0 : room;
   };
   if (CountIntersections(result, [&](std::size_t t) { return t < upstreamCount && result.Region[t] == transition; }) > 0)
   {
-    return Failure(foldMessage("upstream", "ProximalPoint", proximalContourRadius, upstreamMorph));
+    const SideMeasures side{ "upstream", "ProximalPoint", proximalContourRadius, proximalOutOfRound,
+      TurnBetween(path.Points, arc, proximal.Abscissa - upstreamMorph.TransitionLength, proximal.Abscissa),
+      shortenedBy(proximalContourRadius, roomUpstream) };
+    return Failure(FoldSentence(side, upstreamMorph));
   }
   if (CountIntersections(result, [&](std::size_t t) {
         return t >= upstreamCount && t < partCount && result.Region[t] == transition;
       }) > 0)
   {
-    return Failure(foldMessage("downstream", "DistalPoint", distalContourRadius, downstreamMorph));
+    const SideMeasures side{ "downstream", "DistalPoint", distalContourRadius, distalOutOfRound,
+      TurnBetween(path.Points, arc, distal.Abscissa, distal.Abscissa + downstreamMorph.TransitionLength),
+      shortenedBy(distalContourRadius, roomDownstream) };
+    return Failure(FoldSentence(side, downstreamMorph));
   }
   if (CountIntersections(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) > 0)
   {
