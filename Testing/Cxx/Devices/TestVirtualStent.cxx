@@ -267,6 +267,17 @@ TEST(VirtualStent, BadInputGivesOneErrorAndAnEmptyOutput)
   ExpectStentError(far, "more than two vessel radii");
 }
 
+// A side branch between the points, capped (no rim in the segment to tell
+// of it): its path parts from the stented one between them.
+TEST(VirtualStent, CappedSideBranchBetweenThePointsIsRefused)
+{
+  // The coronary phantom's landmarks (10 and 34 mm) span its side branch
+  // (24 mm).
+  StentCase c = PhantomCase(vtkVesselPhantomSource::CORONARY_STENOSIS);
+  c.Surface = vitest::FillHoles(c.Surface);
+  ExpectStentError(c, "has another opening");
+}
+
 // A device a fifth narrower than the 4 mm Tube, blended in over half a
 // radius: refused as folded while the bridge evened the cut contours after
 // the morphs (found by a random search), a valid placement since.
