@@ -4,11 +4,19 @@
 // and without a centerline, a third and two thirds of the computed one;
 // landmarks with a side branch between them are not taken; points that are
 // set are kept. Each result a clean manifold with the input's openings and
-// its device between the two points.
+// its device between the two points. On the real meshes, open and capped
+// by vtkFillHolesFilter, nothing set at all: a centerline with a path per
+// outlet, and a stent whose transitions fit between the default points and
+// the inlet and bifurcation (TransitionLength 0 shortened where a diameter
+// does not fit).
+#include "viBoundaryLoops.h"
 #include "viCenterlineGeometry.h"
 #include "viConventions.h"
+#include "viDefaultLocations.h"
+#include "viTriangleSurface.h"
 #include "viTestUtilities.h"
 
+#include <vtkVesselCenterline.h>
 #include <vtkVesselPhantomSource.h>
 #include <vtkVirtualStent.h>
 
@@ -22,6 +30,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <string>
+#include <tuple>
 
 namespace
 {
@@ -177,3 +187,57 @@ TEST(StentDefaults, PointsThatAreSetAreKept)
   // Nothing was worked out: the defaults are never computed for set points.
   EXPECT_EQ(Vector(stent->GetDefaultProximalPoint()), vi::Point3::Zero());
 }
+
+// Each real mesh open and capped, everything left at its default.
+class StentDefaultsOnRealMesh : public ::testing::TestWithParam<std::tuple<const char*, bool>>
+{
+};
+
+TEST_P(StentDefaultsOnRealMesh, GiveACleanStentBetweenTheDefaultPoints)
+{
+  const auto [file, capped] = GetParam();
+  vtkSmartPointer<vtkPolyData> open = vitest::ReadTestSurface(file);
+  const std::size_t openings = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(open)).size();
+  vtkSmartPointer<vtkPolyData> surface = capped ? vitest::FillHoles(open) : open;
+
+  vtkNew<vtkVesselCenterline> centerline;
+  vtkNew<vitest::MessageCapture> centerlineMessages;
+  centerlineMessages->Watch(centerline);
+  centerline->SetInputData(surface);
+  centerline->Update();
+  EXPECT_TRUE(centerlineMessages->Errors.empty()) << centerlineMessages->Errors.front();
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(centerline->GetOutput());
+  ASSERT_EQ(paths.size(), openings - 1) << "one path per outlet";
+
+  vtkNew<vtkVirtualStent> stent;
+  vtkNew<vitest::MessageCapture> stentMessages;
+  stentMessages->Watch(stent);
+  stent->SetInputData(surface);
+  stent->Update();
+  ASSERT_TRUE(stentMessages->Errors.empty()) << stentMessages->Errors.front();
+  vtkPolyData* output = stent->GetOutput();
+  ASSERT_GT(output->GetNumberOfCells(), 0);
+  vitest::ExpectOneCleanManifold(output);
+  vitest::ExpectOpeningsKept(surface, output);
+
+  // The device's ends at the default points, a third and two thirds of the
+  // longest branch-free stretch.
+  const std::optional<vi::PathStretch> stretch = vi::LongestBranchFreeStretch(paths);
+  ASSERT_TRUE(stretch.has_value());
+  const vi::CenterlinePath& path = paths[stretch->Path];
+  const vi::PolylineLocation proximal = vi::ClosestPointOnPolyline(path.Points, Vector(stent->GetDefaultProximalPoint()));
+  const vi::PolylineLocation distal = vi::ClosestPointOnPolyline(path.Points, Vector(stent->GetDefaultDistalPoint()));
+  const double length = stretch->To - stretch->From;
+  const double radius = std::max(vi::InterpolateAt(path.Radii, proximal), vi::InterpolateAt(path.Radii, distal));
+  EXPECT_NEAR(proximal.Abscissa, stretch->From + length / 3.0, 0.01 * length);
+  EXPECT_NEAR(distal.Abscissa, stretch->From + 2.0 * length / 3.0, 0.01 * length);
+  ExpectDeviceBetween(output, path, proximal.Abscissa, distal.Abscissa, radius);
+}
+
+INSTANTIATE_TEST_SUITE_P(RealMeshes, StentDefaultsOnRealMesh,
+  ::testing::Combine(::testing::Values("thoracic_aorta_arch.vtp", "abdominal_aorta_open_ends.stl"), ::testing::Bool()),
+  [](const ::testing::TestParamInfo<std::tuple<const char*, bool>>& info) {
+    const std::string file = std::get<0>(info.param);
+    return std::string(file.rfind("thoracic", 0) == 0 ? "Thoracic" : "Abdominal") +
+      (std::get<1>(info.param) ? "Capped" : "Open");
+  });
