@@ -251,7 +251,7 @@ struct SideMeasures
   double Bend = 0.0; // radians the centerline turns over the transition
   // The room to the next opening or branch when it shortened the default
   // transition, else 0.
-  double ShortenedBy = 0.0;
+  double RoomWhenShortened = 0.0;
 };
 
 // Why the transition of `side` folds the wall, in one sentence: the room
@@ -265,9 +265,9 @@ std::string FoldSentence(const SideMeasures& side, const TransitionResult& morph
   message << "The transition " << side.Side << " of the stent folds the wall onto itself (";
   const double resize = std::abs(side.ContourRadius - morphed.Radius);
   const double turn = side.ContourRadius * std::sin(std::min(side.Bend, 0.5 * Pi));
-  if (side.ShortenedBy > 0.0)
+  if (side.RoomWhenShortened > 0.0)
   {
-    message << "an opening or branch " << side.ShortenedBy << " along the centerline from the cut leaves it "
+    message << "an opening or branch " << side.RoomWhenShortened << " along the centerline from the cut leaves it "
             << morphed.TransitionLength << " instead of the vessel's diameter " << 2.0 * side.ContourRadius << "); move "
             << side.Point << " farther from that opening or branch.";
   }
@@ -519,14 +519,14 @@ TubularStentResult PlaceTubularStent(
   // Each transition on its own, then both with the device between them.
   const std::size_t upstreamCount = upstream.Triangles.size(), partCount = upstreamCount + downstream.Triangles.size();
   const unsigned char transition = RegionValue(Region::Transition);
-  auto shortenedBy = [&](double radius, double room) {
+  auto roomWhenShortened = [&](double radius, double room) {
     return parameters.TransitionLength > 0.0 || DefaultTransitionLength(radius, room) >= 2.0 * radius ? 0.0 : room;
   };
   if (CountIntersections(result, [&](std::size_t t) { return t < upstreamCount && result.Region[t] == transition; }) > 0)
   {
     const SideMeasures side{ "upstream", "ProximalPoint", proximalContourRadius, proximalOutOfRound,
       TurnBetween(path.Points, arc, proximal.Abscissa - upstreamMorph.TransitionLength, proximal.Abscissa),
-      shortenedBy(proximalContourRadius, roomUpstream) };
+      roomWhenShortened(proximalContourRadius, roomUpstream) };
     return Failure(FoldSentence(side, upstreamMorph));
   }
   if (CountIntersections(result, [&](std::size_t t) {
@@ -535,7 +535,7 @@ TubularStentResult PlaceTubularStent(
   {
     const SideMeasures side{ "downstream", "DistalPoint", distalContourRadius, distalOutOfRound,
       TurnBetween(path.Points, arc, distal.Abscissa, distal.Abscissa + downstreamMorph.TransitionLength),
-      shortenedBy(distalContourRadius, roomDownstream) };
+      roomWhenShortened(distalContourRadius, roomDownstream) };
     return Failure(FoldSentence(side, downstreamMorph));
   }
   if (CountIntersections(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) > 0)
