@@ -2,6 +2,7 @@
 
 #include "viBridgeTube.h"
 #include "viConventions.h"
+#include "viDefaultLocations.h"
 #include "viMeshIntegrity.h"
 #include "viPlaneSplit.h"
 #include "viTransitionMorph.h"
@@ -18,6 +19,11 @@ namespace vi
 {
 namespace
 {
+
+const char* const SegmentWithAnotherOpening =
+  "The segment between ProximalPoint and DistalPoint has another opening (a side branch, or an end of the vessel); a "
+  "tubular stent would close it: move the points closer together, onto one stretch between branches, or use a "
+  "side-branch stent.";
 
 TubularStentResult Failure(const std::string& error)
 {
@@ -220,6 +226,92 @@ vtkIdType CountIntersections(const TubularStentResult& result, Chosen chosen)
   return CountSelfIntersections(subset);
 }
 
+// How far the contour's vertices are from the circle of their mean radius
+// about their centroid, at most: what making it round moves them.
+double OutOfRound(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+{
+  const Point3 center = Centroid(points, loop);
+  const double radius = MeanRadius(points, loop);
+  double departure = 0.0;
+  for (vtkIdType v : loop)
+  {
+    departure = std::max(departure, std::abs((points[v] - center).norm() - radius));
+  }
+  return departure;
+}
+
+// One side of the stent, for the sentence that says why its transition
+// folds.
+struct SideMeasures
+{
+  const char* Side;  // "upstream"
+  const char* Point; // "ProximalPoint"
+  double ContourRadius = 0.0;
+  double OutOfRound = 0.0;
+  double Bend = 0.0; // radians the centerline turns over the transition
+  // The room to the next opening or branch when it shortened the default
+  // transition, else 0.
+  double RoomWhenShortened = 0.0;
+};
+
+// Why the transition of `side` folds the wall, in one sentence: the room
+// that shortened its default length, else the largest of what the blend
+// has to do over its length: change the radius, make the contour round,
+// or turn the wall with a bend of the centerline (by about its radius
+// times the sine of the turn).
+std::string FoldSentence(const SideMeasures& side, const TransitionResult& morphed)
+{
+  std::ostringstream message;
+  message << "The transition " << side.Side << " of the stent folds the wall onto itself (";
+  const double resize = std::abs(side.ContourRadius - morphed.Radius);
+  const double turn = side.ContourRadius * std::sin(std::min(side.Bend, 0.5 * Pi));
+  if (side.RoomWhenShortened > 0.0)
+  {
+    message << "an opening or branch " << side.RoomWhenShortened << " along the centerline from the cut leaves it "
+            << morphed.TransitionLength << " instead of the vessel's diameter " << 2.0 * side.ContourRadius << "); move "
+            << side.Point << " farther from that opening or branch.";
+  }
+  else if (resize >= side.OutOfRound && resize >= turn)
+  {
+    message << "the vessel's radius " << side.ContourRadius << " at the cut blended into the device's "
+            << morphed.Radius << " over " << morphed.TransitionLength << "); lengthen TransitionLength, or move "
+            << side.Point << " to where the vessel's radius is nearer the device's.";
+  }
+  else if (side.OutOfRound >= turn)
+  {
+    message << "the cut's contour, up to " << side.OutOfRound << " out of round at radius " << side.ContourRadius
+            << ", made circular over " << morphed.TransitionLength << "); lengthen TransitionLength, or move "
+            << side.Point << " to where the vessel is rounder.";
+  }
+  else
+  {
+    message << "the centerline turns by " << side.Bend * 180.0 / Pi << " degrees over its "
+            << morphed.TransitionLength << " at the vessel's radius " << side.ContourRadius << "); move "
+            << side.Point << " onto a straighter stretch of the vessel.";
+  }
+  return message.str();
+}
+
+// The angle between the centerline's tangents at two abscissas.
+double TurnBetween(const std::vector<Point3>& points, const std::vector<double>& arc, double from, double to)
+{
+  const Point3 a = TangentAt(points, LocateAbscissa(points, arc, from));
+  const Point3 b = TangentAt(points, LocateAbscissa(points, arc, to));
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+}
+
+// The transition on one side when TransitionLength is 0: one vessel
+// diameter (twice the cut contour's mean radius), or, where that does not
+// fit in the `room` along the centerline between the cut and the next
+// opening or branch, the room less a radius to spare (less half the room,
+// where that is less than a radius). The second plane of a transition
+// tilts to the least section area, by up to 20 degrees, and must cross the
+// vessel as one loop: right at an opening or branch it does not.
+double DefaultTransitionLength(double radius, double room)
+{
+  return std::min(2.0 * radius, room - std::min(radius, 0.5 * room));
+}
+
 } // namespace
 
 TubularStentResult PlaceTubularStent(
@@ -257,6 +349,21 @@ TubularStentResult PlaceTubularStent(
     return Failure(message.str());
   }
 
+  // A side branch that leaves between the points: seen on the centerline
+  // too, for a capped one, whose cap leaves no boundary in the segment.
+  const std::vector<double> breaks = BranchAbscissas(centerlines, static_cast<std::size_t>(pathIndex));
+  // (They begin with 0 and end with the path's length.)
+  const auto pastProximal = std::upper_bound(breaks.begin(), breaks.end(), proximal.Abscissa);
+  const auto atDistal = std::lower_bound(breaks.begin(), breaks.end(), distal.Abscissa);
+  if (atDistal > pastProximal)
+  {
+    return Failure(SegmentWithAnotherOpening);
+  }
+  // The room for each transition: from the cut back to the last opening or
+  // branch before it, and on to the first after the other.
+  const double roomUpstream = proximal.Abscissa - *(pastProximal - 1);
+  const double roomDownstream = *atDistal - distal.Abscissa;
+
   // Two cuts: upstream part | diseased segment | downstream part.
   PlaneSplitParameters cut;
   cut.Origin = proximal.Point;
@@ -291,9 +398,7 @@ TubularStentResult PlaceTubularStent(
   const SplitSide downstream = SideOf(second, 1, restSide.Source);
   if (CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size())
   {
-    return Failure("The segment between ProximalPoint and DistalPoint has another opening (a side branch, or an end "
-                   "of the vessel); a tubular stent would close it: move the points closer together, onto one stretch "
-                   "between branches, or use a side-branch stent.");
+    return Failure(SegmentWithAnotherOpening);
   }
   // The removed segment is a tube when neither cut's section crosses the
   // other's: no edge of one contour passes through the other's plane within
@@ -314,6 +419,8 @@ TubularStentResult PlaceTubularStent(
 
   const double proximalContourRadius = MeanRadius(points, first.Contour);
   const double distalContourRadius = MeanRadius(points, second.Contour);
+  const double proximalOutOfRound = OutOfRound(points, first.Contour);
+  const double distalOutOfRound = OutOfRound(points, second.Contour);
   if (parameters.StentRadius > 0.0 &&
     (parameters.StentRadius > 2.5 * std::max(proximalContourRadius, distalContourRadius) ||
       parameters.StentRadius < 0.25 * std::min(proximalContourRadius, distalContourRadius)))
@@ -330,7 +437,9 @@ TubularStentResult PlaceTubularStent(
   morph.Radius = parameters.StentRadius;
   morph.Contour = first.Contour;
   morph.Centerline = PathFrom(path.Points, proximal.Abscissa, false);
-  morph.TransitionLength = parameters.TransitionLength;
+  morph.TransitionLength = parameters.TransitionLength > 0.0
+    ? parameters.TransitionLength
+    : DefaultTransitionLength(proximalContourRadius, roomUpstream);
   morph.PointsBeforeCut = &surface.Points;
   const TransitionResult upstreamMorph = MorphTransition(points, upstream.Triangles, morph);
   if (!upstreamMorph.Error.empty())
@@ -339,6 +448,9 @@ TubularStentResult PlaceTubularStent(
   }
   morph.Contour = second.Contour;
   morph.Centerline = PathFrom(path.Points, distal.Abscissa, true);
+  morph.TransitionLength = parameters.TransitionLength > 0.0
+    ? parameters.TransitionLength
+    : DefaultTransitionLength(distalContourRadius, roomDownstream);
   const TransitionResult downstreamMorph = MorphTransition(points, downstream.Triangles, morph);
   if (!downstreamMorph.Error.empty())
   {
@@ -407,23 +519,24 @@ TubularStentResult PlaceTubularStent(
   // Each transition on its own, then both with the device between them.
   const std::size_t upstreamCount = upstream.Triangles.size(), partCount = upstreamCount + downstream.Triangles.size();
   const unsigned char transition = RegionValue(Region::Transition);
-  auto foldMessage = [](const char* side, const char* point, double vessel, const TransitionResult& morphed) {
-    std::ostringstream message;
-    message << "The transition " << side << " of the stent folds the wall onto itself (the vessel's radius " << vessel
-            << " at the cut blended into the device's " << morphed.Radius << " over " << morphed.TransitionLength
-            << "); lengthen TransitionLength, or move " << point << " to where the vessel's radius is nearer the "
-            << "device's.";
-    return message.str();
+  auto roomWhenShortened = [&](double radius, double room) {
+    return parameters.TransitionLength > 0.0 || DefaultTransitionLength(radius, room) >= 2.0 * radius ? 0.0 : room;
   };
   if (CountIntersections(result, [&](std::size_t t) { return t < upstreamCount && result.Region[t] == transition; }) > 0)
   {
-    return Failure(foldMessage("upstream", "ProximalPoint", proximalContourRadius, upstreamMorph));
+    const SideMeasures side{ "upstream", "ProximalPoint", proximalContourRadius, proximalOutOfRound,
+      TurnBetween(path.Points, arc, proximal.Abscissa - upstreamMorph.TransitionLength, proximal.Abscissa),
+      roomWhenShortened(proximalContourRadius, roomUpstream) };
+    return Failure(FoldSentence(side, upstreamMorph));
   }
   if (CountIntersections(result, [&](std::size_t t) {
         return t >= upstreamCount && t < partCount && result.Region[t] == transition;
       }) > 0)
   {
-    return Failure(foldMessage("downstream", "DistalPoint", distalContourRadius, downstreamMorph));
+    const SideMeasures side{ "downstream", "DistalPoint", distalContourRadius, distalOutOfRound,
+      TurnBetween(path.Points, arc, distal.Abscissa, distal.Abscissa + downstreamMorph.TransitionLength),
+      roomWhenShortened(distalContourRadius, roomDownstream) };
+    return Failure(FoldSentence(side, downstreamMorph));
   }
   if (CountIntersections(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) > 0)
   {
@@ -442,6 +555,8 @@ TubularStentResult PlaceTubularStent(
   result.DistalEndNormal = downstreamMorph.SecondNormal;
   result.ProximalRadius = upstreamMorph.Radius;
   result.DistalRadius = downstreamMorph.Radius;
+  result.ProximalTransitionLength = upstreamMorph.TransitionLength;
+  result.DistalTransitionLength = downstreamMorph.TransitionLength;
   progress(1.0);
   return result;
 }

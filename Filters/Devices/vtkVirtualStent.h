@@ -30,7 +30,13 @@
  *
  * StentRadius <= 0 keeps each contour's radius, varying linearly along the
  * device; > 0 is the device radius (for example to open a coarctation).
- * TransitionLength <= 0 takes one vessel diameter at each end.
+ * TransitionLength <= 0 takes one vessel diameter at each end (twice the
+ * cut contour's mean radius), or, where that does not fit along the
+ * centerline between the cut and the next opening or branch beyond it,
+ * that room less a vessel radius and at least half of it: the plane where
+ * a transition ends must still cross the vessel as one loop. So the
+ * transitions from the default points (a third and two thirds of a stretch
+ * between branches) stop short of the stretch's ends.
  *
  * The output carries the input's point and cell data (interpolated on new
  * points), vtkOriginalPointIds and vtkOriginalCellIds (-1 on new ones), and
@@ -39,7 +45,8 @@
  *
  * Bad input gets one error and an empty output: points on different vessel
  * paths or far from every vessel, points so close that the cuts overlap, a
- * transition that reaches an opening, a segment with a side branch, a
+ * transition that reaches an opening, a segment with a side branch (open,
+ * or capped: a centerline path parting between the points), a
  * device radius far from the vessel's, a radius that makes the tube cut
  * into itself.
  */
@@ -89,7 +96,8 @@ public:
   ///@{
   /**
    * Length of each transition along the centerline (default 0: one vessel
-   * diameter).
+   * diameter, shortened where the next opening or branch leaves less room;
+   * see above).
    */
   vtkSetMacro(TransitionLength, double);
   vtkGetMacro(TransitionLength, double);
