@@ -8,7 +8,7 @@ set(vi_domains Core Centerlines Cutting Devices Sources)
 set(Core_classes vtkInterventionArrays vtkSurfaceIntegrity vtkVesselEditAlgorithm)
 set(Core_cores
   viBoundaryLoops viCenterlineGeometry viClosestTriangleSearch viConjugateGradient viDefaultLocations viFilterInput
-  viMeshIntegrity viMessageCapture viOpenings viSurfaceInput viSurfaceMesh viTriangleSurface)
+  viMeshIntegrity viMessageCapture viOpenings viOrientation viSurfaceInput viSurfaceMesh viTriangleSurface)
 set(Core_headers viCgalKernel.h viConventions.h viDisjointSets.h viIndexedHeap.h viTypes.h)
 
 set(Centerlines_classes vtkVesselCenterline)

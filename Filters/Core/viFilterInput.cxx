@@ -19,9 +19,9 @@
 namespace vi
 {
 
-vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPolyData* input)
+vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPolyData* input, Orientation orientation)
 {
-  PreparedSurface surface = PrepareSurface(input);
+  PreparedSurface surface = PrepareSurface(input, orientation);
   if (!surface.Error.empty())
   {
     vtkErrorWithObjectMacro(filter, << surface.Error);
@@ -30,6 +30,12 @@ vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPol
   if (surface.WasTriangulated)
   {
     vtkWarningWithObjectMacro(filter, "The input has polygons other than triangles; they were triangulated.");
+  }
+  if (surface.FlippedTriangles > 0)
+  {
+    vtkWarningWithObjectMacro(filter, "" << surface.FlippedTriangles
+                                         << " triangles faced against their neighbours (as hole fillers leave their "
+                                            "caps) and were flipped.");
   }
   return surface.Triangles;
 }

@@ -5,6 +5,7 @@
 #define viFilterInput_h
 
 #include "viCenterlineGeometry.h"
+#include "viSurfaceInput.h"
 #include "viTriangleSurface.h"
 
 #include <vtkSmartPointer.h>
@@ -19,8 +20,10 @@ namespace vi
 {
 
 // The input as triangles, or null after one error sentence on `filter`;
-// a warning when other polygons had to be triangulated.
-vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(vtkAlgorithm* filter, vtkPolyData* input);
+// a warning when other polygons had to be triangulated or triangles
+// flipped to agree with their neighbours.
+vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(
+  vtkAlgorithm* filter, vtkPolyData* input, Orientation orientation = Orientation::MakeConsistent);
 
 // The boundary loops of `triangles` (`surface` read by ToTriangleSurface)
 // whose vertices the point array CutContour marks (the cuts

@@ -1,5 +1,8 @@
 #include "viSurfaceInput.h"
 
+#include "viOrientation.h"
+#include "viTriangleSurface.h"
+
 #include <vtkCellArray.h>
 #include <vtkDataArrayRange.h>
 #include <vtkPoints.h>
@@ -11,7 +14,35 @@
 namespace vi
 {
 
-PreparedSurface PrepareSurface(vtkPolyData* input)
+namespace
+{
+
+// `triangles` with the triangles that disagree with their neighbours
+// flipped (the same polydata when none do); points, point and cell data
+// shared.
+vtkSmartPointer<vtkPolyData> OrientedConsistently(vtkPolyData* triangles, std::size_t& flipped)
+{
+  TriangleSurface surface = ToTriangleSurface(triangles);
+  flipped = OrientConsistently(surface.Points, surface.Triangles);
+  if (flipped == 0)
+  {
+    return triangles;
+  }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->AllocateExact(static_cast<vtkIdType>(surface.Triangles.size()), 3 * static_cast<vtkIdType>(surface.Triangles.size()));
+  for (const Triangle& tri : surface.Triangles)
+  {
+    polys->InsertNextCell(3, tri.data());
+  }
+  auto oriented = vtkSmartPointer<vtkPolyData>::New();
+  oriented->ShallowCopy(triangles);
+  oriented->SetPolys(polys);
+  return oriented;
+}
+
+} // namespace
+
+PreparedSurface PrepareSurface(vtkPolyData* input, Orientation orientation)
 {
   PreparedSurface result;
   if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
@@ -43,16 +74,22 @@ PreparedSurface PrepareSurface(vtkPolyData* input)
   if (onlyTriangles)
   {
     result.Triangles = input;
-    return result;
   }
-  // Strips and polygons become triangles; vertices and lines are dropped.
-  auto triangulate = vtkSmartPointer<vtkTriangleFilter>::New();
-  triangulate->SetInputData(input);
-  triangulate->PassVertsOff();
-  triangulate->PassLinesOff();
-  triangulate->Update();
-  result.Triangles = triangulate->GetOutput();
-  result.WasTriangulated = true;
+  else
+  {
+    // Strips and polygons become triangles; vertices and lines are dropped.
+    auto triangulate = vtkSmartPointer<vtkTriangleFilter>::New();
+    triangulate->SetInputData(input);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    result.Triangles = triangulate->GetOutput();
+    result.WasTriangulated = true;
+  }
+  if (orientation == Orientation::MakeConsistent)
+  {
+    result.Triangles = OrientedConsistently(result.Triangles, result.FlippedTriangles);
+  }
   return result;
 }
 

@@ -51,7 +51,7 @@ int vtkSurfaceIntegrity::RequestData(
   this->MinimumAngle = 0.0;
   this->IsConsistentlyOriented = false;
 
-  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input);
+  vtkSmartPointer<vtkPolyData> triangles = vi::TriangleSurfaceOrError(this, input, vi::Orientation::Keep);
   if (!triangles)
   {
     return 1;

@@ -58,7 +58,7 @@ endfunction()
 vi_add_tests(Core CGAL
   SOURCES Core/TestBoundaryLoops.cxx Core/TestCenterlineGeometry.cxx Core/TestClosestTriangleSearch.cxx
           Core/TestConjugateGradient.cxx Core/TestCorruptedInput.cxx Core/TestDefaultLocations.cxx Core/TestDisjointSets.cxx
-          Core/TestIndexedHeap.cxx Core/TestSurfaceIntegrity.cxx Core/TestSurfaceMesh.cxx
+          Core/TestIndexedHeap.cxx Core/TestOrientation.cxx Core/TestSurfaceIntegrity.cxx Core/TestSurfaceMesh.cxx
   SLOW "*CorruptedInput*Phantom*:*CorruptedInput*Scaled*"
   REAL_DATA "*Real*")
 vi_add_tests(Centerlines

@@ -98,6 +98,17 @@ vtkSmartPointer<vtkPolyData> CoarseCoronaryTree()
   return coarse;
 }
 
+vtkSmartPointer<vtkPolyData> FillHolesAlone(vtkPolyData* surface)
+{
+  vtkNew<vtkFillHolesFilter> fill;
+  fill->SetInputData(surface);
+  fill->SetHoleSize(1e30);
+  fill->Update();
+  vtkSmartPointer<vtkPolyData> capped = Copy(fill->GetOutput());
+  capped->GetPointData()->Initialize();
+  return capped;
+}
+
 vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* surface)
 {
   vtkNew<vtkFillHolesFilter> fill;

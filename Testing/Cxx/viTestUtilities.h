@@ -91,6 +91,10 @@ vtkSmartPointer<vtkPolyData> CoarseCoronaryTree();
 // consistently oriented (vtkPolyDataNormals without splitting), as users
 // cap a segmentation.
 vtkSmartPointer<vtkPolyData> FillHoles(vtkPolyData* surface);
+// The same closed by vtkFillHolesFilter alone, as ParaView's "Fill Holes"
+// leaves it for the next filter: its caps face against the wall (the
+// filters' input check turns them).
+vtkSmartPointer<vtkPolyData> FillHolesAlone(vtkPolyData* surface);
 
 // The phantom model's name, as vtkVesselPhantomSource spells it.
 std::string ModelName(int model);

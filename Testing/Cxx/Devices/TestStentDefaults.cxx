@@ -5,7 +5,8 @@
 // landmarks with a side branch between them are not taken; points that are
 // set are kept. Each result a clean manifold with the input's openings and
 // its device between the two points. On the real meshes, open and capped
-// by vtkFillHolesFilter, nothing set at all: a centerline with a path per
+// by vtkFillHolesFilter alone (ParaView's "Fill Holes": caps facing against
+// the wall), nothing set at all: a centerline with a path per
 // outlet, and a stent whose transitions fit between the default points and
 // the inlet and bifurcation (TransitionLength 0 shortened where a diameter
 // does not fit).
@@ -198,7 +199,7 @@ TEST_P(StentDefaultsOnRealMesh, GiveACleanStentBetweenTheDefaultPoints)
   const auto [file, capped] = GetParam();
   vtkSmartPointer<vtkPolyData> open = vitest::ReadTestSurface(file);
   const std::size_t openings = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(open)).size();
-  vtkSmartPointer<vtkPolyData> surface = capped ? vitest::FillHoles(open) : open;
+  vtkSmartPointer<vtkPolyData> surface = capped ? vitest::FillHolesAlone(open) : open;
 
   vtkNew<vtkVesselCenterline> centerline;
   vtkNew<vitest::MessageCapture> centerlineMessages;
