@@ -62,4 +62,43 @@ std::vector<CenterlinePath> CenterlinePathsIfAny(vtkPolyData* surface, vtkPolyDa
   return ComputeFor(prepared.Triangles, ToTriangleSurface(prepared.Triangles)).Paths;
 }
 
+bool CenterlineCache::Holds(vtkPolyData* input) const
+{
+  return input && input == this->Input && input->GetMTime() == this->InputTime && !this->Paths.empty();
+}
+
+void CenterlineCache::Keep(vtkPolyData* input, const std::vector<CenterlinePath>& paths)
+{
+  this->Input = input;
+  this->InputTime = input ? input->GetMTime() : 0;
+  this->Paths = paths;
+}
+
+std::vector<CenterlinePath> CenterlineCache::PathsOrError(vtkAlgorithm* filter, vtkPolyData* input,
+  vtkPolyData* surface, const TriangleSurface& triangles, vtkPolyData* centerline)
+{
+  if (centerline && centerline->GetNumberOfPoints() > 0)
+  {
+    return CenterlinePathsOrError(filter, surface, triangles, centerline);
+  }
+  if (!this->Holds(input))
+  {
+    this->Keep(input, CenterlinePathsOrError(filter, surface, triangles, nullptr));
+  }
+  return this->Paths;
+}
+
+std::vector<CenterlinePath> CenterlineCache::PathsIfAny(vtkPolyData* input, vtkPolyData* centerline)
+{
+  if (centerline && centerline->GetNumberOfPoints() > 0)
+  {
+    return ReadCenterlinePaths(centerline);
+  }
+  if (!this->Holds(input))
+  {
+    this->Keep(input, CenterlinePathsIfAny(input, nullptr));
+  }
+  return this->Paths;
+}
+
 } // namespace vi

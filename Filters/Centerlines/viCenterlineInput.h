@@ -31,6 +31,29 @@ std::vector<CenterlinePath> CenterlinePathsOrError(
 // is not the user's business yet.
 std::vector<CenterlinePath> CenterlinePathsIfAny(vtkPolyData* surface, vtkPolyData* centerline);
 
+// The two above for a filter that asks more than once for the same input:
+// ParaView asks once for the point handles' defaults (RequestInformation)
+// and once to run (RequestData), and again on every change of a parameter,
+// while a computed centerline depends on the surface alone (a second on a
+// large aorta). The computed paths are kept while `input` (the filter's
+// port 0 data object) is the same object, unmodified; a connected
+// centerline is read each time.
+class CenterlineCache
+{
+public:
+  std::vector<CenterlinePath> PathsOrError(vtkAlgorithm* filter, vtkPolyData* input, vtkPolyData* surface,
+    const TriangleSurface& triangles, vtkPolyData* centerline);
+  std::vector<CenterlinePath> PathsIfAny(vtkPolyData* input, vtkPolyData* centerline);
+
+private:
+  bool Holds(vtkPolyData* input) const;
+  void Keep(vtkPolyData* input, const std::vector<CenterlinePath>& paths);
+
+  const vtkPolyData* Input = nullptr; // compared, never dereferenced
+  unsigned long long InputTime = 0;
+  std::vector<CenterlinePath> Paths;
+};
+
 } // namespace vi
 
 #endif

@@ -15,9 +15,21 @@
 
 vtkStandardNewMacro(vtkMorphTransition);
 
+class vtkMorphTransition::vtkInternals
+{
+public:
+  vi::CenterlineCache Centerlines;
+};
+
 vtkMorphTransition::vtkMorphTransition()
   : vtkVesselEditAlgorithm(1)
+  , Internals(new vtkInternals)
 {
+}
+
+vtkMorphTransition::~vtkMorphTransition()
+{
+  delete this->Internals;
 }
 
 bool vtkMorphTransition::UpdateDefaults(vtkPolyData* input, vtkPolyData*)
@@ -70,7 +82,8 @@ void vtkMorphTransition::EditSurface(
     vtkErrorMacro("TransitionLength must be 0 (one vessel diameter) or positive, and Radius finite.");
     return;
   }
-  const std::vector<vi::CenterlinePath> paths = vi::CenterlinePathsOrError(this, triangles, surface, centerline);
+  const std::vector<vi::CenterlinePath> paths = this->Internals->Centerlines.PathsOrError(
+    this, vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0)), triangles, surface, centerline);
   if (paths.empty())
   {
     return;

@@ -73,7 +73,7 @@ public:
 
 protected:
   vtkMorphTransition();
-  ~vtkMorphTransition() override = default;
+  ~vtkMorphTransition() override;
 
   void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) override;
   bool UpdateDefaults(vtkPolyData* surface, vtkPolyData* line) override;
@@ -85,6 +85,11 @@ protected:
   double DefaultContourPoint[3] = { 0.0, 0.0, 0.0 };
 
 private:
+  // The centerline computed for the input, when none is connected, kept
+  // for the next update of the same input.
+  class vtkInternals;
+  vtkInternals* Internals;
+
   vtkMorphTransition(const vtkMorphTransition&) = delete;
   void operator=(const vtkMorphTransition&) = delete;
 };

@@ -26,9 +26,21 @@ void Store(const vi::Point3& point, double target[3])
 
 } // namespace
 
+class vtkVirtualStent::vtkInternals
+{
+public:
+  vi::CenterlineCache Centerlines;
+};
+
 vtkVirtualStent::vtkVirtualStent()
   : vtkVesselEditAlgorithm(1)
+  , Internals(new vtkInternals)
 {
+}
+
+vtkVirtualStent::~vtkVirtualStent()
+{
+  delete this->Internals;
 }
 
 bool vtkVirtualStent::PointsUnset() const
@@ -44,7 +56,7 @@ bool vtkVirtualStent::UpdateDefaults(vtkPolyData* surface, vtkPolyData* line)
     return false; // set: nothing to work out (it may cost a centerline)
   }
   const std::optional<std::pair<vi::Point3, vi::Point3>> ends =
-    vi::DefaultDeviceEnds({ surface, line }, vi::CenterlinePathsIfAny(surface, line));
+    vi::DefaultDeviceEnds({ surface, line }, this->Internals->Centerlines.PathsIfAny(surface, line));
   if (ends)
   {
     Store(ends->first, this->DefaultProximalPoint);
@@ -56,7 +68,8 @@ bool vtkVirtualStent::UpdateDefaults(vtkPolyData* surface, vtkPolyData* line)
 void vtkVirtualStent::EditSurface(vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
 {
   const vi::TriangleSurface surface = vi::ToTriangleSurface(triangles);
-  const std::vector<vi::CenterlinePath> paths = vi::CenterlinePathsOrError(this, triangles, surface, centerline);
+  const std::vector<vi::CenterlinePath> paths = this->Internals->Centerlines.PathsOrError(
+    this, vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0)), triangles, surface, centerline);
   if (paths.empty())
   {
     return;

@@ -106,7 +106,7 @@ public:
 
 protected:
   vtkVirtualStent();
-  ~vtkVirtualStent() override = default;
+  ~vtkVirtualStent() override;
 
   void EditSurface(vtkPolyData* triangles, vtkPolyData* line, vtkInformationVector* outputVector) override;
   bool UpdateDefaults(vtkPolyData* surface, vtkPolyData* line) override;
@@ -120,6 +120,11 @@ protected:
   double TransitionLength = 0.0;
 
 private:
+  // The centerline computed for the input, when none is connected, kept
+  // for the next update of the same input.
+  class vtkInternals;
+  vtkInternals* Internals;
+
   vtkVirtualStent(const vtkVirtualStent&) = delete;
   void operator=(const vtkVirtualStent&) = delete;
 };

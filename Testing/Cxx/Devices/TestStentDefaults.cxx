@@ -143,6 +143,53 @@ TEST(StentDefaults, WithoutLandmarksOrCenterlineTheThirdsOfTheComputedCenterline
   ExpectDeviceBetween(output, path, length / 3.0, 2.0 * length / 3.0, 4.0 + 1.0);
 }
 
+// The centerline computed for the defaults is kept for the next update of
+// the same, unmodified input (ParaView updates on every change of a
+// parameter); a modified or another input gets its own.
+TEST(StentDefaults, TheComputedCenterlineFollowsTheInput)
+{
+  const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
+  vtkSmartPointer<vtkPolyData> surface = vitest::Copy(tube.Surface);
+  surface->GetFieldData()->Initialize();
+  vtkNew<vtkVirtualStent> stent;
+  stent->SetInputData(surface);
+  stent->Update();
+  ASSERT_GT(stent->GetOutput()->GetNumberOfCells(), 0);
+  const vi::Point3 proximal = Vector(stent->GetDefaultProximalPoint());
+  const vi::Point3 distal = Vector(stent->GetDefaultDistalPoint());
+
+  // A parameter changed: the same defaults, a device of the new radius.
+  stent->SetStentRadius(3.5);
+  stent->Update();
+  ASSERT_GT(stent->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(Vector(stent->GetDefaultProximalPoint()), proximal);
+  EXPECT_EQ(Vector(stent->GetDefaultDistalPoint()), distal);
+
+  // The same object scaled in place: the defaults scale with it.
+  for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+  {
+    const vi::Point3 p = 2.0 * vitest::PointOf(surface, v);
+    surface->GetPoints()->SetPoint(v, p.data());
+  }
+  surface->GetPoints()->Modified();
+  surface->Modified();
+  stent->SetStentRadius(7.0);
+  stent->Update();
+  ASSERT_GT(stent->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_LT((Vector(stent->GetDefaultProximalPoint()) - 2.0 * proximal).norm(), 1e-9 * proximal.norm());
+  EXPECT_LT((Vector(stent->GetDefaultDistalPoint()) - 2.0 * distal).norm(), 1e-9 * distal.norm());
+
+  // Another input: its own centerline.
+  vtkSmartPointer<vtkPolyData> other = vitest::Copy(tube.Surface);
+  other->GetFieldData()->Initialize();
+  stent->SetInputData(other);
+  stent->SetStentRadius(0.0);
+  stent->Update();
+  ASSERT_GT(stent->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_LT((Vector(stent->GetDefaultProximalPoint()) - proximal).norm(), 1e-9 * proximal.norm());
+  EXPECT_LT((Vector(stent->GetDefaultDistalPoint()) - distal).norm(), 1e-9 * distal.norm());
+}
+
 TEST(StentDefaults, LandmarksWithASideBranchBetweenThemAreNotTaken)
 {
   // The coronary phantom's ProximalPoint (10 mm) and DistalPoint (34 mm)
