@@ -10,6 +10,7 @@
 #include <vtkTriangleFilter.h>
 
 #include <cmath>
+#include <vector>
 
 namespace vi
 {
@@ -17,11 +18,66 @@ namespace vi
 namespace
 {
 
+// Whether some directed edge is used by two triangles, which never happens
+// on a consistently oriented manifold: the triangles of each vertex, by
+// the vertex that follows it in each. One pass over the cells, so that a
+// consistent input (nearly every one) costs little next to the edit.
+bool RepeatsADirectedEdge(vtkPolyData* triangles)
+{
+  const vtkIdType pointCount = triangles->GetNumberOfPoints();
+  std::vector<vtkIdType> offsets(pointCount + 1, 0);
+  std::vector<vtkIdType> next;
+  vtkCellArray* polys = triangles->GetPolys();
+  polys->Visit([&](auto& state) {
+    for (vtkIdType c = 0; c < state.GetNumberOfCells(); ++c)
+    {
+      for (const auto v : state.GetCellRange(c))
+      {
+        ++offsets[v + 1];
+      }
+    }
+    for (vtkIdType v = 0; v < pointCount; ++v)
+    {
+      offsets[v + 1] += offsets[v];
+    }
+    next.resize(offsets[pointCount]);
+    std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
+    for (vtkIdType c = 0; c < state.GetNumberOfCells(); ++c)
+    {
+      const auto range = state.GetCellRange(c);
+      const vtkIdType size = static_cast<vtkIdType>(range.size());
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        next[fill[range[k]]++] = range[(k + 1) % size];
+      }
+    }
+  });
+  for (vtkIdType v = 0; v < pointCount; ++v)
+  {
+    for (vtkIdType i = offsets[v]; i < offsets[v + 1]; ++i)
+    {
+      for (vtkIdType j = i + 1; j < offsets[v + 1]; ++j)
+      {
+        if (next[i] == next[j])
+        {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
 // `triangles` with the triangles that disagree with their neighbours
 // flipped (the same polydata when none do); points, point and cell data
 // shared.
 vtkSmartPointer<vtkPolyData> OrientedConsistently(vtkPolyData* triangles, std::size_t& flipped)
 {
+  flipped = 0;
+  if (!RepeatsADirectedEdge(triangles))
+  {
+    return triangles;
+  }
   TriangleSurface surface = ToTriangleSurface(triangles);
   flipped = OrientConsistently(surface.Points, surface.Triangles);
   if (flipped == 0)
