@@ -82,6 +82,14 @@ vi::Point3 Vector(const double* p)
   return vi::Point3(p[0], p[1], p[2]);
 }
 
+// A phantom's surface without its landmarks.
+vtkSmartPointer<vtkPolyData> WithoutLandmarks(vtkPolyData* phantom)
+{
+  vtkSmartPointer<vtkPolyData> surface = vitest::Copy(phantom);
+  surface->GetFieldData()->Initialize();
+  return surface;
+}
+
 } // namespace
 
 TEST(StentDefaults, UnsetPointsTakeThePhantomsLandmarks)
@@ -120,8 +128,7 @@ TEST(StentDefaults, UnsetPointsTakeThePhantomsLandmarks)
 TEST(StentDefaults, WithoutLandmarksOrCenterlineTheThirdsOfTheComputedCenterline)
 {
   const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
-  vtkSmartPointer<vtkPolyData> surface = vitest::Copy(tube.Surface);
-  surface->GetFieldData()->Initialize();
+  vtkSmartPointer<vtkPolyData> surface = WithoutLandmarks(tube.Surface);
   vtkNew<vtkVirtualStent> stent;
   stent->SetInputData(surface);
   stent->Update();
@@ -149,8 +156,7 @@ TEST(StentDefaults, WithoutLandmarksOrCenterlineTheThirdsOfTheComputedCenterline
 TEST(StentDefaults, TheComputedCenterlineFollowsTheInput)
 {
   const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
-  vtkSmartPointer<vtkPolyData> surface = vitest::Copy(tube.Surface);
-  surface->GetFieldData()->Initialize();
+  vtkSmartPointer<vtkPolyData> surface = WithoutLandmarks(tube.Surface);
   vtkNew<vtkVirtualStent> stent;
   stent->SetInputData(surface);
   stent->Update();
@@ -180,9 +186,7 @@ TEST(StentDefaults, TheComputedCenterlineFollowsTheInput)
   EXPECT_LT((Vector(stent->GetDefaultDistalPoint()) - 2.0 * distal).norm(), 1e-9 * distal.norm());
 
   // Another input: its own centerline.
-  vtkSmartPointer<vtkPolyData> other = vitest::Copy(tube.Surface);
-  other->GetFieldData()->Initialize();
-  stent->SetInputData(other);
+  stent->SetInputData(WithoutLandmarks(tube.Surface));
   stent->SetStentRadius(0.0);
   stent->Update();
   ASSERT_GT(stent->GetOutput()->GetNumberOfCells(), 0);
