@@ -7,23 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 namespace vi
 {
-namespace
-{
-
-
-// A contour's circle: centroid, the normal its order turns about
-// (right-hand rule), mean radius, and whether it is a circle already.
-struct LoopCircle
-{
-  Point3 Center = Point3::Zero();
-  Point3 Normal = Point3::UnitZ();
-  double Radius = 0.0;
-  bool IsCircle = false;
-};
 
 LoopCircle MeasureCircle(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
 {
@@ -55,9 +43,6 @@ LoopCircle MeasureCircle(const std::vector<Point3>& points, const std::vector<vt
   return circle;
 }
 
-// Even spacing along the contour, vertex 0 fixed: by angle on a circle (so
-// that it stays one), by arc length along the polygon otherwise (so that
-// its shape stays).
 void Redistribute(std::vector<Point3>& points, const std::vector<vtkIdType>& loop, const LoopCircle& circle)
 {
   const std::size_t n = loop.size();
@@ -86,14 +71,12 @@ void Redistribute(std::vector<Point3>& points, const std::vector<vtkIdType>& loo
   }
 }
 
-// Angle of p about the axis point c in the frame (x, y).
 double AngleIn(const Point3& p, const Point3& c, const Point3& x, const Point3& y)
 {
   const Point3 d = p - c;
   return std::atan2(d.dot(y), d.dot(x));
 }
 
-// Angles from `start`, unwrapped to increase.
 std::vector<double> Unwrapped(std::vector<double> angles)
 {
   for (std::size_t k = 1; k < angles.size(); ++k)
@@ -106,12 +89,6 @@ std::vector<double> Unwrapped(std::vector<double> angles)
   return angles;
 }
 
-// The device's axis: the given path, resampled at half an edge and smoothed
-// with its ends held, over a length of about half the tube's radius: a
-// centerline's wiggles at that scale would tilt neighbouring rings against
-// each other, and on the inside of an S-bend bring the wall closer to the
-// axis than the radius. Each pass spreads a kink by about half an edge, so
-// n passes smooth over sqrt(n) half-edges.
 std::vector<Point3> SmoothedAxis(const std::vector<Point3>& axis, double edge, double radius)
 {
   CenterlinePath path;
@@ -132,15 +109,6 @@ std::vector<Point3> SmoothedAxis(const std::vector<Point3>& axis, double edge, d
   return points;
 }
 
-// The axis starts at the first contour's centre square to its plane and
-// ends at the second's square to its plane. The given path (a centerline,
-// which passes the cuts near but not exactly at the centres, and not
-// exactly square to them) gets a correction at each end that moves its end
-// point onto the centre and turns its tangent into the plane's normal. Both
-// parts fade out over four radii (or less on a short axis) with profiles
-// whose second derivative vanishes where they end, so that the correction
-// bends the tube no tighter than it must: a turn of d radians over a length
-// b curves it by about 6 d / b.
 std::vector<Point3> AlignedEnds(const std::vector<Point3>& path, const Point3& firstCenter, Point3 firstNormal,
   const Point3& secondCenter, Point3 secondNormal, double radius)
 {
@@ -181,7 +149,103 @@ std::vector<Point3> AlignedEnds(const std::vector<Point3>& path, const Point3& f
   return axis;
 }
 
-} // namespace
+double AxisCurvature(const std::vector<Point3>& axis, const std::vector<double>& arc, double s, double reach)
+{
+  const double length = arc.back();
+  s = std::clamp(s, std::min(reach, 0.5 * length), std::max(length - reach, 0.5 * length));
+  const Point3 a = LocateAbscissa(axis, arc, std::max(0.0, s - reach)).Point;
+  const Point3 b = LocateAbscissa(axis, arc, s).Point;
+  const Point3 c = LocateAbscissa(axis, arc, std::min(length, s + reach)).Point;
+  const double product = (b - a).norm() * (c - b).norm() * (c - a).norm();
+  return product > 0.0 ? 2.0 * (b - a).cross(c - a).norm() / product : 0.0;
+}
+
+std::vector<double> RingStations(const std::vector<Point3>& axis, const std::vector<double>& arc,
+  const std::function<double(double)>& radiusAt, const std::function<double(double)>& ringEdgeAt, double reach)
+{
+  const double length = arc.back();
+  auto tangentAt = [&](double s) { return TangentAt(axis, LocateAbscissa(axis, arc, s)); };
+  // Rings one ring edge apart on a straight tube (with every other ring
+  // turned by half a step, near equilateral triangles): the edge of the
+  // ring where they are, since contours of unlike vertex counts give the
+  // ends unlike edges, and one spacing for both would stretch the triangles
+  // at the finer end. Where the axis bends, rings crowd on the inside by
+  // 1 - r k and spread on the outside by 1 + r k; the spacing grows by
+  // 1 / sqrt(1 - (r k)^2), so that both sides stay equally far from the
+  // edge length, in ratio, but never so far that the outside opens beyond
+  // 1.8 ring edges (its stitched edges would pass twice the ring's, from
+  // r k = 0.55 on). The bend is the larger of the one over a radius and
+  // the turn over the step itself: near the ends, where the axis is bent
+  // onto the contours' normals, it turns more sharply than a radius-wide
+  // measure sees.
+  std::vector<double> stations{ 0.0 };
+  while (stations.back() < length)
+  {
+    const double s = stations.back();
+    const double ringEdge = ringEdgeAt(s);
+    double step = ringEdge;
+    for (int iteration = 0; iteration < 3; ++iteration)
+    {
+      const double turn = std::acos(std::clamp(tangentAt(s).dot(tangentAt(std::min(length, s + step))), -1.0, 1.0));
+      const double crowding = std::min(0.8, radiusAt(s) * std::max(AxisCurvature(axis, arc, s, reach), turn / step));
+      step = ringEdge * std::min(1.0 / std::sqrt(1.0 - crowding * crowding), 1.8 / (1.0 + crowding));
+    }
+    stations.push_back(s + step);
+  }
+  const double overshoot = stations.back() - length, lastStep = stations.back() - stations[stations.size() - 2];
+  if (overshoot > 0.5 * lastStep && stations.size() > 2)
+  {
+    stations.pop_back();
+  }
+  const double scale = length / stations.back();
+  for (double& station : stations)
+  {
+    station *= scale;
+  }
+  return stations;
+}
+
+Ring ClosingRing(const std::vector<Point3>& points, const std::vector<vtkIdType>& contour, const Point3& center,
+  const Point3& x, const Point3& y, double radius, std::string& error)
+{
+  Ring ring;
+  const std::size_t n = contour.size();
+  const Point3 reference = center + radius * x;
+  std::size_t start = 0;
+  for (std::size_t k = 1; k < n; ++k)
+  {
+    if ((points[contour[k]] - reference).squaredNorm() < (points[contour[start]] - reference).squaredNorm())
+    {
+      start = k;
+    }
+  }
+  // Angles must increase against the contour's order, for the band to meet
+  // the surface beyond it with a consistent orientation.
+  const double next = AngleIn(points[contour[(start + 1) % n]], center, x, y);
+  const double previous = AngleIn(points[contour[(start + n - 1) % n]], center, x, y);
+  if (next > previous)
+  {
+    error = "The two sides of the cut are oriented inconsistently (their triangles face opposite ways); "
+            "orient the surface consistently first, for example with vtkPolyDataNormals.";
+    return ring;
+  }
+  std::vector<double> angles;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const vtkIdType v = contour[(start + n - k) % n];
+    ring.Ids.push_back(v);
+    angles.push_back(AngleIn(points[v], center, x, y));
+  }
+  ring.Angles = Unwrapped(angles);
+  while (ring.Angles.front() > Pi)
+  {
+    for (double& a : ring.Angles)
+    {
+      a -= 2.0 * Pi;
+    }
+  }
+  return ring;
+}
 
 BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& parameters)
 {
@@ -225,17 +289,8 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
     std::max(first.Radius, second.Radius));
   const std::vector<double> arc = ArcLengths(axis);
   const double length = arc.back();
-  // How sharply the axis bends at s, over one radius each way (the scale at
-  // which a tube cuts into itself).
   const double reach = std::max(r0, r1);
-  auto curvature = [&](double s) {
-    s = std::clamp(s, std::min(reach, 0.5 * length), std::max(length - reach, 0.5 * length));
-    const Point3 a = LocateAbscissa(axis, arc, std::max(0.0, s - reach)).Point;
-    const Point3 b = LocateAbscissa(axis, arc, s).Point;
-    const Point3 c = LocateAbscissa(axis, arc, std::min(length, s + reach)).Point;
-    const double product = (b - a).norm() * (c - b).norm() * (c - a).norm();
-    return product > 0.0 ? 2.0 * (b - a).cross(c - a).norm() / product : 0.0;
-  };
+  auto curvature = [&](double s) { return AxisCurvature(axis, arc, s, reach); };
   auto radiusAt = [&](double s) { return r0 + (r1 - r0) * s / length; };
   auto tangentAt = [&](double s) { return TangentAt(axis, LocateAbscissa(axis, arc, s)); };
   // Vertices per ring, linear from one contour's count to the other's.
@@ -243,43 +298,9 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
     return std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(n0 + (n1 - n0) * s / length)));
   };
 
-  // Rings one ring edge apart on a straight tube (with every other ring
-  // turned by half a step, near equilateral triangles): the edge of the
-  // ring where they are, since contours of unlike vertex counts give the
-  // ends unlike edges, and one spacing for both would stretch the triangles
-  // at the finer end. Where the axis bends, rings crowd on the inside by
-  // 1 - r k and spread on the outside by 1 + r k; the spacing grows by
-  // 1 / sqrt(1 - (r k)^2), so that both sides stay equally far from the
-  // edge length, in ratio, but never so far that the outside opens beyond
-  // 1.8 ring edges (its stitched edges would pass twice the ring's, from
-  // r k = 0.55 on). The bend is the larger of the one over a radius and
-  // the turn over the step itself: near the ends, where the axis is bent
-  // onto the contours' normals, it turns more sharply than a radius-wide
-  // measure sees.
-  std::vector<double> stations{ 0.0 };
-  while (stations.back() < length)
-  {
-    const double s = stations.back();
-    const double ringEdge = 2.0 * radiusAt(s) * std::sin(Pi / static_cast<double>(countAt(s)));
-    double step = ringEdge;
-    for (int iteration = 0; iteration < 3; ++iteration)
-    {
-      const double turn = std::acos(std::clamp(tangentAt(s).dot(tangentAt(std::min(length, s + step))), -1.0, 1.0));
-      const double crowding = std::min(0.8, radiusAt(s) * std::max(curvature(s), turn / step));
-      step = ringEdge * std::min(1.0 / std::sqrt(1.0 - crowding * crowding), 1.8 / (1.0 + crowding));
-    }
-    stations.push_back(s + step);
-  }
-  const double overshoot = stations.back() - length, lastStep = stations.back() - stations[stations.size() - 2];
-  if (overshoot > 0.5 * lastStep && stations.size() > 2)
-  {
-    stations.pop_back();
-  }
-  const double scale = length / stations.back();
-  for (double& station : stations)
-  {
-    station *= scale;
-  }
+  const std::vector<double> stations = RingStations(
+    axis, arc, radiusAt, [&](double s) { return 2.0 * radiusAt(s) * std::sin(Pi / static_cast<double>(countAt(s))); },
+    reach);
   const std::size_t segments = stations.size() - 1;
   std::vector<Point3> centers(segments + 1);
   for (std::size_t i = 0; i <= segments; ++i)
@@ -343,44 +364,11 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
     rings[0].Ids = parameters.First;
     rings[0].Angles = Unwrapped(angles);
   }
+  rings[segments] = ClosingRing(points, parameters.Second, centers[segments], xs[segments], ys[segments], r1,
+    result.Error);
+  if (!result.Error.empty())
   {
-    const std::size_t n = parameters.Second.size();
-    const Point3 reference = centers[segments] + r1 * xs[segments];
-    std::size_t start = 0;
-    for (std::size_t k = 1; k < n; ++k)
-    {
-      if ((points[parameters.Second[k]] - reference).squaredNorm() <
-        (points[parameters.Second[start]] - reference).squaredNorm())
-      {
-        start = k;
-      }
-    }
-    // Angles must increase against the second contour's order, for the band
-    // to meet the surface beyond it with a consistent orientation.
-    const double next = AngleIn(points[parameters.Second[(start + 1) % n]], centers[segments], xs[segments], ys[segments]);
-    const double previous =
-      AngleIn(points[parameters.Second[(start + n - 1) % n]], centers[segments], xs[segments], ys[segments]);
-    if (next > previous)
-    {
-      result.Error = "The two sides of the cut are oriented inconsistently (their triangles face opposite ways); "
-                     "orient the surface consistently first, for example with vtkPolyDataNormals.";
-      return result;
-    }
-    std::vector<double> angles;
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      const vtkIdType v = parameters.Second[(start + n - k) % n];
-      rings[segments].Ids.push_back(v);
-      angles.push_back(AngleIn(points[v], centers[segments], xs[segments], ys[segments]));
-    }
-    rings[segments].Angles = Unwrapped(angles);
-    while (rings[segments].Angles.front() > Pi)
-    {
-      for (double& a : rings[segments].Angles)
-      {
-        a -= 2.0 * Pi;
-      }
-    }
+    return result;
   }
 
   // Rings between, each vertex interpolating the contour vertices nearest

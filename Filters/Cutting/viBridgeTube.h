@@ -9,13 +9,85 @@
 #define viBridgeTube_h
 
 #include "VirtualInterventionFiltersModule.h"
+#include "viRingStitch.h"
 #include "viTriangleSurface.h"
+
+#include <functional>
 
 #include <string>
 #include <vector>
 
 namespace vi
 {
+
+// The pieces of the tube that the bisected device (viBisectBifurcation)
+// builds its body and limbs from.
+
+// A contour's circle: centroid, the normal its order turns about
+// (right-hand rule), mean radius, and whether it is a circle already (to
+// the precision the morph leaves it at).
+struct LoopCircle
+{
+  Point3 Center = Point3::Zero();
+  Point3 Normal = Point3::UnitZ();
+  double Radius = 0.0;
+  bool IsCircle = false;
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT LoopCircle MeasureCircle(
+  const std::vector<Point3>& points, const std::vector<vtkIdType>& loop);
+
+// Even spacing along the contour, vertex 0 fixed: by angle on a circle (so
+// that it stays one), by arc length along the polygon otherwise (so that
+// its shape stays).
+VIRTUALINTERVENTIONFILTERS_EXPORT void Redistribute(
+  std::vector<Point3>& points, const std::vector<vtkIdType>& loop, const LoopCircle& circle);
+
+// Angle of p about the axis point c in the frame (x, y).
+VIRTUALINTERVENTIONFILTERS_EXPORT double AngleIn(const Point3& p, const Point3& c, const Point3& x, const Point3& y);
+
+// Angles unwrapped to increase from the first.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<double> Unwrapped(std::vector<double> angles);
+
+// The device's axis: the given path, resampled at half an edge and smoothed
+// with its ends held, over a length of about half the tube's radius: a
+// centerline's wiggles at that scale would tilt neighbouring rings against
+// each other, and on the inside of an S-bend bring the wall closer to the
+// axis than the radius. Each pass spreads a kink by about half an edge, so
+// n passes smooth over sqrt(n) half-edges.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> SmoothedAxis(
+  const std::vector<Point3>& axis, double edge, double radius);
+
+// The axis starts at the first contour's centre square to its plane and
+// ends at the second's square to its plane. The given path (a centerline,
+// which passes the cuts near but not exactly at the centres, and not
+// exactly square to them) gets a correction at each end that moves its end
+// point onto the centre and turns its tangent into the plane's normal. Both
+// parts fade out over four radii (or less on a short axis) with profiles
+// whose second derivative vanishes where they end, so that the correction
+// bends the tube no tighter than it must: a turn of d radians over a length
+// b curves it by about 6 d / b.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> AlignedEnds(const std::vector<Point3>& path,
+  const Point3& firstCenter, Point3 firstNormal, const Point3& secondCenter, Point3 secondNormal, double radius);
+
+// How sharply the axis (arc: its ArcLengths) bends at abscissa s, over
+// `reach` each way (a radius: the scale at which a tube cuts into itself).
+VIRTUALINTERVENTIONFILTERS_EXPORT double AxisCurvature(
+  const std::vector<Point3>& axis, const std::vector<double>& arc, double s, double reach);
+
+// Abscissae of the rings along the axis, from 0 to its length: one ring
+// edge apart (ringEdgeAt), wider where the axis bends by the tube's
+// radiusAt (measured over `reach`).
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<double> RingStations(const std::vector<Point3>& axis,
+  const std::vector<double>& arc, const std::function<double(double)>& radiusAt,
+  const std::function<double(double)>& ringEdgeAt, double reach);
+
+// A contour as the last ring of a tube whose rings run in the frame (x, y)
+// about `center`: from the vertex nearest center + radius x, against the
+// contour's order (so that the band meets the surface beyond it
+// consistently). Sets `error` when the contour runs the other way.
+VIRTUALINTERVENTIONFILTERS_EXPORT Ring ClosingRing(const std::vector<Point3>& points,
+  const std::vector<vtkIdType>& contour, const Point3& center, const Point3& x, const Point3& y, double radius,
+  std::string& error);
 
 struct BridgeParameters
 {
