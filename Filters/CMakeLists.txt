@@ -17,8 +17,8 @@ set(Centerlines_cores
   viFastMarching viVoxelModel)
 set(Centerlines_headers)
 
-set(Cutting_classes vtkBridgeTube vtkMorphTransition vtkSplitByPlane)
-set(Cutting_cores viBridgeTube viExactPlane viPlaneSplit viRingStitch viSectionArea viSectionCutter viSectionTrace viSurfacePatch viTransitionMorph)
+set(Cutting_classes vtkBisectBifurcation vtkBridgeTube vtkMorphTransition vtkSplitByPlane)
+set(Cutting_cores viBisectBifurcation viBridgeTube viExactPlane viPlaneSplit viRingStitch viSectionArea viSectionCutter viSectionTrace viSurfacePatch viTransitionMorph)
 set(Cutting_headers)
 
 set(Devices_classes vtkVirtualStent)

@@ -28,6 +28,14 @@ struct Ring
 // directed edges from[k] -> from[k+1].
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Triangle> StitchRings(const Ring& from, const Ring& to);
 
+// The same rule between two open arcs that start together and end together
+// (Ids[0] of both are joined, and so are their last ids; Angles increase
+// from start to end, in any common measure such as the fraction of the
+// way): a strip whose first triangle has the edge from.Ids[0] - to.Ids[0]
+// and whose last has the two last ids. Two strips stitched on either side
+// of a seam (the halves of the bisected device) meet along it.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Triangle> StitchArcs(const Ring& from, const Ring& to);
+
 } // namespace vi
 
 #endif

@@ -67,7 +67,7 @@ vi_add_tests(Centerlines
 vi_add_tests(Cutting
   SOURCES Cutting/TestSplitByPlane.cxx Cutting/TestMorphTransition.cxx Cutting/TestBridgeTube.cxx
           Cutting/TestRingStitch.cxx Cutting/TestSectionTrace.cxx Cutting/TestSurfacePatch.cxx
-          Cutting/TestLoftedTransition.cxx Cutting/TestCutDefaults.cxx
+          Cutting/TestLoftedTransition.cxx Cutting/TestCutDefaults.cxx Cutting/TestBisectBifurcation.cxx
   SLOW "*RandomCutsKeepEveryPromise*"
   REAL_DATA "*Real*")
 vi_add_tests(Devices

@@ -1,0 +1,610 @@
+#include "viBisectBifurcation.h"
+
+#include "viBridgeTube.h"
+#include "viCenterlineGeometry.h"
+#include "viConventions.h"
+#include "viRingStitch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vi
+{
+namespace
+{
+
+// The widest angle between the limbs' directions at the children's
+// contours that bisection takes; beyond it the limbs leave the body as side
+// branches, the joining algorithm's case (section 7).
+constexpr double MaximumLimbAngle = 75.0 * Pi / 180.0;
+// The septum's depth below its circles (the sagitta of the common chord)
+// and the gap between each limb's inner side and the septum's plane on the
+// first ring after it, in edges: small enough that the strips across them
+// keep their angles, large enough that the limbs part at once.
+constexpr double SeptumSagitta = 0.35;
+constexpr double LimbClearance = 0.3;
+
+const char* SideBranchAdvice = "bisection is for limbs at a small angle; a branch leaving at a wider angle is the "
+                               "side-branch case (section 7) that vtkJoinBranch handles.";
+
+struct Path
+{
+  std::vector<Point3> Points;
+  std::vector<double> Arc;
+  Point3 At(double s) const { return LocateAbscissa(this->Points, this->Arc, s).Point; }
+  Point3 TangentAt(double s) const { return vi::TangentAt(this->Points, LocateAbscissa(this->Points, this->Arc, s)); }
+  double Length() const { return this->Arc.back(); }
+};
+
+Path MakePath(std::vector<Point3> points)
+{
+  Path path;
+  path.Points = std::move(points);
+  path.Arc = ArcLengths(path.Points);
+  return path;
+}
+
+vtkIdType Nearest(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop, const Point3& p)
+{
+  vtkIdType best = loop.front();
+  for (vtkIdType v : loop)
+  {
+    if ((points[v] - p).squaredNorm() < (points[best] - p).squaredNorm())
+    {
+      best = v;
+    }
+  }
+  return best;
+}
+
+// A limb's axis past the septum: `path` (from Pi3 on) moved at its start
+// onto `start` and turned there square to the septum's plane (`normal`).
+// The move fades out over `shiftLength`, slowly, so that the limbs part no
+// faster than their own axes let them; the turn over `turnLength`, from the
+// path's own tangent at its start, as AlignedEnds does it at the contours.
+std::vector<Point3> LeaveSeptum(
+  std::vector<Point3> path, const Point3& start, const Point3& normal, double shiftLength, double turnLength)
+{
+  const std::vector<double> arc = ArcLengths(path);
+  const Point3 tangent = Tangents(path).front();
+  const Point3 offset = start - path.front();
+  for (std::size_t k = 0; k < path.size(); ++k)
+  {
+    const double u = std::min(1.0, arc[k] / shiftLength), w = std::min(1.0, arc[k] / turnLength);
+    const double shift = 1.0 - u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+    const double turn = arc[k] * (1.0 - w) * (1.0 - w) * (1.0 - w);
+    path[k] += shift * offset + turn * (normal - tangent);
+  }
+  path.front() = start;
+  return path;
+}
+
+} // namespace
+
+BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParameters& parameters)
+{
+  BisectionResult result;
+  std::vector<Point3>& points = surface.Points;
+  const std::vector<vtkIdType>& parent = parameters.Parent;
+  const std::array<std::vector<vtkIdType>, 2>& children = parameters.Children;
+  if (parent.size() < 3 || children[0].size() < 3 || children[1].size() < 3)
+  {
+    result.Error = "A contour to bisect has fewer than three vertices; cut the vessel where it is open all round.";
+    return result;
+  }
+  const double t3 = parameters.BisectionPosition;
+  if (!(t3 > 0.0 && t3 < 1.0))
+  {
+    result.Error = "BisectionPosition must lie between 0 and 1 (a fraction of the way from the parent's contour to "
+                   "the children's); set it inside that range.";
+    return result;
+  }
+  const LoopCircle main = MeasureCircle(points, parent);
+  const std::array<LoopCircle, 2> ends{ MeasureCircle(points, children[0]), MeasureCircle(points, children[1]) };
+  Redistribute(points, parent, main);
+  Redistribute(points, children[0], ends[0]);
+  Redistribute(points, children[1], ends[1]);
+  const double mainRadius = parameters.MainRadius > 0.0 ? parameters.MainRadius : main.Radius;
+  std::array<double, 2> limbRadius{};
+  std::array<double, 2> endEdge{};
+  for (int i = 0; i < 2; ++i)
+  {
+    limbRadius[i] = parameters.LimbRadii[i] > 0.0 ? parameters.LimbRadii[i] : ends[i].Radius;
+    endEdge[i] = 2.0 * ends[i].Radius * std::sin(Pi / static_cast<double>(children[i].size()));
+  }
+  const double mainEdge = 2.0 * main.Radius * std::sin(Pi / static_cast<double>(parent.size()));
+
+  // Directions: the parent's normal towards the children, each child's
+  // along its limb (away from the parent).
+  const Point3 childMiddle = 0.5 * (ends[0].Center + ends[1].Center);
+  const Point3 mainNormal = main.Normal.dot(childMiddle - main.Center) >= 0.0 ? main.Normal : Point3(-main.Normal);
+  std::array<Point3, 2> limbDirection;
+  for (int i = 0; i < 2; ++i)
+  {
+    const Point3 away = ends[i].Center - main.Center;
+    limbDirection[i] = ends[i].Normal.dot(away) >= 0.0 ? ends[i].Normal : Point3(-ends[i].Normal);
+    if (!(mainNormal.dot(away) > 0.0) || !(limbDirection[i].dot(mainNormal) > std::cos(MaximumLimbAngle)))
+    {
+      result.Error = std::string("A child's contour faces away from the parent's; ") + SideBranchAdvice;
+      return result;
+    }
+  }
+  const double limbAngle = std::acos(std::clamp(limbDirection[0].dot(limbDirection[1]), -1.0, 1.0));
+  if (limbAngle > MaximumLimbAngle)
+  {
+    std::ostringstream message;
+    message << "The children's contours face " << limbAngle * 180.0 / Pi << " degrees apart (at most "
+            << MaximumLimbAngle * 180.0 / Pi << "); " << SideBranchAdvice;
+    result.Error = message.str();
+    return result;
+  }
+
+  // The two full paths, parent to child: given, or a Y whose branch point
+  // lies on the parent's normal at BisectionPosition of the way.
+  std::array<std::vector<Point3>, 2> given = parameters.Paths;
+  if (given[0].size() < 2 || given[1].size() < 2)
+  {
+    const double reach = (childMiddle - main.Center).dot(mainNormal);
+    double low = 0.0, high = reach;
+    for (int iteration = 0; iteration < 60; ++iteration)
+    {
+      const double tau = 0.5 * (low + high);
+      const Point3 branch = main.Center + tau * mainNormal;
+      const double rest = 0.5 * ((ends[0].Center - branch).norm() + (ends[1].Center - branch).norm());
+      (tau / (tau + rest) < t3 ? low : high) = tau;
+    }
+    const Point3 branch = main.Center + 0.5 * (low + high) * mainNormal;
+    for (int i = 0; i < 2; ++i)
+    {
+      given[i] = { main.Center, branch, ends[i].Center };
+    }
+  }
+  const double edge = std::min({ mainEdge, endEdge[0], endEdge[1] });
+  std::array<Path, 2> full;
+  for (int i = 0; i < 2; ++i)
+  {
+    if ((given[i].back() - main.Center).norm() < (given[i].front() - main.Center).norm())
+    {
+      std::reverse(given[i].begin(), given[i].end());
+    }
+    // Smoothed over about the main radius (twice the bridge's reach): where
+    // a centerline turns into a limb within a radius, the limb's rings
+    // would fan out on the septum's side.
+    full[i] = MakePath(AlignedEnds(SmoothedAxis(given[i], edge, 2.0 * mainRadius), main.Center, mainNormal, ends[i].Center,
+      limbDirection[i], std::max(main.Radius, ends[i].Radius)));
+  }
+
+  // The body's axis: midway between the two paths at equal distances
+  // along them (where they run together, on both), up to Pi3, at
+  // BisectionPosition of their mean length; there each limb's path starts
+  // at the same distance.
+  const double septumAbscissa = t3 * 0.5 * (full[0].Length() + full[1].Length());
+  if (!(septumAbscissa < std::min(full[0].Length(), full[1].Length())))
+  {
+    result.Error = "The septum would lie beyond a child's contour; make BisectionPosition smaller.";
+    return result;
+  }
+  const double sampling = 0.25 * edge;
+  const std::size_t samples = std::max<std::size_t>(8, static_cast<std::size_t>(std::ceil(septumAbscissa / sampling)));
+  std::vector<Point3> middle;
+  for (std::size_t k = 0; k <= samples; ++k)
+  {
+    const double s = septumAbscissa * static_cast<double>(k) / static_cast<double>(samples);
+    middle.push_back(0.5 * (full[0].At(s) + full[1].At(s)));
+  }
+  const Path body = MakePath(middle);
+  const double bodyLength = body.Length();
+  // The sense the parent's contour runs about the axis: the rings' angles
+  // increase that way.
+  const double sense = main.Normal.dot(mainNormal) >= 0.0 ? 1.0 : -1.0;
+  const Point3 apart = ends[1].Center - ends[0].Center;
+  struct BodyFrame
+  {
+    Point3 Center, Tangent, U, V; // U towards limb 2's circle, V = sense Tangent x U
+  };
+  auto frameAt = [&](double s) {
+    BodyFrame frame;
+    frame.Center = body.At(s);
+    frame.Tangent = body.TangentAt(s);
+    frame.U = (apart - frame.Tangent * frame.Tangent.dot(apart)).normalized();
+    frame.V = sense * frame.Tangent.cross(frame.U);
+    return frame;
+  };
+
+  // The circles: radii linear from the main radius to each limb's; their
+  // common chord (half length c) from the full circle to the septum's,
+  // quadratically, so that the circles part from the start at a rate that
+  // grows to Pi3; each centre sqrt(r^2 - c^2) off the body's axis.
+  const double septumEdge = mainEdge + (0.5 * (endEdge[0] + endEdge[1]) - mainEdge) * t3;
+  const double narrowest = std::min(limbRadius[0], limbRadius[1]);
+  if (SeptumSagitta * septumEdge >= 0.5 * narrowest)
+  {
+    result.Error = "The limbs are too narrow for the contours' edges to form a septum; give LimbRadius1 and "
+                   "LimbRadius2 larger values or cut where the vessels are finer meshed.";
+    return result;
+  }
+  const double septumChord = std::sqrt(narrowest * narrowest - std::pow(narrowest - SeptumSagitta * septumEdge, 2));
+  auto circleRadius = [&](int i, double t) { return mainRadius + (limbRadius[i] - mainRadius) * t; };
+  auto chordAt = [&](double t) {
+    const double r = std::min(circleRadius(0, t), circleRadius(1, t));
+    return r * (1.0 - (1.0 - septumChord / narrowest) * t * t);
+  };
+  auto offsetAt = [&](int i, double t) {
+    const double r = circleRadius(i, t), c = chordAt(t);
+    return std::sqrt(std::max(0.0, r * r - c * c));
+  };
+  const std::vector<double> bodyStations = RingStations(
+    body.Points, body.Arc,
+    [&](double s) {
+      const double t = s / bodyLength;
+      return std::max(offsetAt(0, t) + circleRadius(0, t), offsetAt(1, t) + circleRadius(1, t));
+    },
+    [&](double s) { return mainEdge + (septumEdge - mainEdge) * s / bodyLength; }, mainRadius);
+
+  // The new points interpolate the nearest parent vertex and the nearest
+  // vertex of each child they lead to, by how far along they are.
+  auto addPoint = [&](const Point3& p, double progress, int limb) {
+    const vtkIdType id = static_cast<vtkIdType>(points.size());
+    InsertedPoint origin;
+    origin.From.push_back(Nearest(points, parent, p));
+    origin.Weights.push_back(1.0 - progress);
+    for (int i = 0; i < 2; ++i)
+    {
+      if (limb == i || limb < 0)
+      {
+        origin.From.push_back(Nearest(points, children[i], p));
+        origin.Weights.push_back(limb < 0 ? 0.5 * progress : progress);
+      }
+    }
+    points.push_back(p);
+    surface.Inserted.push_back(origin);
+    result.NewPoints.push_back(id);
+    return id;
+  };
+
+  // Rings of the body, as two halves: halves[i][j] runs from a to b over
+  // circle 1 (i = 0) or from b to a over circle 2, its Angles the fraction
+  // of the way.
+  const std::size_t bodyRings = bodyStations.size();
+  std::array<std::vector<Ring>, 2> halves{ std::vector<Ring>(bodyRings), std::vector<Ring>(bodyRings) };
+  {
+    // a and b where the circles part: across the parent's plane from the
+    // children's separation.
+    const Point3 u = (apart - mainNormal * mainNormal.dot(apart)).normalized();
+    const Point3 v = sense * mainNormal.cross(u);
+    const vtkIdType a = Nearest(points, parent, main.Center + main.Radius * v);
+    const vtkIdType b = Nearest(points, parent, main.Center - main.Radius * v);
+    const std::size_t n = parent.size();
+    const std::size_t ia = static_cast<std::size_t>(std::find(parent.begin(), parent.end(), a) - parent.begin());
+    const std::size_t ib = static_cast<std::size_t>(std::find(parent.begin(), parent.end(), b) - parent.begin());
+    for (int i = 0; i < 2; ++i)
+    {
+      const std::size_t from = i == 0 ? ia : ib, to = i == 0 ? ib : ia;
+      std::vector<double> angles;
+      for (std::size_t k = from;; k = (k + 1) % n)
+      {
+        halves[i][0].Ids.push_back(parent[k]);
+        angles.push_back(AngleIn(points[parent[k]], main.Center, u, v));
+        if (k == to)
+        {
+          break;
+        }
+      }
+      angles = Unwrapped(angles);
+      const double from0 = angles.front(), span = angles.back() - angles.front();
+      for (double& angle : angles)
+      {
+        angle = (angle - from0) / span;
+      }
+      halves[i][0].Angles = angles;
+      if (halves[i][0].Ids.size() < 3)
+      {
+        result.Error = "The parent's contour has too few vertices to be split in two; cut it where it is finer.";
+        return result;
+      }
+    }
+  }
+  const double totalLength = bodyLength + 0.5 * (full[0].Length() + full[1].Length()) - septumAbscissa;
+  BodyFrame septum{};
+  std::array<double, 2> septumOffset{};
+  for (std::size_t j = 1; j < bodyRings; ++j)
+  {
+    const double s = bodyStations[j], t = s / bodyLength;
+    const BodyFrame frame = frameAt(s);
+    const double progress = s / totalLength;
+    const double c = chordAt(t);
+    const double ringEdge = mainEdge + (septumEdge - mainEdge) * t;
+    const vtkIdType a = addPoint(frame.Center + c * frame.V, progress, -1);
+    const vtkIdType b = addPoint(frame.Center - c * frame.V, progress, -1);
+    result.BodyAxis.push_back(frame.Center);
+    result.BodyCircleCenters.emplace_back();
+    result.BodyCircleRadii.emplace_back();
+    for (int i = 0; i < 2; ++i)
+    {
+      const double r = circleRadius(i, t), x = offsetAt(i, t);
+      const double gamma = std::acos(std::clamp(x / r, -1.0, 1.0));
+      const Point3 centre = frame.Center + (i == 0 ? -x : x) * frame.U;
+      result.BodyCircleCenters.back()[i] = centre;
+      result.BodyCircleRadii.back()[i] = r;
+      const double first = i == 0 ? gamma : Pi + gamma;
+      const double span = 2.0 * Pi - 2.0 * gamma;
+      const std::size_t count = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(r * span / ringEdge)));
+      Ring& half = halves[i][j];
+      half.Ids.push_back(i == 0 ? a : b);
+      for (std::size_t k = 1; k < count; ++k)
+      {
+        const double psi = first + span * static_cast<double>(k) / static_cast<double>(count);
+        half.Ids.push_back(addPoint(centre + r * (std::cos(psi) * frame.U + std::sin(psi) * frame.V), progress, i));
+      }
+      half.Ids.push_back(i == 0 ? b : a);
+      for (std::size_t k = 0; k <= count; ++k)
+      {
+        half.Angles.push_back(static_cast<double>(k) / static_cast<double>(count));
+      }
+      septumOffset[i] = x;
+    }
+    septum = frame;
+  }
+  for (std::size_t j = 0; j < bodyRings; ++j)
+  {
+    result.BodyHalves.push_back({ halves[0][j].Ids, halves[1][j].Ids });
+  }
+  for (int i = 0; i < 2; ++i)
+  {
+    for (std::size_t j = 0; j + 1 < bodyRings; ++j)
+    {
+      const std::vector<Triangle> strip = StitchArcs(halves[i][j], halves[i][j + 1]);
+      result.Triangles.insert(result.Triangles.end(), strip.begin(), strip.end());
+    }
+  }
+
+  // The septum: the chord from a to b on the last body ring.
+  const vtkIdType septumA = halves[0].back().Ids.front(), septumB = halves[0].back().Ids.back();
+  const std::size_t chordSegments =
+    std::max<std::size_t>(1, static_cast<std::size_t>(std::lround((points[septumA] - points[septumB]).norm() / septumEdge)));
+  result.Septum.push_back(septumA);
+  for (std::size_t k = 1; k < chordSegments; ++k)
+  {
+    const double f = static_cast<double>(k) / static_cast<double>(chordSegments);
+    result.Septum.push_back(addPoint((1.0 - f) * points[septumA] + f * points[septumB], bodyLength / totalLength, -1));
+  }
+  result.Septum.push_back(septumB);
+  result.SeptumCenter = septum.Center;
+  result.SeptumNormal = septum.Tangent;
+
+  // The limbs: each a tube from its closed ring at Pi3 (outer arc, then the
+  // septum back to where the arc began) along its path past Pi3, moved at
+  // Pi3 to stand clear of the septum's plane and turned square to it there,
+  // to the child's contour.
+  for (int i = 0; i < 2; ++i)
+  {
+    const double r = limbRadius[i];
+    const double side = i == 0 ? -1.0 : 1.0;
+    const Point3 septumCentre = septum.Center + side * septumOffset[i] * septum.U;
+    const Point3 x0 = side * septum.U, y0 = side * septum.V; // x0 points at the septum
+    // The ring at Pi3, from the septum's middle round.
+    std::vector<vtkIdType> closed = halves[i].back().Ids;
+    if (i == 0)
+    {
+      closed.insert(closed.end(), result.Septum.rbegin() + 1, result.Septum.rend() - 1);
+    }
+    else
+    {
+      closed.insert(closed.end(), result.Septum.begin() + 1, result.Septum.end() - 1);
+    }
+    Ring first;
+    {
+      std::size_t start = 0;
+      double best = 1e300;
+      for (std::size_t k = 0; k < closed.size(); ++k)
+      {
+        const double angle = std::abs(AngleIn(points[closed[k]], septumCentre, x0, y0));
+        if (angle < best)
+        {
+          best = angle;
+          start = k;
+        }
+      }
+      std::rotate(closed.begin(), closed.begin() + static_cast<long>(start), closed.end());
+      std::vector<double> angles;
+      for (vtkIdType v : closed)
+      {
+        angles.push_back(AngleIn(points[v], septumCentre, x0, y0));
+      }
+      first.Ids = closed;
+      first.Angles = Unwrapped(angles);
+    }
+    const double clear = r + LimbClearance * septumEdge;
+    std::vector<Point3> rest = PathBetween(full[i].Points, septumAbscissa, full[i].Length());
+    const double restLength = ArcLengths(rest).back();
+    const Path limb = MakePath(LeaveSeptum(rest, septum.Center + side * clear * septum.U, septum.Tangent,
+      restLength / 1.1, std::min(4.0 * r, restLength / 2.2)));
+    const double length = limb.Length();
+    const double n0 = 2.0 * Pi * r / septumEdge, n1 = static_cast<double>(children[i].size());
+    auto countAt = [&](double s) {
+      return std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(n0 + (n1 - n0) * s / length)));
+    };
+    const std::vector<double> stations = RingStations(
+      limb.Points, limb.Arc, [&](double) { return r; },
+      [&](double s) { return 2.0 * r * std::sin(Pi / static_cast<double>(countAt(s))); }, r);
+    const std::size_t segments = stations.size() - 1;
+    if (segments < 2)
+    {
+      result.Error = "The limbs are too short for the septum's place; make BisectionPosition smaller.";
+      return result;
+    }
+    std::vector<Ring> rings(segments + 1);
+    rings[0] = first;
+    Point3 x = x0, y = y0, normal = septum.Tangent;
+    for (std::size_t k = 1; k <= segments; ++k)
+    {
+      const Point3 centre = k == segments ? ends[i].Center : limb.At(stations[k]);
+      Point3 tangent = limb.TangentAt(stations[k]);
+      if (k == segments)
+      {
+        tangent = limbDirection[i];
+      }
+      const Point3 carried = normal.cross(x).cross(tangent);
+      x = (carried - tangent * tangent.dot(carried)).normalized();
+      y = sense * tangent.cross(x);
+      normal = tangent;
+      if (k < segments)
+      {
+        const double bend = 1.0 / std::max(1e-300, AxisCurvature(limb.Points, limb.Arc, stations[k], r));
+        if (r >= bend)
+        {
+          result.Error = "A limb's radius is larger than the bend of its axis allows; give it a smaller LimbRadius "
+                         "or a straighter device centerline.";
+          return result;
+        }
+      }
+      result.LimbAxes[i].push_back(centre);
+      result.LimbRingRadii[i].push_back(r);
+      if (k == segments)
+      {
+        rings[k] = ClosingRing(points, children[i], centre, x, y, r, result.Error);
+        if (!result.Error.empty())
+        {
+          return result;
+        }
+        break;
+      }
+      const std::size_t count = countAt(stations[k]);
+      const double progress = (bodyLength + (full[i].Length() - septumAbscissa) * stations[k] / length) / totalLength;
+      for (std::size_t m = 0; m < count; ++m)
+      {
+        const double angle =
+          2.0 * Pi * (static_cast<double>(m) + 0.5 * static_cast<double>(k % 2)) / static_cast<double>(count);
+        rings[k].Ids.push_back(
+          addPoint(centre + r * (std::cos(angle) * x + std::sin(angle) * y), std::min(1.0, progress), i));
+        rings[k].Angles.push_back(angle);
+      }
+      result.LimbRings[i].push_back(rings[k].Ids);
+    }
+    for (std::size_t k = 0; k < segments; ++k)
+    {
+      const std::vector<Triangle> band = StitchRings(rings[k], rings[k + 1]);
+      result.Triangles.insert(result.Triangles.end(), band.begin(), band.end());
+    }
+  }
+
+  // The limbs must stand apart everywhere past the septum: each ring's
+  // centre farther from the other limb's axis than their radii together.
+  for (int i = 0; i < 2; ++i)
+  {
+    const std::vector<Point3>& other = result.LimbAxes[1 - i];
+    for (std::size_t k = 0; k + 1 < result.LimbAxes[i].size(); ++k)
+    {
+      const double distance = ClosestPointOnPolyline(other, result.LimbAxes[i][k]).Distance;
+      if (distance <= limbRadius[0] + limbRadius[1])
+      {
+        std::ostringstream message;
+        message << "The limbs overlap beyond the septum (axes " << distance << " apart, radii " << limbRadius[0]
+                << " and " << limbRadius[1]
+                << "); make LimbRadius1 and LimbRadius2 smaller or move the septum towards the children with a "
+                   "larger BisectionPosition.";
+        result.Error = message.str();
+        result.Triangles.clear();
+        return result;
+      }
+    }
+  }
+  return result;
+}
+
+BisectedSurface BisectCutContours(
+  const TriangleSurface& surface, const std::vector<std::vector<vtkIdType>>& contours, BisectionParameters parameters)
+{
+  BisectedSurface result;
+  if (contours.size() != 3)
+  {
+    result.Error = "The surface has " + std::to_string(contours.size()) +
+      " cut contours (open loops marked by the point array CutContour); bisection needs exactly three, the parent's "
+      "and the two children's.";
+    return result;
+  }
+  std::vector<LoopCircle> circles;
+  for (const std::vector<vtkIdType>& contour : contours)
+  {
+    circles.push_back(MeasureCircle(surface.Points, contour));
+  }
+  const bool withPaths = parameters.Paths[0].size() >= 2 && parameters.Paths[1].size() >= 2;
+  std::size_t parentIndex = 0;
+  for (std::size_t c = 1; c < 3; ++c)
+  {
+    if (withPaths)
+    {
+      // The parent is where both paths meet an end.
+      auto shared = [&](std::size_t k) {
+        double d = 0.0;
+        for (const std::vector<Point3>& path : parameters.Paths)
+        {
+          d = std::max(d, std::min((path.front() - circles[k].Center).norm(), (path.back() - circles[k].Center).norm()));
+        }
+        return d;
+      };
+      if (shared(c) < shared(parentIndex))
+      {
+        parentIndex = c;
+      }
+    }
+    else if (circles[c].Radius > circles[parentIndex].Radius)
+    {
+      parentIndex = c;
+    }
+  }
+  parameters.Parent = contours[parentIndex];
+  std::vector<std::size_t> childIndex;
+  for (std::size_t c = 0; c < 3; ++c)
+  {
+    if (c != parentIndex)
+    {
+      childIndex.push_back(c);
+    }
+  }
+  if (withPaths)
+  {
+    // Children[i] is the one Paths[i] ends nearer to.
+    auto far = [&](const std::vector<Point3>& path, std::size_t k) {
+      return std::min((path.front() - circles[k].Center).norm(), (path.back() - circles[k].Center).norm());
+    };
+    if (far(parameters.Paths[0], childIndex[0]) + far(parameters.Paths[1], childIndex[1]) >
+      far(parameters.Paths[0], childIndex[1]) + far(parameters.Paths[1], childIndex[0]))
+    {
+      std::swap(childIndex[0], childIndex[1]);
+    }
+  }
+  parameters.Children = { contours[childIndex[0]], contours[childIndex[1]] };
+
+  static_cast<TriangleSurface&>(result) = surface;
+  result.MakeSourcesExplicit();
+  result.CellDataFrom = result.SourceTriangle;
+  result.Device = BuildBisection(result, parameters);
+  if (!result.Device.Error.empty())
+  {
+    BisectedSurface failure;
+    failure.Error = result.Device.Error;
+    return failure;
+  }
+  vtkIdType wall = 0;
+  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+  {
+    if (std::find(parameters.Parent.begin(), parameters.Parent.end(), surface.Triangles[t][0]) != parameters.Parent.end())
+    {
+      wall = static_cast<vtkIdType>(t);
+      break;
+    }
+  }
+  result.Region.assign(surface.Triangles.size(), RegionValue(Region::Untouched));
+  for (const Triangle& tri : result.Device.Triangles)
+  {
+    result.Triangles.push_back(tri);
+    result.SourceTriangle.push_back(-1);
+    result.CellDataFrom.push_back(wall);
+    result.Region.push_back(RegionValue(Region::Device));
+  }
+  return result;
+}
+
+} // namespace vi

@@ -1,0 +1,386 @@
+// vtkBisectBifurcation on the AbdominalAneurysm phantom cut above the
+// aneurysm and in both iliacs (the three outer parts in one surface), with
+// the default Y and with the phantom's centerline between the cuts, on
+// both triangulations: one clean manifold (no self-intersections, none
+// between the limbs or at the septum) whose only openings are the input's,
+// bit for bit; every vertex off the contours bit for bit; the body's
+// circles and the limbs' rings circular to 1 % of their radius; the septum
+// in one plane at BisectionPosition; new triangles at least 20 degrees,
+// their edges 0.5-2 times the contours'; and one error sentence with an
+// empty output for bad input.
+#include "viBisectBifurcation.h"
+#include "viBoundaryLoops.h"
+#include "viCenterlineGeometry.h"
+#include "viMeshIntegrity.h"
+#include "viTestUtilities.h"
+#include "viTriangleSurface.h"
+
+#include <vtkBisectBifurcation.h>
+#include <vtkVesselPhantomSource.h>
+
+#include <vtkAppendPolyData.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+using vitest::CellPoints;
+using vitest::Copy;
+using vitest::Landmark;
+using vitest::PointOf;
+using vitest::SameBits;
+using vitest::Split;
+
+struct Bifurcation
+{
+  std::string Name;
+  vtkSmartPointer<vtkPolyData> Surface; // the aorta above the cut and both iliacs below theirs
+  vtkSmartPointer<vtkPolyData> Centerline; // the phantom's, parent cut to each child cut
+};
+
+// Cut above the aneurysm (ProximalPoint) and in both iliacs (DistalPoint1
+// and 2), keep the outer parts. Each part comes from its own split, so its
+// CutContour marks only its own cut.
+Bifurcation CutBifurcation(int triangulation, double voxelFactor = 1.0, int seed = 0)
+{
+  const vitest::Phantom phantom =
+    vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM, voxelFactor, seed, 1.0, { triangulation });
+  const vi::Point3 proximal = Landmark(phantom.Surface, "ProximalPoint");
+  const vi::Point3 distal[2] = { Landmark(phantom.Surface, "DistalPoint1"), Landmark(phantom.Surface, "DistalPoint2") };
+  vtkNew<vtkAppendPolyData> append;
+  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, proximal, 0));
+  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, distal[0], 1));
+  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, distal[1], 1));
+  append->Update();
+  Bifurcation cut;
+  cut.Name = "AbdominalAneurysm (" + vitest::TriangulationName(triangulation) + ", voxel x" +
+    std::to_string(voxelFactor) + ", seed " + std::to_string(seed) + ")";
+  cut.Surface = Copy(append->GetOutput());
+  std::vector<vi::CenterlinePath> between;
+  for (const vi::CenterlinePath& path : vi::ReadCenterlinePaths(phantom.Centerlines))
+  {
+    const vi::PolylineLocation top = vi::ClosestPointOnPolyline(path.Points, proximal);
+    const vi::PolylineLocation a = vi::ClosestPointOnPolyline(path.Points, distal[0]);
+    const vi::PolylineLocation b = vi::ClosestPointOnPolyline(path.Points, distal[1]);
+    vi::CenterlinePath piece;
+    piece.Points = vi::PathBetween(path.Points, top.Abscissa, a.Distance < b.Distance ? a.Abscissa : b.Abscissa);
+    piece.Radii.assign(piece.Points.size(), 0.0);
+    between.push_back(piece);
+  }
+  cut.Centerline = vi::MakeCenterlinePolyData(between);
+  return cut;
+}
+
+struct Run
+{
+  vtkSmartPointer<vtkPolyData> Output;
+  std::vector<std::string> Errors;
+};
+
+Run Bisect(vtkPolyData* surface, vtkPolyData* centerline, double position = 0.5, double limb1 = 0.0,
+  double limb2 = 0.0)
+{
+  vtkNew<vtkBisectBifurcation> bisect;
+  vtkNew<vitest::MessageCapture> messages;
+  messages->Watch(bisect);
+  bisect->SetInputData(surface);
+  if (centerline)
+  {
+    bisect->SetCenterlineData(centerline);
+  }
+  bisect->SetBisectionPosition(position);
+  bisect->SetLimbRadius1(limb1);
+  bisect->SetLimbRadius2(limb2);
+  bisect->Update();
+  return { Copy(bisect->GetOutput()), messages->Errors };
+}
+
+std::vector<std::vector<vtkIdType>> CutContours(vtkPolyData* surface)
+{
+  std::vector<std::vector<vtkIdType>> contours;
+  vtkDataArray* marks = surface->GetPointData()->GetArray("CutContour");
+  for (const vi::BoundaryLoop& loop : vi::ExtractBoundaryLoops(vi::ToTriangleSurface(surface)))
+  {
+    bool marked = marks != nullptr;
+    for (vtkIdType v : loop.PointIds)
+    {
+      marked = marked && marks->GetTuple1(v) != 0.0;
+    }
+    if (marked)
+    {
+      contours.push_back(loop.PointIds);
+    }
+  }
+  return contours;
+}
+
+double MeanEdge(vtkPolyData* data, const std::vector<vtkIdType>& loop)
+{
+  double sum = 0.0;
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    sum += (PointOf(data, loop[k]) - PointOf(data, loop[(k + 1) % loop.size()])).norm();
+  }
+  return sum / static_cast<double>(loop.size());
+}
+
+double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& c)
+{
+  auto angle = [](const vi::Point3& p, const vi::Point3& q, const vi::Point3& r) {
+    return std::acos(std::clamp((q - p).normalized().dot((r - p).normalized()), -1.0, 1.0)) * 180.0 / vi::Pi;
+  };
+  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
+}
+
+// Everything the filter promises, for one cut bifurcation.
+void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double position)
+{
+  SCOPED_TRACE(cut.Name + (centerline ? ", phantom centerline" : ", default Y") + ", position " +
+    std::to_string(position));
+  vtkPolyData* input = cut.Surface;
+  const std::vector<std::vector<vtkIdType>> contours = CutContours(input);
+  ASSERT_EQ(contours.size(), 3u) << "the test needs three cut contours";
+  const Run run = Bisect(input, centerline, position);
+  ASSERT_TRUE(run.Errors.empty()) << run.Errors.front();
+  vtkPolyData* output = run.Output;
+  ASSERT_GT(output->GetNumberOfCells(), input->GetNumberOfCells());
+  auto* pointIds = vtkIdTypeArray::SafeDownCast(output->GetPointData()->GetArray("vtkOriginalPointIds"));
+  auto* cellIds = vtkIdTypeArray::SafeDownCast(output->GetCellData()->GetArray("vtkOriginalCellIds"));
+  auto* region = vtkUnsignedCharArray::SafeDownCast(output->GetCellData()->GetArray("InterventionRegion"));
+  ASSERT_TRUE(pointIds && cellIds && region);
+
+  // Every input vertex once; off the contours bit for bit.
+  std::vector<vtkIdType> outputOf(input->GetNumberOfPoints(), -1);
+  for (vtkIdType v = 0; v < output->GetNumberOfPoints(); ++v)
+  {
+    const vtkIdType original = pointIds->GetValue(v);
+    if (original >= 0)
+    {
+      ASSERT_EQ(outputOf[original], -1);
+      outputOf[original] = v;
+    }
+  }
+  std::vector<char> onContour(input->GetNumberOfPoints(), 0);
+  double finest = 1e300, coarsest = 0.0;
+  for (const std::vector<vtkIdType>& contour : contours)
+  {
+    for (vtkIdType v : contour)
+    {
+      onContour[v] = 1;
+    }
+    finest = std::min(finest, MeanEdge(input, contour));
+    coarsest = std::max(coarsest, MeanEdge(input, contour));
+  }
+  for (vtkIdType v = 0; v < input->GetNumberOfPoints(); ++v)
+  {
+    ASSERT_GE(outputOf[v], 0) << "input vertex " << v << " lost";
+    if (!onContour[v])
+    {
+      EXPECT_TRUE(SameBits(PointOf(input, v), PointOf(output, outputOf[v]))) << "wall vertex " << v << " moved";
+    }
+  }
+
+  // One clean manifold whose openings are the input's, bit for bit.
+  const vi::IntegrityReport report = vitest::ExpectOneCleanManifold(output);
+  std::set<std::set<vtkIdType>> openings;
+  for (const vi::BoundaryLoop& loop : vi::ExtractBoundaryLoops(vi::ToTriangleSurface(input)))
+  {
+    if (!onContour[loop.PointIds.front()])
+    {
+      openings.insert(std::set<vtkIdType>(loop.PointIds.begin(), loop.PointIds.end()));
+    }
+  }
+  ASSERT_EQ(openings.size(), 3u);
+  const std::vector<vi::BoundaryLoop> outputLoops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(output));
+  EXPECT_EQ(outputLoops.size(), openings.size());
+  for (const vi::BoundaryLoop& loop : outputLoops)
+  {
+    std::set<vtkIdType> originals;
+    for (vtkIdType v : loop.PointIds)
+    {
+      originals.insert(pointIds->GetValue(v));
+      EXPECT_TRUE(pointIds->GetValue(v) >= 0 &&
+        SameBits(PointOf(output, v), PointOf(input, pointIds->GetValue(v))));
+    }
+    EXPECT_TRUE(openings.count(originals)) << "a boundary loop that is not an opening of the input";
+  }
+
+  // New triangles: device region, at least 20 degrees, edges 0.5-2 times
+  // the contours' (the finer and the coarser).
+  double worstAngle = 180.0, shortest = 1e300, longest = 0.0;
+  vtkIdType deviceCells = 0;
+  for (vtkIdType cell = 0; cell < output->GetNumberOfCells(); ++cell)
+  {
+    if (cellIds->GetValue(cell) >= 0)
+    {
+      continue;
+    }
+    ++deviceCells;
+    EXPECT_EQ(region->GetValue(cell), 2);
+    const auto ids = CellPoints(output, cell);
+    const vi::Point3 a = PointOf(output, ids[0]), b = PointOf(output, ids[1]), c = PointOf(output, ids[2]);
+    worstAngle = std::min(worstAngle, MinimumAngle(a, b, c));
+    for (double length : { (a - b).norm(), (b - c).norm(), (c - a).norm() })
+    {
+      shortest = std::min(shortest, length);
+      longest = std::max(longest, length);
+    }
+  }
+  EXPECT_GE(worstAngle, 20.0);
+  EXPECT_GE(shortest, 0.5 * finest);
+  EXPECT_LE(longest, 2.0 * coarsest);
+
+  // The core's rings: body circles and limb rings circular to 1 %, the
+  // septum in its plane, at BisectionPosition along the device centerline.
+  vi::TriangleSurface surface = vi::ToTriangleSurface(input);
+  vi::BisectionParameters parameters;
+  parameters.BisectionPosition = position;
+  if (centerline)
+  {
+    const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(centerline);
+    parameters.Paths = { paths[0].Points, paths[1].Points };
+  }
+  const vi::BisectedSurface core = vi::BisectCutContours(surface, contours, parameters);
+  ASSERT_TRUE(core.Error.empty()) << core.Error;
+  const vi::BisectionResult& device = core.Device;
+  double roundness = 0.0;
+  for (std::size_t j = 1; j < device.BodyHalves.size(); ++j)
+  {
+    for (int i = 0; i < 2; ++i)
+    {
+      const double r = device.BodyCircleRadii[j - 1][i];
+      for (vtkIdType v : device.BodyHalves[j][i])
+      {
+        const double off = std::abs((core.Points[v] - device.BodyCircleCenters[j - 1][i]).norm() - r) / r;
+        roundness = std::max(roundness, off);
+      }
+    }
+  }
+  for (int i = 0; i < 2; ++i)
+  {
+    for (std::size_t k = 0; k < device.LimbRings[i].size(); ++k)
+    {
+      const double r = device.LimbRingRadii[i][k];
+      for (vtkIdType v : device.LimbRings[i][k])
+      {
+        roundness = std::max(roundness, std::abs((core.Points[v] - device.LimbAxes[i][k]).norm() - r) / r);
+      }
+    }
+  }
+  EXPECT_LT(roundness, 0.01);
+  ASSERT_GE(device.Septum.size(), 2u);
+  for (vtkIdType v : device.Septum)
+  {
+    EXPECT_LT(std::abs((core.Points[v] - device.SeptumCenter).dot(device.SeptumNormal)), 1e-9 * finest);
+  }
+  if (centerline)
+  {
+    // Pi3 on the centerline at the given fraction of the paths' mean
+    // length, within two edges (the paths are smoothed and bent onto the
+    // contours' centres, which shortens them a little).
+    double meanLength = 0.0, meanAbscissa = 0.0;
+    for (const vi::CenterlinePath& path : vi::ReadCenterlinePaths(centerline))
+    {
+      meanAbscissa += 0.5 * vi::ClosestPointOnPolyline(path.Points, device.SeptumCenter).Abscissa;
+      meanLength += 0.5 * vi::ArcLengths(path.Points).back();
+    }
+    EXPECT_NEAR(meanAbscissa, position * meanLength, 2.0 * coarsest);
+  }
+  std::cout << cut.Name << (centerline ? ", phantom centerline" : ", default Y") << ", position " << position << ": "
+            << deviceCells << " device triangles, " << device.BodyHalves.size() << " body rings, "
+            << device.LimbRings[0].size() << "+" << device.LimbRings[1].size() << " limb rings, septum "
+            << device.Septum.size() << " vertices; min angle " << worstAngle << " (whole surface "
+            << report.MinimumAngle << "), edges " << shortest / finest << "-" << longest / coarsest
+            << " of the contours', roundness " << roundness << "\n";
+}
+
+} // namespace
+
+class BisectionOfPhantom : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(BisectionOfPhantom, DefaultY)
+{
+  const Bifurcation cut = CutBifurcation(GetParam());
+  CheckBisection(cut, nullptr, 0.5);
+  CheckBisection(cut, nullptr, 0.7);
+}
+
+TEST_P(BisectionOfPhantom, PhantomCenterline)
+{
+  // The phantom's iliacs part about 70 % of the way from the upper cut.
+  const Bifurcation cut = CutBifurcation(GetParam());
+  CheckBisection(cut, cut.Centerline, 0.8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Triangulations, BisectionOfPhantom,
+  ::testing::Range(0, vitest::NumberOfPhantomTriangulations),
+  [](const ::testing::TestParamInfo<int>& info) { return vitest::TriangulationName(info.param); });
+
+namespace
+{
+void ExpectOneError(const Run& run, const std::string& part)
+{
+  ASSERT_EQ(run.Errors.size(), 1u);
+  EXPECT_NE(run.Errors[0].find(part), std::string::npos) << run.Errors[0];
+  EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
+  EXPECT_EQ(run.Output->GetNumberOfCells(), 0);
+}
+} // namespace
+
+TEST(BisectBifurcation, AnythingButThreeCutContoursGetsOneErrorAndAnEmptyOutput)
+{
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM);
+  ExpectOneError(Bisect(phantom.Surface, nullptr), "The surface has 0 cut contours");
+  const vi::Point3 proximal = Landmark(phantom.Surface, "ProximalPoint");
+  vtkNew<vtkAppendPolyData> append;
+  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, proximal, 0));
+  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, Landmark(phantom.Surface, "DistalPoint1"), 1));
+  append->Update();
+  ExpectOneError(Bisect(append->GetOutput(), nullptr), "The surface has 2 cut contours");
+}
+
+TEST(BisectBifurcation, LimbsTooWideToStandApartGetOneErrorAndAnEmptyOutput)
+{
+  const Bifurcation cut = CutBifurcation(vtkVesselPhantomSource::SEGMENTATION);
+  ExpectOneError(Bisect(cut.Surface, nullptr, 0.5, 16.0, 16.0), "The limbs overlap beyond the septum");
+}
+
+TEST(BisectBifurcation, AChildFacingAwayGetsOneErrorNamingTheSideBranchCase)
+{
+  // The second iliac's part turned by 100 degrees about its contour's
+  // centre, across the plane of the bifurcation.
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM);
+  const vi::Point3 distal2 = Landmark(phantom.Surface, "DistalPoint2");
+  vtkNew<vtkTransform> turn;
+  turn->PostMultiply();
+  turn->Translate(-distal2.x(), -distal2.y(), -distal2.z());
+  turn->RotateY(-100.0);
+  turn->Translate(distal2.x(), distal2.y(), distal2.z());
+  vtkNew<vtkTransformPolyDataFilter> turned;
+  turned->SetInputData(Split(phantom.Surface, phantom.Centerlines, distal2, 1));
+  turned->SetTransform(turn);
+  vtkNew<vtkAppendPolyData> append;
+  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, Landmark(phantom.Surface, "ProximalPoint"), 0));
+  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, Landmark(phantom.Surface, "DistalPoint1"), 1));
+  append->AddInputConnection(turned->GetOutputPort());
+  append->Update();
+  ExpectOneError(Bisect(append->GetOutput(), nullptr), "vtkJoinBranch");
+}
