@@ -5,6 +5,7 @@ find_package(benchmark REQUIRED)
 add_executable(viBenchmarks
   Core/BenchSurfaceIntegrity.cxx
   Centerlines/BenchVesselCenterline.cxx
+  Cutting/BenchBisectBifurcation.cxx
   Cutting/BenchSplitByPlane.cxx
   Devices/BenchVirtualStent.cxx
   Sources/BenchVesselPhantomSource.cxx)
