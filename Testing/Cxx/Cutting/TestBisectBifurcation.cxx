@@ -6,7 +6,8 @@
 // bit for bit; every vertex off the contours bit for bit; the body's
 // circles and the limbs' rings circular to 1 % of their radius; the septum
 // in one plane at BisectionPosition; new triangles at least 20 degrees,
-// their edges 0.5-2 times the contours'; and one error sentence with an
+// their edges from half the finer contour's to twice the wall's next to
+// them or the coarser contour's; and one error sentence with an
 // empty output for bad input.
 #include "viBisectBifurcation.h"
 #include "viBoundaryLoops.h"
@@ -221,8 +222,41 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
     EXPECT_TRUE(openings.count(originals)) << "a boundary loop that is not an opening of the input";
   }
 
-  // New triangles: device region, at least 20 degrees, edges 0.5-2 times
-  // the contours' (the finer and the coarser).
+  // The patient's wall next to the device: its triangles within two radii
+  // of a contour's centre. A plane's section has about 1.7 vertices per wall
+  // edge, so the contours alone would ask the device for edges finer than
+  // the wall it continues.
+  double wallEdge = 0.0;
+  int wallEdges = 0;
+  for (vtkIdType cell = 0; cell < input->GetNumberOfCells(); ++cell)
+  {
+    const auto ids = CellPoints(input, cell);
+    bool near = false;
+    for (const std::vector<vtkIdType>& contour : contours)
+    {
+      vi::Point3 centre = vi::Point3::Zero();
+      for (vtkIdType v : contour)
+      {
+        centre += PointOf(input, v);
+      }
+      centre /= static_cast<double>(contour.size());
+      const double radius = (PointOf(input, contour.front()) - centre).norm();
+      near = near || (PointOf(input, ids[0]) - centre).norm() < 2.0 * radius;
+    }
+    if (near)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        wallEdge += (PointOf(input, ids[k]) - PointOf(input, ids[(k + 1) % 3])).norm();
+        ++wallEdges;
+      }
+    }
+  }
+  wallEdge /= std::max(1, wallEdges);
+
+  // New triangles: device region, at least 20 degrees, edges from half the
+  // finer contour's to twice the wall's next to them or the coarser
+  // contour's (as the tubular stent's are held).
   double worstAngle = 180.0, shortest = 1e300, longest = 0.0;
   vtkIdType deviceCells = 0;
   for (vtkIdType cell = 0; cell < output->GetNumberOfCells(); ++cell)
@@ -244,7 +278,7 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
   }
   EXPECT_GE(worstAngle, 20.0);
   EXPECT_GE(shortest, 0.5 * finest);
-  EXPECT_LE(longest, 2.0 * coarsest);
+  EXPECT_LE(longest, 2.0 * std::max(wallEdge, coarsest));
 
   // The core's rings: body circles and limb rings circular to 1 %, the
   // septum in its plane, at BisectionPosition along the device centerline.
@@ -306,8 +340,9 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
             << deviceCells << " device triangles, " << device.BodyHalves.size() << " body rings, "
             << device.LimbRings[0].size() << "+" << device.LimbRings[1].size() << " limb rings, septum "
             << device.Septum.size() << " vertices; min angle " << worstAngle << " (whole surface "
-            << report.MinimumAngle << "), edges " << shortest / finest << "-" << longest / coarsest
-            << " of the contours', roundness " << roundness << "\n";
+            << report.MinimumAngle << "), edges " << shortest / finest << " of the finer contour's - "
+            << longest / std::max(wallEdge, coarsest) << " of the wall's or the coarser contour's (wall edge " << wallEdge
+            << ", contours " << finest << "-" << coarsest << "), roundness " << roundness << "\n";
 }
 
 } // namespace
