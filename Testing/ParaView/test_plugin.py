@@ -16,6 +16,7 @@ VesselCenterline = globals()["VesselCenterline"]
 SplitByPlane = globals()["SplitByPlane"]
 MorphTransition = globals()["MorphTransition"]
 BridgeTube = globals()["BridgeTube"]
+BisectBifurcation = globals()["BisectBifurcation"]
 VirtualStent = globals()["VirtualStent"]
 
 
@@ -118,4 +119,11 @@ integrity = servermanager.Fetch(SurfaceIntegrity(Input=bridge))
 check(field_value(integrity, "NumberOfBoundaryLoops") == 2, "the composed stent should keep 2 openings")
 check(field_value(integrity, "NumberOfNonManifoldEdges") == 0, "the composed stent should be manifold")
 print("stent ok")
+
+# The bisection's proxy runs the filter: a surface without three cut
+# contours is refused with an empty output.
+bisect = BisectBifurcation(Input=phantom)
+check(bisect.BisectionPosition == 0.5, "BisectionPosition should default to 0.5")
+check(servermanager.Fetch(bisect).GetNumberOfCells() == 0, "a surface without cut contours should give nothing")
+print("bisection proxy ok")
 print("1 passed, 0 failed")

@@ -171,5 +171,52 @@
         <ShowInMenu category="Virtual Intervention"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="BisectBifurcation" class="vtkBisectBifurcation" label="Bisect Bifurcation">
+      <Documentation short_help="Stitch a bifurcated device between a parent's and two children's cut contours.">
+        Section 6.1: from the parent's contour, rings that are the union of two overlapping circles
+        drawn apart towards the septum, split at their crossings into halves stitched independently;
+        at BisectionPosition the septum divides them, and two tubes follow the limbs to the children's
+        contours. Watertight with the contours; device cells get InterventionRegion 2.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A surface with three cut contours (CutContour): the parent's and the two children's.</Documentation>
+      </InputProperty>
+      <InputProperty name="Centerline" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional device centerline, a Y of two or three polylines; without it, straight lines along the parent's normal to a branch point, then to each child.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="BisectionPosition" command="SetBisectionPosition" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.05" max="0.95"/>
+        <Documentation>Where the septum is, as a fraction of the way from the parent's contour to the children's.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MainRadius" command="SetMainRadius" number_of_elements="1" default_values="0">
+        <Documentation>The body's radius at the parent's contour; 0: the contour's own.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LimbRadius1" command="SetLimbRadius1" number_of_elements="1" default_values="0">
+        <Documentation>The first limb's radius; 0: its contour's own.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LimbRadius2" command="SetLimbRadius2" number_of_elements="1" default_values="0">
+        <Documentation>The second limb's radius; 0: its contour's own.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Virtual Intervention"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
