@@ -31,11 +31,11 @@ def field(data, name):
 
 def test_import_names_every_public_class():
     for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane",
-                 "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent", "vtkInterventionArrays",
-                 "vtkVesselEditAlgorithm"):
+                 "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent",
+                 "vtkInterventionArrays", "vtkVesselEditAlgorithm"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
-    for name in ("vtkSplitByPlane", "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent"):
+    for name in ("vtkSplitByPlane", "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent"):
         assert isinstance(getattr(vi, name)(), vi.vtkVesselEditAlgorithm), name
 
 
@@ -313,11 +313,11 @@ def test_split_morph_and_bridge_compose_the_same_operation():
     check_watertight_stent(bridge.GetOutput(), 2)
 
 
-def test_morph_and_bridge_reject_surfaces_without_cut_contours(messages):
+def test_morph_bridge_and_bisection_reject_surfaces_without_cut_contours(messages):
     phantom = vi.vtkVesselPhantomSource()
-    for filter_class in (vi.vtkMorphTransition, vi.vtkBridgeTube):
+    for filter_class in (vi.vtkMorphTransition, vi.vtkBridgeTube, vi.vtkBisectBifurcation):
         f = messages.watch(filter_class())
         f.SetInputConnection(phantom.GetOutputPort(0))
         f.Update()
         assert f.GetOutput().GetNumberOfPoints() == 0
-    assert len(messages.errors) == 2
+    assert len(messages.errors) == 3
