@@ -264,8 +264,12 @@ CenterlineLocation ProjectOntoCenterlines(const std::vector<CenterlinePath>& pat
 
 Point3 TangentAt(const std::vector<Point3>& points, const PolylineLocation& location)
 {
-  const std::vector<Point3> tangents = Tangents(points);
-  const std::size_t next = std::min(location.Segment + 1, points.size() - 1);
+  return InterpolatedTangent(Tangents(points), location);
+}
+
+Point3 InterpolatedTangent(const std::vector<Point3>& tangents, const PolylineLocation& location)
+{
+  const std::size_t next = std::min(location.Segment + 1, tangents.size() - 1);
   return ((1.0 - location.T) * tangents[location.Segment] + location.T * tangents[next]).normalized();
 }
 

@@ -63,6 +63,11 @@ VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> Tangents(const std::vector
 // interpolated.
 VIRTUALINTERVENTIONFILTERS_EXPORT Point3 TangentAt(const std::vector<Point3>& points, const PolylineLocation& location);
 
+// The same from the polyline's Tangents, computed once by a caller that
+// asks at many places (TangentAt computes them on every call).
+VIRTUALINTERVENTIONFILTERS_EXPORT Point3 InterpolatedTangent(
+  const std::vector<Point3>& tangents, const PolylineLocation& location);
+
 // Whether some path has two or more points, and so a direction.
 VIRTUALINTERVENTIONFILTERS_EXPORT bool HasDirectedPath(const std::vector<CenterlinePath>& paths);
 

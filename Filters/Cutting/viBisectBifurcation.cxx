@@ -32,8 +32,12 @@ struct Path
 {
   std::vector<Point3> Points;
   std::vector<double> Arc;
+  std::vector<Point3> Tangents;
   Point3 At(double s) const { return LocateAbscissa(this->Points, this->Arc, s).Point; }
-  Point3 TangentAt(double s) const { return vi::TangentAt(this->Points, LocateAbscissa(this->Points, this->Arc, s)); }
+  Point3 TangentAt(double s) const
+  {
+    return InterpolatedTangent(this->Tangents, LocateAbscissa(this->Points, this->Arc, s));
+  }
   double Length() const { return this->Arc.back(); }
 };
 
@@ -42,6 +46,7 @@ Path MakePath(std::vector<Point3> points)
   Path path;
   path.Points = std::move(points);
   path.Arc = ArcLengths(path.Points);
+  path.Tangents = vi::Tangents(path.Points);
   return path;
 }
 
@@ -57,6 +62,45 @@ vtkIdType Nearest(const std::vector<Point3>& points, const std::vector<vtkIdType
   }
   return best;
 }
+
+// The vertex of a contour nearest to each of a run of points that move
+// along the device a little at a time: a walk along the contour from the
+// last answer while the distance falls. A cut contour is a convex section
+// of the vessel, along which the distance from a point inside the device
+// falls to one minimum, so the walk ends where a scan of the whole contour
+// would, in a few steps instead of one per contour vertex.
+class NearestOnContour
+{
+public:
+  NearestOnContour(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+    : Points(points)
+    , Loop(loop)
+  {
+  }
+  vtkIdType operator()(const Point3& p)
+  {
+    const std::size_t n = this->Loop.size();
+    auto distance = [&](std::size_t k) { return (this->Points[this->Loop[k]] - p).squaredNorm(); };
+    for (bool moved = true; moved;)
+    {
+      moved = false;
+      for (const std::size_t next : { (this->Hint + 1) % n, (this->Hint + n - 1) % n })
+      {
+        if (distance(next) < distance(this->Hint))
+        {
+          this->Hint = next;
+          moved = true;
+        }
+      }
+    }
+    return this->Loop[this->Hint];
+  }
+
+private:
+  const std::vector<Point3>& Points;
+  const std::vector<vtkIdType>& Loop;
+  std::size_t Hint = 0;
+};
 
 // A limb's axis past the septum: `path` (from Pi3 on) moved at its start
 // onto `start` and turned there square to the septum's plane (`normal`).
@@ -244,16 +288,19 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
 
   // The new points interpolate the nearest parent vertex and the nearest
   // vertex of each child they lead to, by how far along they are.
+  NearestOnContour nearestOnParent(points, parent);
+  std::array<NearestOnContour, 2> nearestOnChild{ NearestOnContour(points, children[0]),
+    NearestOnContour(points, children[1]) };
   auto addPoint = [&](const Point3& p, double progress, int limb) {
     const vtkIdType id = static_cast<vtkIdType>(points.size());
     InsertedPoint origin;
-    origin.From.push_back(Nearest(points, parent, p));
+    origin.From.push_back(nearestOnParent(p));
     origin.Weights.push_back(1.0 - progress);
     for (int i = 0; i < 2; ++i)
     {
       if (limb == i || limb < 0)
       {
-        origin.From.push_back(Nearest(points, children[i], p));
+        origin.From.push_back(nearestOnChild[i](p));
         origin.Weights.push_back(limb < 0 ? 0.5 * progress : progress);
       }
     }

@@ -164,7 +164,8 @@ std::vector<double> RingStations(const std::vector<Point3>& axis, const std::vec
   const std::function<double(double)>& radiusAt, const std::function<double(double)>& ringEdgeAt, double reach)
 {
   const double length = arc.back();
-  auto tangentAt = [&](double s) { return TangentAt(axis, LocateAbscissa(axis, arc, s)); };
+  const std::vector<Point3> tangents = Tangents(axis);
+  auto tangentAt = [&](double s) { return InterpolatedTangent(tangents, LocateAbscissa(axis, arc, s)); };
   // Rings one ring edge apart on a straight tube (with every other ring
   // turned by half a step, near equilateral triangles): the edge of the
   // ring where they are, since contours of unlike vertex counts give the
@@ -292,7 +293,8 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
   const double reach = std::max(r0, r1);
   auto curvature = [&](double s) { return AxisCurvature(axis, arc, s, reach); };
   auto radiusAt = [&](double s) { return r0 + (r1 - r0) * s / length; };
-  auto tangentAt = [&](double s) { return TangentAt(axis, LocateAbscissa(axis, arc, s)); };
+  const std::vector<Point3> tangents = Tangents(axis);
+  auto tangentAt = [&](double s) { return InterpolatedTangent(tangents, LocateAbscissa(axis, arc, s)); };
   // Vertices per ring, linear from one contour's count to the other's.
   auto countAt = [&](double s) {
     return std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(n0 + (n1 - n0) * s / length)));
