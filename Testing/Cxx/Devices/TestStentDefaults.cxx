@@ -5,7 +5,8 @@
 // landmarks with a side branch between them are not taken; points that are
 // set are kept. Each result a clean manifold with the input's openings and
 // its device between the two points. On the real meshes, open and capped
-// by vtkFillHolesFilter, nothing set at all: a centerline with a path per
+// by vtkFillHolesFilter alone (ParaView's "Fill Holes": caps facing against
+// the wall), nothing set at all: a centerline with a path per
 // outlet, and a stent whose transitions fit between the default points and
 // the inlet and bifurcation (TransitionLength 0 shortened where a diameter
 // does not fit).
@@ -81,6 +82,14 @@ vi::Point3 Vector(const double* p)
   return vi::Point3(p[0], p[1], p[2]);
 }
 
+// A phantom's surface without its landmarks.
+vtkSmartPointer<vtkPolyData> WithoutLandmarks(vtkPolyData* phantom)
+{
+  vtkSmartPointer<vtkPolyData> surface = vitest::Copy(phantom);
+  surface->GetFieldData()->Initialize();
+  return surface;
+}
+
 } // namespace
 
 TEST(StentDefaults, UnsetPointsTakeThePhantomsLandmarks)
@@ -119,8 +128,7 @@ TEST(StentDefaults, UnsetPointsTakeThePhantomsLandmarks)
 TEST(StentDefaults, WithoutLandmarksOrCenterlineTheThirdsOfTheComputedCenterline)
 {
   const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
-  vtkSmartPointer<vtkPolyData> surface = vitest::Copy(tube.Surface);
-  surface->GetFieldData()->Initialize();
+  vtkSmartPointer<vtkPolyData> surface = WithoutLandmarks(tube.Surface);
   vtkNew<vtkVirtualStent> stent;
   stent->SetInputData(surface);
   stent->Update();
@@ -140,6 +148,50 @@ TEST(StentDefaults, WithoutLandmarksOrCenterlineTheThirdsOfTheComputedCenterline
   EXPECT_NEAR(std::max(a, b), 2.0 * length / 3.0, 1.0);
   EXPECT_LT(vi::ClosestPointOnPolyline(path.Points, Vector(stent->GetDefaultProximalPoint())).Distance, 0.5);
   ExpectDeviceBetween(output, path, length / 3.0, 2.0 * length / 3.0, 4.0 + 1.0);
+}
+
+// The centerline computed for the defaults is kept for the next update of
+// the same, unmodified input (ParaView updates on every change of a
+// parameter); a modified or another input gets its own.
+TEST(StentDefaults, TheComputedCenterlineFollowsTheInput)
+{
+  const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
+  vtkSmartPointer<vtkPolyData> surface = WithoutLandmarks(tube.Surface);
+  vtkNew<vtkVirtualStent> stent;
+  stent->SetInputData(surface);
+  stent->Update();
+  ASSERT_GT(stent->GetOutput()->GetNumberOfCells(), 0);
+  const vi::Point3 proximal = Vector(stent->GetDefaultProximalPoint());
+  const vi::Point3 distal = Vector(stent->GetDefaultDistalPoint());
+
+  // A parameter changed: the same defaults, a device of the new radius.
+  stent->SetStentRadius(3.5);
+  stent->Update();
+  ASSERT_GT(stent->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(Vector(stent->GetDefaultProximalPoint()), proximal);
+  EXPECT_EQ(Vector(stent->GetDefaultDistalPoint()), distal);
+
+  // The same object scaled in place: the defaults scale with it.
+  for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+  {
+    const vi::Point3 p = 2.0 * vitest::PointOf(surface, v);
+    surface->GetPoints()->SetPoint(v, p.data());
+  }
+  surface->GetPoints()->Modified();
+  surface->Modified();
+  stent->SetStentRadius(7.0);
+  stent->Update();
+  ASSERT_GT(stent->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_LT((Vector(stent->GetDefaultProximalPoint()) - 2.0 * proximal).norm(), 1e-9 * proximal.norm());
+  EXPECT_LT((Vector(stent->GetDefaultDistalPoint()) - 2.0 * distal).norm(), 1e-9 * distal.norm());
+
+  // Another input: its own centerline.
+  stent->SetInputData(WithoutLandmarks(tube.Surface));
+  stent->SetStentRadius(0.0);
+  stent->Update();
+  ASSERT_GT(stent->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_LT((Vector(stent->GetDefaultProximalPoint()) - proximal).norm(), 1e-9 * proximal.norm());
+  EXPECT_LT((Vector(stent->GetDefaultDistalPoint()) - distal).norm(), 1e-9 * distal.norm());
 }
 
 TEST(StentDefaults, LandmarksWithASideBranchBetweenThemAreNotTaken)
@@ -198,7 +250,7 @@ TEST_P(StentDefaultsOnRealMesh, GiveACleanStentBetweenTheDefaultPoints)
   const auto [file, capped] = GetParam();
   vtkSmartPointer<vtkPolyData> open = vitest::ReadTestSurface(file);
   const std::size_t openings = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(open)).size();
-  vtkSmartPointer<vtkPolyData> surface = capped ? vitest::FillHoles(open) : open;
+  vtkSmartPointer<vtkPolyData> surface = capped ? vitest::FillHolesAlone(open) : open;
 
   vtkNew<vtkVesselCenterline> centerline;
   vtkNew<vitest::MessageCapture> centerlineMessages;
