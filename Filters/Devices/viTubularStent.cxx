@@ -73,51 +73,6 @@ int ChoosePath(const std::vector<CenterlinePath>& paths, const Point3& a, const 
   return best;
 }
 
-// The triangles of one side of a split, in the split's index space, with
-// the input triangle each came from (through `sourceOfInput` when the split
-// itself cut a part of an earlier split).
-struct SplitSide
-{
-  std::vector<Triangle> Triangles;
-  std::vector<vtkIdType> Source;
-};
-
-SplitSide SideOf(const PlaneSplitResult& split, unsigned char side, const std::vector<vtkIdType>& sourceOfInput)
-{
-  SplitSide part;
-  for (std::size_t t = 0; t < split.Triangles.size(); ++t)
-  {
-    if (split.Side[t] == side)
-    {
-      part.Triangles.push_back(split.Triangles[t]);
-      part.Source.push_back(sourceOfInput.empty() ? split.SourceTriangle[t] : sourceOfInput[split.SourceTriangle[t]]);
-    }
-  }
-  return part;
-}
-
-// The contour ordered as the part's triangles run along it: the part uses
-// the directed edges loop[k] -> loop[k + 1], as at an opening.
-std::vector<vtkIdType> OrientedLike(const std::vector<vtkIdType>& loop, const std::vector<Triangle>& part)
-{
-  const vtkIdType a = loop[0], b = loop[1];
-  for (const Triangle& tri : part)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      if (tri[k] == b && tri[(k + 1) % 3] == a)
-      {
-        return std::vector<vtkIdType>(loop.rbegin(), loop.rend());
-      }
-      if (tri[k] == a && tri[(k + 1) % 3] == b)
-      {
-        return loop;
-      }
-    }
-  }
-  return loop;
-}
-
 Point3 Centroid(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
 {
   Point3 center = Point3::Zero();
@@ -126,17 +81,6 @@ Point3 Centroid(const std::vector<Point3>& points, const std::vector<vtkIdType>&
     center += points[v];
   }
   return center / static_cast<double>(loop.size());
-}
-
-double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
-{
-  const Point3 center = Centroid(points, loop);
-  double radius = 0.0;
-  for (vtkIdType v : loop)
-  {
-    radius += (points[v] - center).norm();
-  }
-  return radius / static_cast<double>(loop.size());
 }
 
 // Whether an edge of the closed loop `contour` crosses or touches the
@@ -166,64 +110,6 @@ bool ContourCrossesSection(const std::vector<Point3>& points, const std::vector<
     }
   }
   return false;
-}
-
-// Boundary edges of a set of triangles: edges that occur once.
-std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
-{
-  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
-  edges.reserve(3 * triangles.size());
-  for (const Triangle& tri : triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType a = tri[k], b = tri[(k + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  std::size_t boundary = 0;
-  for (std::size_t k = 0; k < edges.size();)
-  {
-    std::size_t same = k + 1;
-    while (same < edges.size() && edges[same] == edges[k])
-    {
-      ++same;
-    }
-    boundary += same - k == 1;
-    k = same;
-  }
-  return boundary;
-}
-
-// Intersecting pairs among the triangles `chosen` picks (by index): where
-// a transition folds the wall, or the device cuts through a transition.
-// The untouched wall is the input's.
-template <typename Chosen>
-vtkIdType CountIntersections(const TubularStentResult& result, Chosen chosen)
-{
-  TriangleSurface subset;
-  std::vector<vtkIdType> local(result.Points.size(), -1);
-  for (std::size_t t = 0; t < result.Triangles.size(); ++t)
-  {
-    const Triangle& tri = result.Triangles[t];
-    if (!chosen(t))
-    {
-      continue;
-    }
-    Triangle ids;
-    for (int k = 0; k < 3; ++k)
-    {
-      if (local[tri[k]] < 0)
-      {
-        local[tri[k]] = static_cast<vtkIdType>(subset.Points.size());
-        subset.Points.push_back(result.Points[tri[k]]);
-      }
-      ids[k] = local[tri[k]];
-    }
-    subset.Triangles.push_back(ids);
-  }
-  return CountSelfIntersections(subset);
 }
 
 // How far the contour's vertices are from the circle of their mean radius
@@ -300,19 +186,140 @@ double TurnBetween(const std::vector<Point3>& points, const std::vector<double>&
   return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
 }
 
-// The transition on one side when TransitionLength is 0: one vessel
-// diameter (twice the cut contour's mean radius), or, where that does not
-// fit in the `room` along the centerline between the cut and the next
-// opening or branch, the room less a radius to spare (less half the room,
-// where that is less than a radius). The second plane of a transition
-// tilts to the least section area, by up to 20 degrees, and must cross the
-// vessel as one loop: right at an opening or branch it does not.
+} // namespace
+
+SplitSide SideOf(const PlaneSplitResult& split, unsigned char side, const std::vector<vtkIdType>& sourceOfInput)
+{
+  SplitSide part;
+  for (std::size_t t = 0; t < split.Triangles.size(); ++t)
+  {
+    if (split.Side[t] == side)
+    {
+      part.Triangles.push_back(split.Triangles[t]);
+      part.Source.push_back(sourceOfInput.empty() ? split.SourceTriangle[t] : sourceOfInput[split.SourceTriangle[t]]);
+    }
+  }
+  return part;
+}
+
+std::vector<vtkIdType> OrientedLike(const std::vector<vtkIdType>& loop, const std::vector<Triangle>& part)
+{
+  const vtkIdType a = loop[0], b = loop[1];
+  for (const Triangle& tri : part)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (tri[k] == b && tri[(k + 1) % 3] == a)
+      {
+        return std::vector<vtkIdType>(loop.rbegin(), loop.rend());
+      }
+      if (tri[k] == a && tri[(k + 1) % 3] == b)
+      {
+        return loop;
+      }
+    }
+  }
+  return loop;
+}
+
+double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+{
+  const Point3 center = Centroid(points, loop);
+  double radius = 0.0;
+  for (vtkIdType v : loop)
+  {
+    radius += (points[v] - center).norm();
+  }
+  return radius / static_cast<double>(loop.size());
+}
+
+std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
+{
+  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
+  edges.reserve(3 * triangles.size());
+  for (const Triangle& tri : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = tri[k], b = tri[(k + 1) % 3];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::size_t boundary = 0;
+  for (std::size_t k = 0; k < edges.size();)
+  {
+    std::size_t same = k + 1;
+    while (same < edges.size() && edges[same] == edges[k])
+    {
+      ++same;
+    }
+    boundary += same - k == 1;
+    k = same;
+  }
+  return boundary;
+}
+
+vtkIdType CountIntersectionsAmong(const TriangleSurface& surface, const std::function<bool(std::size_t)>& chosen)
+{
+  TriangleSurface subset;
+  std::vector<vtkIdType> local(surface.Points.size(), -1);
+  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+  {
+    const Triangle& tri = surface.Triangles[t];
+    if (!chosen(t))
+    {
+      continue;
+    }
+    Triangle ids;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (local[tri[k]] < 0)
+      {
+        local[tri[k]] = static_cast<vtkIdType>(subset.Points.size());
+        subset.Points.push_back(surface.Points[tri[k]]);
+      }
+      ids[k] = local[tri[k]];
+    }
+    subset.Triangles.push_back(ids);
+  }
+  return CountSelfIntersections(subset);
+}
+
+// The second plane of a transition tilts to the least section area, by up
+// to 20 degrees, and must cross the vessel as one loop: right at an opening
+// or branch it does not; hence the radius to spare.
 double DefaultTransitionLength(double radius, double room)
 {
   return std::min(2.0 * radius, room - std::min(radius, 0.5 * room));
 }
 
-} // namespace
+PlaneSplitParameters SquareCut(const std::vector<Point3>& path, const PolylineLocation& at, double radius)
+{
+  PlaneSplitParameters cut;
+  cut.Origin = at.Point;
+  cut.Normal = TangentAt(path, at);
+  cut.RadiusHint = radius;
+  // A device's ends are square to its axis, and its axis is the
+  // centerline: the cuts are square to the centerline. (The least-area
+  // plane leans into a narrowing, and the tube would have to bend to meet
+  // a leaning cut square.)
+  cut.OptimizeNormal = false;
+  return cut;
+}
+
+TransitionResult MorphDeviceEnd(std::vector<Point3>& points, const SplitSide& part, const std::vector<vtkIdType>& contour,
+  const DeviceEndParameters& end)
+{
+  TransitionParameters morph;
+  morph.Radius = end.Radius;
+  morph.Contour = contour;
+  morph.Centerline = end.IntoPart;
+  morph.TransitionLength = end.TransitionLength > 0.0 ? end.TransitionLength
+                                                      : DefaultTransitionLength(MeanRadius(points, contour), end.Room);
+  morph.PointsBeforeCut = end.PointsBeforeCut;
+  return MorphTransition(points, part.Triangles, morph);
+}
 
 TubularStentResult PlaceTubularStent(
   const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters,
@@ -365,15 +372,7 @@ TubularStentResult PlaceTubularStent(
   const double roomDownstream = *atDistal - distal.Abscissa;
 
   // Two cuts: upstream part | diseased segment | downstream part.
-  PlaneSplitParameters cut;
-  cut.Origin = proximal.Point;
-  cut.Normal = TangentAt(path.Points, proximal);
-  cut.RadiusHint = radiusAtProximal;
-  // A device's ends are square to its axis, and its axis is the
-  // centerline: the cuts are square to the centerline. (The least-area
-  // plane leans into a narrowing, and the tube would have to bend to meet
-  // a leaning cut square.)
-  cut.OptimizeNormal = false;
+  PlaneSplitParameters cut = SquareCut(path.Points, proximal, radiusAtProximal);
   const PlaneSplitResult first = SplitByPlane(surface, cut);
   if (!first.Error.empty())
   {
@@ -385,9 +384,7 @@ TubularStentResult PlaceTubularStent(
   TriangleSurface rest;
   rest.Points = first.Points;
   rest.Triangles = restSide.Triangles;
-  cut.Origin = distal.Point;
-  cut.Normal = TangentAt(path.Points, distal);
-  cut.RadiusHint = radiusAtDistal;
+  cut = SquareCut(path.Points, distal, radiusAtDistal);
   const PlaneSplitResult second = SplitByPlane(rest, cut);
   if (!second.Error.empty())
   {
@@ -433,25 +430,20 @@ TubularStentResult PlaceTubularStent(
   }
 
   // Morph both sides, each into its own part, away from the gap.
-  TransitionParameters morph;
-  morph.Radius = parameters.StentRadius;
-  morph.Contour = first.Contour;
-  morph.Centerline = PathFrom(path.Points, proximal.Abscissa, false);
-  morph.TransitionLength = parameters.TransitionLength > 0.0
-    ? parameters.TransitionLength
-    : DefaultTransitionLength(proximalContourRadius, roomUpstream);
-  morph.PointsBeforeCut = &surface.Points;
-  const TransitionResult upstreamMorph = MorphTransition(points, upstream.Triangles, morph);
+  DeviceEndParameters end;
+  end.Radius = parameters.StentRadius;
+  end.TransitionLength = parameters.TransitionLength;
+  end.PointsBeforeCut = &surface.Points;
+  end.IntoPart = PathFrom(path.Points, proximal.Abscissa, false);
+  end.Room = roomUpstream;
+  const TransitionResult upstreamMorph = MorphDeviceEnd(points, upstream, first.Contour, end);
   if (!upstreamMorph.Error.empty())
   {
     return Failure("Upstream of the stent: " + upstreamMorph.Error);
   }
-  morph.Contour = second.Contour;
-  morph.Centerline = PathFrom(path.Points, distal.Abscissa, true);
-  morph.TransitionLength = parameters.TransitionLength > 0.0
-    ? parameters.TransitionLength
-    : DefaultTransitionLength(distalContourRadius, roomDownstream);
-  const TransitionResult downstreamMorph = MorphTransition(points, downstream.Triangles, morph);
+  end.IntoPart = PathFrom(path.Points, distal.Abscissa, true);
+  end.Room = roomDownstream;
+  const TransitionResult downstreamMorph = MorphDeviceEnd(points, downstream, second.Contour, end);
   if (!downstreamMorph.Error.empty())
   {
     return Failure("Downstream of the stent: " + downstreamMorph.Error);
@@ -522,14 +514,14 @@ TubularStentResult PlaceTubularStent(
   auto roomWhenShortened = [&](double radius, double room) {
     return parameters.TransitionLength > 0.0 || DefaultTransitionLength(radius, room) >= 2.0 * radius ? 0.0 : room;
   };
-  if (CountIntersections(result, [&](std::size_t t) { return t < upstreamCount && result.Region[t] == transition; }) > 0)
+  if (CountIntersectionsAmong(result, [&](std::size_t t) { return t < upstreamCount && result.Region[t] == transition; }) > 0)
   {
     const SideMeasures side{ "upstream", "ProximalPoint", proximalContourRadius, proximalOutOfRound,
       TurnBetween(path.Points, arc, proximal.Abscissa - upstreamMorph.TransitionLength, proximal.Abscissa),
       roomWhenShortened(proximalContourRadius, roomUpstream) };
     return Failure(FoldSentence(side, upstreamMorph));
   }
-  if (CountIntersections(result, [&](std::size_t t) {
+  if (CountIntersectionsAmong(result, [&](std::size_t t) {
         return t >= upstreamCount && t < partCount && result.Region[t] == transition;
       }) > 0)
   {
@@ -538,7 +530,7 @@ TubularStentResult PlaceTubularStent(
       roomWhenShortened(distalContourRadius, roomDownstream) };
     return Failure(FoldSentence(side, downstreamMorph));
   }
-  if (CountIntersections(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) > 0)
+  if (CountIntersectionsAmong(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) > 0)
   {
     return Failure("The device cuts through a transition (the vessel bends or narrows too sharply between the "
                    "points for a straight-ended tube); move ProximalPoint and DistalPoint further apart, or onto a "

@@ -7,6 +7,8 @@
 
 #include "VirtualInterventionFiltersModule.h"
 #include "viCenterlineGeometry.h"
+#include "viPlaneSplit.h"
+#include "viTransitionMorph.h"
 #include "viTriangleSurface.h"
 
 #include <functional>
@@ -52,6 +54,65 @@ struct TubularStentResult : TriangleSurface
 VIRTUALINTERVENTIONFILTERS_EXPORT TubularStentResult PlaceTubularStent(const TriangleSurface& surface,
   const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters,
   const ProgressCallback& progress = {});
+
+// The pieces of a device's ends, shared by the tubular stent and the
+// bifurcated stent graft (viBifurcatedStentGraft): each end is a cut
+// square to the centerline, the part beyond it, and its contour morphed
+// into a circle over a transition.
+
+// The triangles of one side of a split, in the split's index space, with
+// the input triangle each came from (through `sourceOfInput` when the split
+// itself cut a part of an earlier split).
+struct SplitSide
+{
+  std::vector<Triangle> Triangles;
+  std::vector<vtkIdType> Source;
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT SplitSide SideOf(
+  const PlaneSplitResult& split, unsigned char side, const std::vector<vtkIdType>& sourceOfInput);
+
+// The split at `at` on `path`, square to it (a device's ends are square to
+// its axis, the centerline); `radius` is the vessel's there.
+VIRTUALINTERVENTIONFILTERS_EXPORT PlaneSplitParameters SquareCut(
+  const std::vector<Point3>& path, const PolylineLocation& at, double radius);
+
+// The contour ordered as the part's triangles run along it: the part uses
+// the directed edges loop[k] -> loop[k + 1], as at an opening.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<vtkIdType> OrientedLike(
+  const std::vector<vtkIdType>& loop, const std::vector<Triangle>& part);
+
+// The loop's mean distance from its centroid.
+VIRTUALINTERVENTIONFILTERS_EXPORT double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop);
+
+// Edges that occur once among the triangles.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles);
+
+// Intersecting pairs among the triangles of `surface` that `chosen` picks
+// (by index): where a transition folds the wall, or the device cuts
+// through a transition.
+VIRTUALINTERVENTIONFILTERS_EXPORT vtkIdType CountIntersectionsAmong(
+  const TriangleSurface& surface, const std::function<bool(std::size_t)>& chosen);
+
+// An end's transition when TransitionLength is 0: one vessel diameter (twice
+// the cut contour's mean radius `radius`), or, where that does not fit in
+// the `room` along the centerline between the cut and the next opening or
+// branch, the room less a radius to spare (less half the room, where that
+// is less than a radius).
+VIRTUALINTERVENTIONFILTERS_EXPORT double DefaultTransitionLength(double radius, double room);
+
+struct DeviceEndParameters
+{
+  std::vector<Point3> IntoPart; // the centerline from the cut into the part
+  double Radius = 0.0;           // <= 0: the contour's
+  double TransitionLength = 0.0; // <= 0: DefaultTransitionLength in Room
+  double Room = 0.0;
+  const std::vector<Point3>* PointsBeforeCut = nullptr; // see TransitionParameters
+};
+
+// The part's cut contour made circular and blended into the part
+// (MorphTransition), moving `points`.
+VIRTUALINTERVENTIONFILTERS_EXPORT TransitionResult MorphDeviceEnd(std::vector<Point3>& points, const SplitSide& part,
+  const std::vector<vtkIdType>& contour, const DeviceEndParameters& end);
 
 } // namespace vi
 

@@ -72,8 +72,8 @@ vi_add_tests(Cutting
   REAL_DATA "*Real*")
 vi_add_tests(Devices
   SOURCES Devices/StentChecks.cxx Devices/TestVirtualStent.cxx Devices/TestStentDefaults.cxx
-          Devices/TestStentPlacementSearch.cxx
-  SLOW "*StentOfPhantom*:*OpensTheCoarctation*:*StentPlacementSearch*"
+          Devices/TestStentPlacementSearch.cxx Devices/TestVirtualBifurcatedStentGraft.cxx
+  SLOW "*StentOfPhantom*:*OpensTheCoarctation*:*StentPlacementSearch*:*BifurcatedStentGraftOfPhantom*Capped*"
   REAL_DATA "*Real*")
 vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx

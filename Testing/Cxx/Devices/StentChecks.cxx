@@ -38,8 +38,8 @@ double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& 
   return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
 }
 
-// TetGen meshes the surface, closed at each opening (a flat polygon facet,
-// which TetGen triangulates itself, or a fan), without complaint.
+} // namespace
+
 bool TetGenMeshes(vtkPolyData* surface, const std::string& name)
 {
   vtkNew<vtkPolyData> closed;
@@ -72,12 +72,12 @@ bool TetGenMeshes(vtkPolyData* surface, const std::string& name)
   writer->SetFileName(file.c_str());
   writer->SetFileTypeToASCII();
   writer->Write();
-  const std::string command = "tetgen -pq1.414 -Q " + file + " > " + (directory / "log.txt").string() + " 2>&1";
+  // A time limit: TetGen's refinement runs without end on some surfaces.
+  const std::string command = "timeout 300 tetgen -pq1.414 -Q " + file + " > " + (directory / "log.txt").string() + " 2>&1";
   const int status = std::system(command.c_str());
   return status == 0 && std::filesystem::exists(directory / "surface.1.ele");
 }
 
-} // namespace
 
 vi::TubularStentResult PlaceStent(const StentCase& c)
 {

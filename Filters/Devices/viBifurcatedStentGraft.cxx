@@ -1,0 +1,496 @@
+#include "viBifurcatedStentGraft.h"
+
+#include "viConventions.h"
+#include "viDefaultLocations.h"
+#include "viPlaneSplit.h"
+#include "viTransitionMorph.h"
+#include "viTubularStent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vi
+{
+namespace
+{
+
+// Bisection's widest angle between the limbs (viBisectBifurcation refuses
+// more); checked here first, on the centerline, before anything is cut.
+constexpr double MaximumLimbAngle = 75.0 * Pi / 180.0;
+
+BifurcatedStentGraftResult Failure(const std::string& error)
+{
+  BifurcatedStentGraftResult result;
+  result.Error = error;
+  return result;
+}
+
+// The abscissa along `along` where it leaves `other` by more than its
+// radius there (a hundredth of its length without radii): where the two
+// paths part. The path's length when they never do.
+double PartingAbscissa(const CenterlinePath& along, const CenterlinePath& other)
+{
+  const std::vector<double> arc = ArcLengths(along.Points);
+  for (std::size_t k = 0; k < along.Points.size(); ++k)
+  {
+    const double reach = along.Radii.size() == along.Points.size() && along.Radii[k] > 0.0 ? along.Radii[k]
+                                                                                            : 0.01 * arc.back();
+    if (ClosestPointOnPolyline(other.Points, along.Points[k]).Distance > reach)
+    {
+      return arc[k];
+    }
+  }
+  return arc.back();
+}
+
+// A point projected onto a path, and whether it lies within two vessel
+// radii of it.
+struct OnPath
+{
+  PolylineLocation Location;
+  double Radius = 0.0;
+  bool Near = false;
+};
+
+OnPath Project(const CenterlinePath& path, const Point3& point)
+{
+  OnPath on;
+  on.Location = ClosestPointOnPolyline(path.Points, point);
+  on.Radius = InterpolateAt(path.Radii, on.Location);
+  on.Near = on.Location.Distance <= 2.0 * on.Radius;
+  return on;
+}
+
+// The two paths that lead through the bifurcation to the children: a to
+// DistalPoint1's, b to DistalPoint2's.
+struct ChildPaths
+{
+  int A = -1, B = -1;
+  double PartingA = 0.0, PartingB = 0.0; // where each leaves the other
+};
+
+std::string FarFromEveryPath(const char* name)
+{
+  return std::string(name) + " is more than two vessel radii from every centerline path; place it in the vessel.";
+}
+
+ChildPaths ChoosePaths(const std::vector<CenterlinePath>& paths, const BifurcatedStentGraftParameters& parameters,
+  std::string& error)
+{
+  ChildPaths best;
+  double bestDistance = 1e300;
+  bool near1 = false, near2 = false;
+  for (std::size_t a = 0; a < paths.size(); ++a)
+  {
+    for (std::size_t b = 0; b < paths.size(); ++b)
+    {
+      if (a == b || paths[a].Points.size() < 2 || paths[b].Points.size() < 2)
+      {
+        continue;
+      }
+      const OnPath d1 = Project(paths[a], parameters.DistalPoint1);
+      const OnPath d2 = Project(paths[b], parameters.DistalPoint2);
+      near1 = near1 || d1.Near;
+      near2 = near2 || d2.Near;
+      const double partingA = PartingAbscissa(paths[a], paths[b]);
+      const double partingB = PartingAbscissa(paths[b], paths[a]);
+      // Each distal point on its own child: past the parting, and not on
+      // the other path as well.
+      const bool apart = d1.Near && d2.Near && d1.Location.Abscissa > partingA && d2.Location.Abscissa > partingB &&
+        !Project(paths[b], parameters.DistalPoint1).Near && !Project(paths[a], parameters.DistalPoint2).Near;
+      if (apart && d1.Location.Distance + d2.Location.Distance < bestDistance)
+      {
+        bestDistance = d1.Location.Distance + d2.Location.Distance;
+        best = { static_cast<int>(a), static_cast<int>(b), partingA, partingB };
+      }
+    }
+  }
+  if (best.A < 0)
+  {
+    error = !near1 ? FarFromEveryPath("DistalPoint1")
+      : !near2
+      ? FarFromEveryPath("DistalPoint2")
+      : "DistalPoint1 and DistalPoint2 are not on two different children past a bifurcation (both on the same child, "
+        "or one on the parent); move one of them into the other child vessel.";
+  }
+  return best;
+}
+
+// The breaks along `path` (BranchAbscissas) strictly between two
+// abscissas, other than the parting at `parting` (within `tolerance`).
+bool OtherBranchBetween(const std::vector<double>& breaks, double from, double to, double parting, double tolerance)
+{
+  for (double s : breaks)
+  {
+    if (s > from && s < to && std::abs(s - parting) > tolerance)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The room for a transition beyond `at` along a path with these breaks,
+// away from the device (`forward`: downstream).
+double RoomBeyond(const std::vector<double>& breaks, double at, bool forward)
+{
+  if (forward)
+  {
+    const auto next = std::upper_bound(breaks.begin(), breaks.end(), at);
+    return next == breaks.end() ? 0.0 : *next - at;
+  }
+  const auto next = std::lower_bound(breaks.begin(), breaks.end(), at);
+  return next == breaks.begin() ? 0.0 : at - *(next - 1);
+}
+
+// The device centerline (section 6.2, step 4), as two paths from the
+// parent's circle's centre `top` to each child's `ends[i]`: the computed
+// centerline down the parent to the device's branch point, and from there
+// straight to each child's centre, so that the limbs part at the septum at
+// the small angle between those lines. The branch point lies at `position`
+// of each path's length (as bisection places the septum); where that falls
+// below the bifurcation the computed paths part by themselves and are
+// taken as they are.
+std::array<std::vector<Point3>, 2> DeviceCenterline(const CenterlinePath& pathA, const CenterlinePath& pathB,
+  const ChildPaths& chosen, const Point3& top, const std::array<Point3, 2>& ends, double position)
+{
+  const std::array<const CenterlinePath*, 2> paths{ &pathA, &pathB };
+  const std::array<double, 2> partings{ chosen.PartingA, chosen.PartingB };
+  std::array<double, 2> from{}, to{};
+  for (int i = 0; i < 2; ++i)
+  {
+    from[i] = ClosestPointOnPolyline(paths[i]->Points, top).Abscissa;
+    to[i] = ClosestPointOnPolyline(paths[i]->Points, ends[i]).Abscissa;
+  }
+  const std::vector<double> arc = ArcLengths(pathA.Points);
+  auto branchAt = [&](double s) { return LocateAbscissa(pathA.Points, arc, from[0] + s).Point; };
+  // The fraction of the Y's mean path length that a branch point `s` down
+  // the parent leaves above it; it grows with s.
+  auto fraction = [&](double s) {
+    const Point3 branch = branchAt(s);
+    return s / (s + 0.5 * ((ends[0] - branch).norm() + (ends[1] - branch).norm()));
+  };
+  const double trunk = std::max(0.0, std::min(partings[0] - from[0], partings[1] - from[1]));
+  if (trunk <= 0.0 || fraction(trunk) <= position)
+  {
+    return { PathBetween(pathA.Points, from[0], to[0]), PathBetween(pathB.Points, from[1], to[1]) };
+  }
+  double low = 0.0, high = trunk;
+  for (int iteration = 0; iteration < 60; ++iteration)
+  {
+    const double s = 0.5 * (low + high);
+    (fraction(s) < position ? low : high) = s;
+  }
+  const double branch = 0.5 * (low + high);
+  std::array<std::vector<Point3>, 2> device;
+  for (int i = 0; i < 2; ++i)
+  {
+    device[i] = PathBetween(pathA.Points, from[0], from[0] + branch);
+    // The straight limb sampled like the centerline, for bisection's
+    // smoothing.
+    const Point3 start = device[i].back();
+    const double spacing = arc.back() / static_cast<double>(std::max<std::size_t>(pathA.Points.size() - 1, 1));
+    const int steps = std::max(2, static_cast<int>(std::ceil((ends[i] - start).norm() / spacing)));
+    for (int k = 1; k <= steps; ++k)
+    {
+      device[i].push_back(start + (static_cast<double>(k) / steps) * (ends[i] - start));
+    }
+  }
+  return device;
+}
+
+Point3 Centroid(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+{
+  Point3 center = Point3::Zero();
+  for (vtkIdType v : loop)
+  {
+    center += points[v];
+  }
+  return center / static_cast<double>(loop.size());
+}
+
+} // namespace
+
+BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surface,
+  const std::vector<CenterlinePath>& centerlinesAsGiven, const BifurcatedStentGraftParameters& parameters,
+  const ProgressCallback& progressReport)
+{
+  auto progress = [&](double value) { ReportProgress(progressReport, value); };
+  if (!parameters.ProximalPoint.allFinite() || !parameters.DistalPoint1.allFinite() ||
+    !parameters.DistalPoint2.allFinite() || !std::isfinite(parameters.MainRadius) ||
+    !std::isfinite(parameters.LimbRadius1) || !std::isfinite(parameters.LimbRadius2) ||
+    !std::isfinite(parameters.TransitionLength) || !std::isfinite(parameters.BisectionPosition))
+  {
+    return Failure("ProximalPoint, DistalPoint1, DistalPoint2, the radii, TransitionLength and BisectionPosition must "
+                   "be finite.");
+  }
+  if (!(parameters.BisectionPosition > 0.0 && parameters.BisectionPosition < 1.0))
+  {
+    return Failure("BisectionPosition must lie between 0 and 1 (a fraction of the way from the parent's cut to the "
+                   "children's); set it inside that range.");
+  }
+  // Paths from the inlet: where two share their first points. (A
+  // centerline may come outlet first.)
+  std::vector<CenterlinePath> centerlines = centerlinesAsGiven;
+  if (centerlines.size() >= 2 && centerlines[0].Points.size() >= 2 && centerlines[1].Points.size() >= 2 &&
+    (centerlines[0].Points.front() - centerlines[1].Points.front()).norm() >
+      (centerlines[0].Points.back() - centerlines[1].Points.back()).norm())
+  {
+    for (CenterlinePath& path : centerlines)
+    {
+      std::reverse(path.Points.begin(), path.Points.end());
+      std::reverse(path.Radii.begin(), path.Radii.end());
+    }
+  }
+  std::string error;
+  const ChildPaths chosen = ChoosePaths(centerlines, parameters, error);
+  if (chosen.A < 0)
+  {
+    return Failure(error);
+  }
+  const CenterlinePath& pathA = centerlines[chosen.A];
+  const CenterlinePath& pathB = centerlines[chosen.B];
+  const OnPath proximal = Project(pathA, parameters.ProximalPoint);
+  const OnPath distal1 = Project(pathA, parameters.DistalPoint1);
+  const OnPath distal2 = Project(pathB, parameters.DistalPoint2);
+  if (!proximal.Near)
+  {
+    return Failure(FarFromEveryPath("ProximalPoint"));
+  }
+  // The parent's cut and its transition's plane must stay clear of the
+  // crotch: a radius above the parting.
+  if (proximal.Location.Abscissa > chosen.PartingA - proximal.Radius)
+  {
+    std::ostringstream message;
+    message << "ProximalPoint lies below the bifurcation (" << proximal.Location.Abscissa - chosen.PartingA
+            << " past where the children part, along the centerline); move it up the parent vessel, at least "
+            << proximal.Radius << " above the bifurcation.";
+    return Failure(message.str());
+  }
+  const Point3 limb1 = TangentAt(pathA.Points, distal1.Location);
+  const Point3 limb2 = TangentAt(pathB.Points, distal2.Location);
+  const double limbAngle = std::acos(std::clamp(limb1.dot(limb2), -1.0, 1.0));
+  if (limbAngle > MaximumLimbAngle)
+  {
+    std::ostringstream message;
+    message << "The children run " << limbAngle * 180.0 / Pi << " degrees apart at DistalPoint1 and DistalPoint2, "
+            << "wider than bisection allows (" << MaximumLimbAngle * 180.0 / Pi
+            << "): move DistalPoint1 and DistalPoint2 to where the children run closer together, or treat this "
+               "bifurcation as the side-branch case of section 7 (vtkVirtualSideBranchStent, joining the branch with "
+               "vtkJoinBranch).";
+    return Failure(message.str());
+  }
+  const std::vector<double> breaksA = BranchAbscissas(centerlines, static_cast<std::size_t>(chosen.A));
+  const std::vector<double> breaksB = BranchAbscissas(centerlines, static_cast<std::size_t>(chosen.B));
+  if (OtherBranchBetween(breaksA, proximal.Location.Abscissa, distal1.Location.Abscissa, chosen.PartingA,
+        proximal.Radius) ||
+    OtherBranchBetween(breaksB, proximal.Location.Abscissa, distal2.Location.Abscissa, chosen.PartingB,
+      proximal.Radius))
+  {
+    return Failure("Another branch leaves between ProximalPoint and the distal points; the graft would close it: "
+                   "move ProximalPoint below it, or DistalPoint1 and DistalPoint2 above it.");
+  }
+
+  // Three cuts: the parent's part above, then each child's part below; what
+  // is left between them is the diseased part.
+  const PlaneSplitResult first = SplitByPlane(surface, SquareCut(pathA.Points, proximal.Location, proximal.Radius));
+  if (!first.Error.empty())
+  {
+    return Failure("At ProximalPoint: " + first.Error);
+  }
+  const SplitSide upstream = SideOf(first, 0, {});
+  const SplitSide afterFirst = SideOf(first, 1, {});
+  TriangleSurface rest;
+  rest.Points = first.Points;
+  rest.Triangles = afterFirst.Triangles;
+  const PlaneSplitResult second = SplitByPlane(rest, SquareCut(pathA.Points, distal1.Location, distal1.Radius));
+  if (!second.Error.empty())
+  {
+    return Failure("At DistalPoint1: " + second.Error);
+  }
+  progress(0.2);
+  const SplitSide child1 = SideOf(second, 1, afterFirst.Source);
+  const SplitSide afterSecond = SideOf(second, 0, afterFirst.Source);
+  rest.Points = second.Points;
+  rest.Triangles = afterSecond.Triangles;
+  const PlaneSplitResult third = SplitByPlane(rest, SquareCut(pathB.Points, distal2.Location, distal2.Radius));
+  if (!third.Error.empty())
+  {
+    return Failure("At DistalPoint2: " + third.Error);
+  }
+  progress(0.4);
+  const SplitSide child2 = SideOf(third, 1, afterSecond.Source);
+  const SplitSide diseased = SideOf(third, 0, afterSecond.Source);
+  // The diseased part touches none of the surface's openings: its only
+  // boundary is the three cuts.
+  if (diseased.Triangles.empty() ||
+    CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size() + third.Contour.size())
+  {
+    return Failure("The part between ProximalPoint, DistalPoint1 and DistalPoint2 has another opening (a side branch, "
+                   "or an end of the vessel); move the points closer to the bifurcation, onto the stretches next to "
+                   "it.");
+  }
+
+  BifurcatedStentGraftResult result;
+  static_cast<TriangleSurface&>(result).Points = third.Points;
+  result.Inserted = first.Inserted;
+  result.Inserted.insert(result.Inserted.end(), second.Inserted.begin(), second.Inserted.end());
+  result.Inserted.insert(result.Inserted.end(), third.Inserted.begin(), third.Inserted.end());
+  std::vector<Point3>& points = result.Points;
+
+  // Radii: given, or the contours'. Limbs as wide as their cuts are apart
+  // would overlap at once.
+  const std::array<const std::vector<vtkIdType>*, 3> contours{ &first.Contour, &second.Contour, &third.Contour };
+  const double limbRadius1 = parameters.LimbRadius1 > 0.0 ? parameters.LimbRadius1 : MeanRadius(points, second.Contour);
+  const double limbRadius2 = parameters.LimbRadius2 > 0.0 ? parameters.LimbRadius2 : MeanRadius(points, third.Contour);
+  const double childGap = (Centroid(points, second.Contour) - Centroid(points, third.Contour)).norm();
+  if (limbRadius1 + limbRadius2 >= childGap)
+  {
+    std::ostringstream message;
+    message << "LimbRadius1 and LimbRadius2 (" << limbRadius1 << " and " << limbRadius2
+            << ") would make the limbs overlap: the children's cuts are only " << childGap
+            << " apart; make them smaller.";
+    return Failure(message.str());
+  }
+  const double given[3] = { parameters.MainRadius, parameters.LimbRadius1, parameters.LimbRadius2 };
+  const char* names[3] = { "MainRadius", "LimbRadius1", "LimbRadius2" };
+  for (int c = 0; c < 3; ++c)
+  {
+    const double contourRadius = MeanRadius(points, *contours[c]);
+    if (given[c] > 0.0 && (given[c] > 2.5 * contourRadius || given[c] < 0.25 * contourRadius))
+    {
+      std::ostringstream message;
+      message << names[c] << " " << given[c] << " is far from the vessel's radius " << contourRadius
+              << " at its cut; give a radius near it, or 0 to keep it.";
+      return Failure(message.str());
+    }
+  }
+
+  // The three ends, each morphed into its own part, away from the gap.
+  const std::array<const SplitSide*, 3> parts{ &upstream, &child1, &child2 };
+  const char* where[3] = { "At ProximalPoint: ", "At DistalPoint1: ", "At DistalPoint2: " };
+  std::array<DeviceEndParameters, 3> ends;
+  ends[0].IntoPart = PathFrom(pathA.Points, proximal.Location.Abscissa, false);
+  ends[0].Room = RoomBeyond(breaksA, proximal.Location.Abscissa, false);
+  ends[1].IntoPart = PathFrom(pathA.Points, distal1.Location.Abscissa, true);
+  ends[1].Room = RoomBeyond(breaksA, distal1.Location.Abscissa, true);
+  ends[2].IntoPart = PathFrom(pathB.Points, distal2.Location.Abscissa, true);
+  ends[2].Room = RoomBeyond(breaksB, distal2.Location.Abscissa, true);
+  std::array<TransitionResult, 3> morphs;
+  for (int c = 0; c < 3; ++c)
+  {
+    ends[c].Radius = given[c];
+    ends[c].TransitionLength = parameters.TransitionLength;
+    ends[c].PointsBeforeCut = &surface.Points;
+    morphs[c] = MorphDeviceEnd(points, *parts[c], *contours[c], ends[c]);
+    if (!morphs[c].Error.empty())
+    {
+      return Failure(where[c] + morphs[c].Error);
+    }
+  }
+  progress(0.6);
+
+  BisectionParameters bisection;
+  bisection.Parent = OrientedLike(first.Contour, upstream.Triangles);
+  bisection.Children = { OrientedLike(second.Contour, child1.Triangles), OrientedLike(third.Contour, child2.Triangles) };
+  bisection.Paths = DeviceCenterline(pathA, pathB, chosen, morphs[0].FirstCenter,
+    { morphs[1].FirstCenter, morphs[2].FirstCenter }, parameters.BisectionPosition);
+  bisection.BisectionPosition = parameters.BisectionPosition;
+  bisection.MainRadius = morphs[0].Radius;
+  bisection.LimbRadii = { morphs[1].Radius, morphs[2].Radius };
+  result.Device = BuildBisection(result, bisection);
+  if (!result.Device.Error.empty())
+  {
+    return Failure(result.Device.Error);
+  }
+  progress(0.8);
+
+  // One surface: the three parts, then the device.
+  std::vector<char> moved(points.size(), 0);
+  for (const TransitionResult& morph : morphs)
+  {
+    for (vtkIdType v : morph.Moved)
+    {
+      moved[v] = 1;
+    }
+  }
+  // Bisection spaces the contours' vertices evenly along them.
+  for (const std::vector<vtkIdType>* contour : contours)
+  {
+    for (vtkIdType v : *contour)
+    {
+      moved[v] = 1;
+    }
+  }
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(moved.size()); ++v)
+  {
+    if (moved[v])
+    {
+      result.TransitionPoints.push_back(v);
+    }
+  }
+  std::array<std::size_t, 3> partEnd{};
+  for (int c = 0; c < 3; ++c)
+  {
+    const SplitSide& part = *parts[c];
+    for (std::size_t t = 0; t < part.Triangles.size(); ++t)
+    {
+      const Triangle& tri = part.Triangles[t];
+      result.Triangles.push_back(tri);
+      result.SourceTriangle.push_back(part.Source[t]);
+      result.CellDataFrom.push_back(part.Source[t]);
+      result.Region.push_back(moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? RegionValue(Region::Transition)
+                                                                              : RegionValue(Region::Untouched));
+    }
+    partEnd[c] = result.Triangles.size();
+  }
+  // A device triangle takes the cell data of a wall triangle at the
+  // parent's cut.
+  const auto upstreamEnd = result.Region.begin() + static_cast<std::ptrdiff_t>(partEnd[0]);
+  const auto atCut = std::find(result.Region.begin(), upstreamEnd, RegionValue(Region::Transition));
+  const vtkIdType wallAtCut = atCut != upstreamEnd ? result.SourceTriangle[atCut - result.Region.begin()]
+                                                   : (upstream.Source.empty() ? -1 : upstream.Source[0]);
+  for (const Triangle& tri : result.Device.Triangles)
+  {
+    result.Triangles.push_back(tri);
+    result.SourceTriangle.push_back(-1);
+    result.CellDataFrom.push_back(wallAtCut);
+    result.Region.push_back(RegionValue(Region::Device));
+  }
+
+  // Each transition on its own, then all of them with the device.
+  const unsigned char transition = RegionValue(Region::Transition);
+  const char* points3[3] = { "ProximalPoint", "DistalPoint1", "DistalPoint2" };
+  for (int c = 0; c < 3; ++c)
+  {
+    const std::size_t from = c == 0 ? 0 : partEnd[c - 1], to = partEnd[c];
+    if (CountIntersectionsAmong(
+          result, [&](std::size_t t) { return t >= from && t < to && result.Region[t] == transition; }) > 0)
+    {
+      return Failure(std::string("The transition at ") + points3[c] + " folds the wall onto itself; lengthen "
+        "TransitionLength, or move " + points3[c] + " onto a rounder, straighter stretch of the vessel.");
+    }
+  }
+  if (CountIntersectionsAmong(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) >
+    0)
+  {
+    return Failure("The device cuts through a transition (the vessels bend or narrow too sharply next to the cuts); "
+                   "move ProximalPoint, DistalPoint1 and DistalPoint2 farther from the bifurcation, onto straighter "
+                   "stretches.");
+  }
+
+  result.DevicePaths = bisection.Paths;
+  result.MainRadius = morphs[0].Radius;
+  result.LimbRadii = { morphs[1].Radius, morphs[2].Radius };
+  for (int c = 0; c < 3; ++c)
+  {
+    result.CutPoints[c] = morphs[c].FirstCenter;
+    result.CutNormals[c] = -morphs[c].FirstNormal; // FirstNormal points into the part kept
+    result.TransitionLengths[c] = morphs[c].TransitionLength;
+  }
+  progress(1.0);
+  return result;
+}
+
+} // namespace vi

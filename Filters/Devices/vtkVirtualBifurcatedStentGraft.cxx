@@ -1,0 +1,153 @@
+#include "vtkVirtualBifurcatedStentGraft.h"
+
+#include "viBifurcatedStentGraft.h"
+#include "viCenterlineInput.h"
+#include "viDefaultLocations.h"
+#include "viFilterInput.h"
+
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+#include <array>
+#include <optional>
+
+vtkStandardNewMacro(vtkVirtualBifurcatedStentGraft);
+
+namespace
+{
+
+const char* const LandmarkNames[3] = { "ProximalPoint", "DistalPoint1", "DistalPoint2" };
+
+void Store(const vi::Point3& point, double target[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    target[k] = point[k];
+  }
+}
+
+vi::Point3 Read(const double point[3])
+{
+  return vi::Point3(point[0], point[1], point[2]);
+}
+
+// The three landmarks of the first source that has each; unset unless
+// all three are found.
+std::optional<std::array<vi::Point3, 3>> FindLandmarks(vtkPolyData* surface, vtkPolyData* line)
+{
+  std::array<vi::Point3, 3> points;
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::optional<vi::Point3> found = vi::FindLandmark({ surface, line }, LandmarkNames[k]);
+    if (!found)
+    {
+      return std::nullopt;
+    }
+    points[k] = *found;
+  }
+  return points;
+}
+
+} // namespace
+
+class vtkVirtualBifurcatedStentGraft::vtkInternals
+{
+public:
+  vi::CenterlineCache Centerlines;
+};
+
+vtkVirtualBifurcatedStentGraft::vtkVirtualBifurcatedStentGraft()
+  : vtkVesselEditAlgorithm(1)
+  , Internals(new vtkInternals)
+{
+}
+
+vtkVirtualBifurcatedStentGraft::~vtkVirtualBifurcatedStentGraft()
+{
+  delete this->Internals;
+}
+
+bool vtkVirtualBifurcatedStentGraft::PointsUnset() const
+{
+  return Read(this->ProximalPoint) == Read(this->DistalPoint1) && Read(this->DistalPoint1) == Read(this->DistalPoint2);
+}
+
+bool vtkVirtualBifurcatedStentGraft::UpdateDefaults(vtkPolyData* surface, vtkPolyData* line)
+{
+  if (!this->PointsUnset())
+  {
+    return false;
+  }
+  if (const auto landmarks = FindLandmarks(surface, line))
+  {
+    Store((*landmarks)[0], this->DefaultProximalPoint);
+    Store((*landmarks)[1], this->DefaultDistalPoint1);
+    Store((*landmarks)[2], this->DefaultDistalPoint2);
+  }
+  return true;
+}
+
+void vtkVirtualBifurcatedStentGraft::EditSurface(
+  vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
+{
+  vi::BifurcatedStentGraftParameters parameters;
+  parameters.ProximalPoint = Read(this->ProximalPoint);
+  parameters.DistalPoint1 = Read(this->DistalPoint1);
+  parameters.DistalPoint2 = Read(this->DistalPoint2);
+  if (this->PointsUnset())
+  {
+    const auto landmarks = FindLandmarks(triangles, centerline);
+    if (!landmarks)
+    {
+      vtkErrorMacro("ProximalPoint, DistalPoint1 and DistalPoint2 are unset (equal), and the input has no landmarks "
+                    "of those names; set them on the parent above the aneurysm and on each child below it.");
+      return;
+    }
+    parameters.ProximalPoint = (*landmarks)[0];
+    parameters.DistalPoint1 = (*landmarks)[1];
+    parameters.DistalPoint2 = (*landmarks)[2];
+    Store((*landmarks)[0], this->DefaultProximalPoint);
+    Store((*landmarks)[1], this->DefaultDistalPoint1);
+    Store((*landmarks)[2], this->DefaultDistalPoint2);
+  }
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(triangles);
+  const std::vector<vi::CenterlinePath> paths = this->Internals->Centerlines.PathsOrError(
+    this, vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0)), triangles, surface, centerline);
+  if (paths.empty())
+  {
+    return;
+  }
+  this->UpdateProgress(0.2);
+  parameters.MainRadius = this->MainRadius;
+  parameters.LimbRadius1 = this->LimbRadius1;
+  parameters.LimbRadius2 = this->LimbRadius2;
+  parameters.TransitionLength = this->TransitionLength;
+  parameters.BisectionPosition = this->BisectionPosition;
+  const vi::BifurcatedStentGraftResult graft = vi::PlaceBifurcatedStentGraft(surface, paths, parameters,
+    [this](double progress) { this->UpdateProgress(0.2 + 0.7 * progress); });
+  if (!graft.Error.empty())
+  {
+    vtkErrorMacro(<< graft.Error);
+    return;
+  }
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(vi::MakeEditedSurface(triangles, graft, graft.Region));
+  this->UpdateProgress(1.0);
+}
+
+void vtkVirtualBifurcatedStentGraft::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto print = [&](const char* name, const double p[3]) {
+    os << indent << name << ": " << p[0] << ", " << p[1] << ", " << p[2] << "\n";
+  };
+  print("ProximalPoint", this->ProximalPoint);
+  print("DistalPoint1", this->DistalPoint1);
+  print("DistalPoint2", this->DistalPoint2);
+  os << indent << "MainRadius: " << this->MainRadius << "\n";
+  os << indent << "LimbRadius1: " << this->LimbRadius1 << "\n";
+  os << indent << "LimbRadius2: " << this->LimbRadius2 << "\n";
+  os << indent << "TransitionLength: " << this->TransitionLength << "\n";
+  os << indent << "BisectionPosition: " << this->BisectionPosition << "\n";
+}

@@ -1,0 +1,400 @@
+// vtkVirtualBifurcatedStentGraft and its core (viBifurcatedStentGraft) on
+// the AbdominalAneurysm phantom at its landmarks (both triangulations, open
+// and capped, two seeds, in mm and in cm) and on the real abdominal aorta:
+// one clean manifold, the openings and every vertex outside the edited
+// region bit for bit, the aneurysm sac gone, new triangles of at least 20
+// degrees, a TetGen volume mesh when capped; and one error sentence with an
+// empty output for each bad input.
+#include "StentChecks.h"
+#include "viBifurcatedStentGraft.h"
+#include "viCenterlineGeometry.h"
+#include "viDefaultLocations.h"
+#include "viTestUtilities.h"
+#include "viTriangleSurface.h"
+
+#include <vtkVesselCenterline.h>
+#include <vtkVesselPhantomSource.h>
+#include <vtkVirtualBifurcatedStentGraft.h>
+
+#include <vtkCellData.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace
+{
+using vitest::CellPoints;
+using vitest::Landmark;
+using vitest::PointOf;
+using vitest::SameBits;
+
+struct GraftCase
+{
+  std::string Name; // also TetGen's scratch directory
+  vtkSmartPointer<vtkPolyData> Surface;
+  vtkSmartPointer<vtkPolyData> Centerlines; // null: the filter computes one
+  bool Capped = false;
+  // Unset (all zero): the filter takes the landmarks.
+  vi::Point3 Proximal = vi::Point3::Zero(), Distal1 = vi::Point3::Zero(), Distal2 = vi::Point3::Zero();
+  double LimbRadius1 = 0.0, LimbRadius2 = 0.0;
+};
+
+struct GraftRun
+{
+  std::vector<std::string> Errors;
+  vtkSmartPointer<vtkPolyData> Output;
+};
+
+GraftRun RunFilter(const GraftCase& c)
+{
+  vtkNew<vtkVirtualBifurcatedStentGraft> graft;
+  vtkNew<vitest::MessageCapture> messages;
+  messages->Watch(graft);
+  graft->SetInputData(c.Surface);
+  if (c.Centerlines)
+  {
+    graft->SetCenterlineData(c.Centerlines);
+  }
+  graft->SetProximalPoint(c.Proximal.data());
+  graft->SetDistalPoint1(c.Distal1.data());
+  graft->SetDistalPoint2(c.Distal2.data());
+  graft->SetLimbRadius1(c.LimbRadius1);
+  graft->SetLimbRadius2(c.LimbRadius2);
+  graft->Update();
+  return { messages->Errors, vitest::Copy(graft->GetOutput()) };
+}
+
+GraftCase PhantomCase(int triangulation, bool capped, int seed, double unitScale)
+{
+  vitest::PhantomMesh mesh;
+  mesh.Triangulation = triangulation;
+  mesh.Capped = capped;
+  const vitest::Phantom phantom =
+    vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM, 1.0, seed, unitScale, mesh);
+  GraftCase c;
+  c.Name = "AbdominalAneurysm" + vitest::TriangulationName(triangulation) + (capped ? "Capped" : "Open") + "Seed" +
+    std::to_string(seed) + "Scale" + std::to_string(static_cast<int>(unitScale));
+  c.Surface = phantom.Surface;
+  c.Centerlines = phantom.Centerlines;
+  c.Capped = capped;
+  return c;
+}
+
+double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& c)
+{
+  auto angle = [](const vi::Point3& p, const vi::Point3& q, const vi::Point3& r) {
+    return std::acos(std::clamp((q - p).normalized().dot((r - p).normalized()), -1.0, 1.0)) * 180.0 / vi::Pi;
+  };
+  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
+}
+
+// Between the cuts: in front of all three planes, seen from the removed
+// part. Farther from the device centerline than `limit` there.
+std::size_t CountFarBetweenCuts(const vi::BifurcatedStentGraftResult& graft, const std::vector<vi::Point3>& points,
+  double limit)
+{
+  std::size_t far = 0;
+  for (const vi::Point3& p : points)
+  {
+    bool between = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      between = between && graft.CutNormals[c].dot(p - graft.CutPoints[c]) > 0.0;
+    }
+    if (!between)
+    {
+      continue;
+    }
+    const double distance = std::min(vi::ClosestPointOnPolyline(graft.DevicePaths[0], p).Distance,
+      vi::ClosestPointOnPolyline(graft.DevicePaths[1], p).Distance);
+    far += distance > limit;
+  }
+  return far;
+}
+
+std::vector<vi::Point3> PointsOf(vtkPolyData* data)
+{
+  std::vector<vi::Point3> points;
+  for (vtkIdType v = 0; v < data->GetNumberOfPoints(); ++v)
+  {
+    points.push_back(PointOf(data, v));
+  }
+  return points;
+}
+
+// Every promise on one case, at the landmarks (or the case's points).
+void ExpectEveryPromiseKept(const GraftCase& c)
+{
+  SCOPED_TRACE(c.Name);
+  const GraftRun run = RunFilter(c);
+  ASSERT_TRUE(run.Errors.empty()) << run.Errors.front();
+  vtkPolyData* input = c.Surface;
+  vtkPolyData* output = run.Output;
+  ASSERT_GT(output->GetNumberOfCells(), 0);
+
+  vitest::ExpectOneCleanManifold(output);
+  vitest::ExpectOpeningsKept(input, output);
+
+  // Outside the edited region (vertices all of whose cells are untouched
+  // wall) bit for bit; and that region is most of the surface.
+  auto* pointIds = vtkIdTypeArray::SafeDownCast(output->GetPointData()->GetArray("vtkOriginalPointIds"));
+  auto* cellIds = vtkIdTypeArray::SafeDownCast(output->GetCellData()->GetArray("vtkOriginalCellIds"));
+  auto* region = vtkUnsignedCharArray::SafeDownCast(output->GetCellData()->GetArray("InterventionRegion"));
+  ASSERT_TRUE(pointIds && cellIds && region);
+  output->BuildLinks();
+  vtkNew<vtkIdList> cells;
+  vtkIdType untouched = 0;
+  for (vtkIdType v = 0; v < output->GetNumberOfPoints(); ++v)
+  {
+    output->GetPointCells(v, cells);
+    bool edited = false;
+    for (vtkIdType k = 0; k < cells->GetNumberOfIds(); ++k)
+    {
+      edited = edited || region->GetValue(cells->GetId(k)) != 0;
+    }
+    if (!edited)
+    {
+      ++untouched;
+      ASSERT_GE(pointIds->GetValue(v), 0);
+      EXPECT_TRUE(SameBits(PointOf(output, v), PointOf(input, pointIds->GetValue(v)))) << "vertex " << v << " moved";
+    }
+  }
+  EXPECT_GT(untouched, input->GetNumberOfPoints() / 10);
+
+  // New triangles are the device's, of at least 20 degrees.
+  double worstAngle = 180.0;
+  vtkIdType deviceCells = 0;
+  for (vtkIdType cell = 0; cell < output->GetNumberOfCells(); ++cell)
+  {
+    if (cellIds->GetValue(cell) >= 0)
+    {
+      EXPECT_NE(region->GetValue(cell), 2);
+      continue;
+    }
+    ++deviceCells;
+    EXPECT_EQ(region->GetValue(cell), 2);
+    const auto ids = CellPoints(output, cell);
+    worstAngle = std::min(worstAngle, MinimumAngle(PointOf(output, ids[0]), PointOf(output, ids[1]), PointOf(output, ids[2])));
+  }
+  EXPECT_GT(deviceCells, 0);
+  EXPECT_GE(worstAngle, 20.0);
+
+  // The sac is gone: between the cuts nothing is farther from the device
+  // centerline than 1.3 device radii, where the input had plenty.
+  vi::BifurcatedStentGraftParameters parameters;
+  parameters.ProximalPoint = c.Proximal;
+  parameters.DistalPoint1 = c.Distal1;
+  parameters.DistalPoint2 = c.Distal2;
+  if (c.Proximal == c.Distal1 && c.Distal1 == c.Distal2)
+  {
+    parameters.ProximalPoint = Landmark(input, "ProximalPoint");
+    parameters.DistalPoint1 = Landmark(input, "DistalPoint1");
+    parameters.DistalPoint2 = Landmark(input, "DistalPoint2");
+  }
+  parameters.LimbRadius1 = c.LimbRadius1;
+  parameters.LimbRadius2 = c.LimbRadius2;
+  vtkSmartPointer<vtkPolyData> centerlines = c.Centerlines;
+  if (!centerlines)
+  {
+    vtkNew<vtkVesselCenterline> compute;
+    compute->SetInputData(input);
+    compute->Update();
+    centerlines = compute->GetOutput();
+  }
+  const vi::BifurcatedStentGraftResult graft =
+    vi::PlaceBifurcatedStentGraft(vi::ToTriangleSurface(input), vi::ReadCenterlinePaths(centerlines), parameters);
+  ASSERT_TRUE(graft.Error.empty()) << graft.Error;
+  EXPECT_EQ(graft.Triangles.size(), static_cast<std::size_t>(output->GetNumberOfCells()));
+  const double deviceRadius = std::max({ graft.MainRadius, graft.LimbRadii[0], graft.LimbRadii[1] });
+  EXPECT_EQ(CountFarBetweenCuts(graft, PointsOf(output), 1.3 * deviceRadius), 0u);
+  const std::size_t sacBefore = CountFarBetweenCuts(graft, PointsOf(input), 1.3 * deviceRadius);
+  if (vi::ReadLandmark(input, "LesionPoint"))
+  {
+    EXPECT_GT(sacBefore, 100u) << "the phantom's aneurysm, between the cuts, bulges beyond 1.3 device radii";
+  }
+  std::cout << c.Name << ": " << output->GetNumberOfCells() << " triangles, " << deviceCells
+            << " device, worst angle " << worstAngle << " deg, radii " << graft.MainRadius << " / "
+            << graft.LimbRadii[0] << " / " << graft.LimbRadii[1] << ", input vertices in the sac " << sacBefore
+            << "\n";
+
+  if (c.Capped)
+  {
+    EXPECT_TRUE(stenttest::TetGenMeshes(output, c.Name)) << "TetGen failed";
+  }
+}
+
+// The point `offset` along the path nearest to `point` (beyond it, or
+// before it when negative).
+vi::Point3 AlongPath(vtkPolyData* centerlines, const vi::Point3& point, double offset)
+{
+  const vi::CenterlineLocation at = vi::ProjectOntoCenterlines(vi::ReadCenterlinePaths(centerlines), point);
+  const std::vector<vi::Point3> path = vi::ReadCenterlinePaths(centerlines)[at.Path].Points;
+  return vi::LocateAbscissa(path, vi::ArcLengths(path), at.Location.Abscissa + offset).Point;
+}
+
+// One error sentence naming `word`, and an empty output.
+void ExpectRefused(const GraftCase& c, const std::string& word)
+{
+  SCOPED_TRACE(c.Name);
+  const GraftRun run = RunFilter(c);
+  ASSERT_EQ(run.Errors.size(), 1u);
+  EXPECT_NE(run.Errors.front().find(word), std::string::npos) << run.Errors.front();
+  EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
+  EXPECT_EQ(run.Output->GetNumberOfCells(), 0);
+  std::cout << c.Name << ": " << run.Errors.front() << "\n";
+}
+
+} // namespace
+
+// (triangulation, capped, seed, unit scale)
+class BifurcatedStentGraftOfPhantom : public ::testing::TestWithParam<std::tuple<int, bool, int, double>>
+{
+};
+
+TEST_P(BifurcatedStentGraftOfPhantom, KeepsEveryPromise)
+{
+  const auto [triangulation, capped, seed, unitScale] = GetParam();
+  ExpectEveryPromiseKept(PhantomCase(triangulation, capped, seed, unitScale));
+}
+
+INSTANTIATE_TEST_SUITE_P(AbdominalAneurysm, BifurcatedStentGraftOfPhantom,
+  ::testing::Combine(::testing::Range(0, vitest::NumberOfPhantomTriangulations), ::testing::Bool(),
+    ::testing::Values(0, 1), ::testing::Values(1.0, 10.0)),
+  [](const auto& info) {
+    return vitest::TriangulationName(std::get<0>(info.param)) + (std::get<1>(info.param) ? "Capped" : "Open") +
+      "Seed" + std::to_string(std::get<2>(info.param)) + (std::get<3>(info.param) == 1.0 ? "Mm" : "Cm");
+  });
+
+TEST(VirtualBifurcatedStentGraft, ComputesACenterlineWhenNoneIsConnected)
+{
+  GraftCase c = PhantomCase(vtkVesselPhantomSource::SEGMENTATION, false, 0, 1.0);
+  c.Name += "Computed";
+  c.Centerlines = nullptr;
+  ExpectEveryPromiseKept(c);
+}
+
+TEST(VirtualBifurcatedStentGraft, ReportsTheLandmarksAsDefaults)
+{
+  const GraftCase c = PhantomCase(vtkVesselPhantomSource::SEGMENTATION, false, 0, 1.0);
+  vtkNew<vtkVirtualBifurcatedStentGraft> graft;
+  graft->SetInputData(c.Surface);
+  graft->UpdateInformation();
+  const char* names[3] = { "ProximalPoint", "DistalPoint1", "DistalPoint2" };
+  double* reported[3] = { graft->GetDefaultProximalPoint(), graft->GetDefaultDistalPoint1(),
+    graft->GetDefaultDistalPoint2() };
+  for (int k = 0; k < 3; ++k)
+  {
+    const vi::Point3 landmark = Landmark(c.Surface, names[k]);
+    EXPECT_TRUE(SameBits(vi::Point3(reported[k][0], reported[k][1], reported[k][2]), landmark)) << names[k];
+  }
+}
+
+TEST(VirtualBifurcatedStentGraft, DistalPointsInEitherOrderGiveTheSameSurface)
+{
+  GraftCase c = PhantomCase(vtkVesselPhantomSource::SEGMENTATION, false, 0, 1.0);
+  c.Proximal = Landmark(c.Surface, "ProximalPoint");
+  c.Distal1 = Landmark(c.Surface, "DistalPoint2");
+  c.Distal2 = Landmark(c.Surface, "DistalPoint1");
+  const GraftRun swapped = RunFilter(c);
+  ASSERT_TRUE(swapped.Errors.empty()) << swapped.Errors.front();
+  std::swap(c.Distal1, c.Distal2);
+  const GraftRun given = RunFilter(c);
+  ASSERT_TRUE(given.Errors.empty()) << given.Errors.front();
+  EXPECT_EQ(swapped.Output->GetNumberOfCells(), given.Output->GetNumberOfCells());
+  EXPECT_EQ(swapped.Output->GetNumberOfPoints(), given.Output->GetNumberOfPoints());
+}
+
+TEST(VirtualBifurcatedStentGraft, BadInputGivesOneErrorAndAnEmptyOutput)
+{
+  const GraftCase phantom = PhantomCase(vtkVesselPhantomSource::SEGMENTATION, false, 0, 1.0);
+  const vi::Point3 proximal = Landmark(phantom.Surface, "ProximalPoint");
+  const vi::Point3 distal1 = Landmark(phantom.Surface, "DistalPoint1");
+  const vi::Point3 distal2 = Landmark(phantom.Surface, "DistalPoint2");
+  {
+    GraftCase c = phantom;
+    c.Name = "both distal points on the first iliac";
+    c.Proximal = proximal;
+    c.Distal1 = distal1;
+    c.Distal2 = AlongPath(phantom.Centerlines, distal1, 15.0);
+    ExpectRefused(c, "same child");
+  }
+  {
+    GraftCase c = phantom;
+    c.Name = "proximal point on an iliac";
+    c.Proximal = AlongPath(phantom.Centerlines, distal1, -25.0);
+    c.Distal1 = distal1;
+    c.Distal2 = distal2;
+    ExpectRefused(c, "ProximalPoint lies below the bifurcation");
+  }
+  {
+    GraftCase c = phantom;
+    c.Name = "limbs wider than their cuts are apart";
+    c.Proximal = proximal;
+    c.Distal1 = distal1;
+    c.Distal2 = distal2;
+    c.LimbRadius1 = c.LimbRadius2 = 13.0; // the iliacs' 5.5 at the cuts, within the radius check's 2.5 times
+    ExpectRefused(c, "LimbRadius1 and LimbRadius2");
+  }
+  {
+    // The left main of the coronary tree divides into the LAD and the
+    // circumflex at right angles.
+    const vitest::Phantom tree = vitest::MakePhantom(vtkVesselPhantomSource::CORONARY_TREE);
+    const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(tree.Centerlines);
+    GraftCase c;
+    c.Name = "left main to LAD and circumflex";
+    c.Surface = tree.Surface;
+    c.Centerlines = tree.Centerlines;
+    c.Distal1 = Landmark(tree.Surface, "ProximalPoint"); // 8 into the LAD
+    const std::vector<double> arc = vi::ArcLengths(paths[0].Points);
+    c.Proximal = vi::LocateAbscissa(paths[0].Points, arc, 4.0).Point; // in the 10 long left main
+    double farthest = 0.0;
+    for (const vi::CenterlinePath& path : paths)
+    {
+      const vi::Point3 p = vi::LocateAbscissa(path.Points, vi::ArcLengths(path.Points), 18.0).Point;
+      if ((p - c.Distal1).norm() > farthest)
+      {
+        farthest = (p - c.Distal1).norm();
+        c.Distal2 = p; // 8 into the circumflex
+      }
+    }
+    ExpectRefused(c, "side-branch case");
+  }
+}
+
+TEST(VirtualBifurcatedStentGraft, RealAbdominalAortaAboveAndBelowTheIliacBifurcation)
+{
+  GraftCase c;
+  c.Name = "abdominal_aorta_open_ends";
+  c.Surface = vitest::ReadTestSurface("abdominal_aorta_open_ends.stl");
+  vtkNew<vtkVesselCenterline> centerline;
+  centerline->SetInputData(c.Surface);
+  centerline->Update();
+  c.Centerlines = vitest::Copy(centerline->GetOutput());
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(c.Centerlines);
+  ASSERT_EQ(paths.size(), 2u);
+  const double parting = vitest::PartingAbscissa(paths);
+  const std::vector<double> arcA = vi::ArcLengths(paths[0].Points), arcB = vi::ArcLengths(paths[1].Points);
+  const double radius = vi::InterpolateAt(paths[0].Radii, vi::LocateAbscissa(paths[0].Points, arcA, parting));
+  // Six inscribed-sphere radii (at the parting) above where the paths part
+  // and two into each iliac. (Within about four, where the aorta flares
+  // into the crotch, the parent's transition folds or the device cuts
+  // through it, or the body's triangles fall below 20 degrees.)
+  c.Proximal = vi::LocateAbscissa(paths[0].Points, arcA, parting - 6.0 * radius).Point;
+  c.Distal1 = vi::LocateAbscissa(paths[0].Points, arcA, parting + 2.0 * radius).Point;
+  c.Distal2 = vi::LocateAbscissa(paths[1].Points, arcB, parting + 2.0 * radius).Point;
+  std::cout << "real: paths part at " << parting << " of " << arcA.back() << " and " << arcB.back() << ", radius "
+            << radius << "\n";
+  ExpectEveryPromiseKept(c);
+}
