@@ -3,7 +3,6 @@
 #include "viConventions.h"
 #include "viDefaultLocations.h"
 #include "viPlaneSplit.h"
-#include "viTransitionMorph.h"
 #include "viTubularStent.h"
 
 #include <algorithm>
@@ -112,7 +111,8 @@ ChildPaths ChoosePaths(const std::vector<CenterlinePath>& paths, const Bifurcate
       : !near2
       ? FarFromEveryPath("DistalPoint2")
       : "DistalPoint1 and DistalPoint2 are not on two different children past a bifurcation (both on the same child, "
-        "or one on the parent); move one of them into the other child vessel.";
+        "one on the parent, or one within two radii of the other child's centerline); move one of them into the other "
+        "child vessel, and both farther down their children.";
   }
   return best;
 }
@@ -254,16 +254,20 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
   const OnPath proximal = Project(pathA, parameters.ProximalPoint);
   const OnPath distal1 = Project(pathA, parameters.DistalPoint1);
   const OnPath distal2 = Project(pathB, parameters.DistalPoint2);
-  if (!proximal.Near)
+  // On the second child, it is near the second path only.
+  const OnPath proximalB = Project(pathB, parameters.ProximalPoint);
+  if (!proximal.Near && !proximalB.Near)
   {
     return Failure(FarFromEveryPath("ProximalPoint"));
   }
   // The parent's cut and its transition's plane must stay clear of the
   // crotch: a radius above the parting.
-  if (proximal.Location.Abscissa > chosen.PartingA - proximal.Radius)
+  const double belowBifurcation = proximal.Near ? proximal.Location.Abscissa - chosen.PartingA
+                                                : proximalB.Location.Abscissa - chosen.PartingB;
+  if (!proximal.Near || belowBifurcation > -proximal.Radius)
   {
     std::ostringstream message;
-    message << "ProximalPoint lies below the bifurcation (" << proximal.Location.Abscissa - chosen.PartingA
+    message << "ProximalPoint lies below the bifurcation (" << belowBifurcation
             << " past where the children part, along the centerline); move it up the parent vessel, at least "
             << proximal.Radius << " above the bifurcation.";
     return Failure(message.str());

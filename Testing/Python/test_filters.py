@@ -31,11 +31,12 @@ def field(data, name):
 
 def test_import_names_every_public_class():
     for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane",
-                 "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent", "vtkInterventionArrays",
-                 "vtkVesselEditAlgorithm"):
+                 "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent", "vtkVirtualBifurcatedStentGraft",
+                 "vtkInterventionArrays", "vtkVesselEditAlgorithm"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
-    for name in ("vtkSplitByPlane", "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent"):
+    for name in ("vtkSplitByPlane", "vtkMorphTransition", "vtkBridgeTube", "vtkVirtualStent",
+                 "vtkVirtualBifurcatedStentGraft"):
         assert isinstance(getattr(vi, name)(), vi.vtkVesselEditAlgorithm), name
 
 
@@ -283,6 +284,19 @@ def test_virtual_stent_in_one_filter():
     stent.SetDistalPoint(landmark(phantom.GetOutput(0), "ProximalPoint"))
     stent.Update()
     check_watertight_stent(stent.GetOutput(), 2)
+
+
+def test_bifurcated_stent_graft_at_the_phantoms_landmarks():
+    phantom = vi.vtkVesselPhantomSource()
+    phantom.SetModelToAbdominalAneurysm()
+    graft = vi.vtkVirtualBifurcatedStentGraft()
+    graft.SetInputConnection(phantom.GetOutputPort(0))
+    graft.SetCenterlineConnection(phantom.GetOutputPort(1))
+    # No points set: the landmarks, reported as the defaults.
+    graft.Update()
+    surface = phantom.GetOutput(0)
+    assert graft.GetDefaultDistalPoint1() == pytest.approx(landmark(surface, "DistalPoint1"))
+    check_watertight_stent(graft.GetOutput(), 3)
 
 
 def test_split_morph_and_bridge_compose_the_same_operation():

@@ -217,6 +217,40 @@ void ExpectEveryPromiseKept(const GraftCase& c)
     vi::PlaceBifurcatedStentGraft(vi::ToTriangleSurface(input), vi::ReadCenterlinePaths(centerlines), parameters);
   ASSERT_TRUE(graft.Error.empty()) << graft.Error;
   EXPECT_EQ(graft.Triangles.size(), static_cast<std::size_t>(output->GetNumberOfCells()));
+  // Every input vertex the morphs did not move keeps its bits, and every
+  // one they moved lies on a transition or device cell.
+  std::vector<char> moved(graft.Points.size(), 0);
+  for (vtkIdType v : graft.TransitionPoints)
+  {
+    moved[v] = 1;
+  }
+  vtkIdType transitionCells = 0;
+  for (vtkIdType cell = 0; cell < output->GetNumberOfCells(); ++cell)
+  {
+    transitionCells += region->GetValue(cell) == 1;
+  }
+  EXPECT_GT(transitionCells, 0);
+  for (vtkIdType v = 0; v < output->GetNumberOfPoints(); ++v)
+  {
+    const vtkIdType original = pointIds->GetValue(v);
+    if (original < 0)
+    {
+      continue;
+    }
+    if (!moved[original])
+    {
+      EXPECT_TRUE(SameBits(PointOf(output, v), PointOf(input, original))) << "unmoved vertex " << original;
+      continue;
+    }
+    output->GetPointCells(v, cells);
+    bool edited = false;
+    for (vtkIdType k = 0; k < cells->GetNumberOfIds(); ++k)
+    {
+      edited = edited || region->GetValue(cells->GetId(k)) != 0;
+    }
+    EXPECT_TRUE(edited) << "moved vertex " << original << " on untouched cells only";
+  }
+
   const double deviceRadius = std::max({ graft.MainRadius, graft.LimbRadii[0], graft.LimbRadii[1] });
   EXPECT_EQ(CountFarBetweenCuts(graft, PointsOf(output), 1.3 * deviceRadius), 0u);
   const std::size_t sacBefore = CountFarBetweenCuts(graft, PointsOf(input), 1.3 * deviceRadius);
@@ -332,10 +366,13 @@ TEST(VirtualBifurcatedStentGraft, BadInputGivesOneErrorAndAnEmptyOutput)
   }
   {
     GraftCase c = phantom;
-    c.Name = "proximal point on an iliac";
+    c.Name = "proximal point on the first iliac";
     c.Proximal = AlongPath(phantom.Centerlines, distal1, -25.0);
     c.Distal1 = distal1;
     c.Distal2 = distal2;
+    ExpectRefused(c, "ProximalPoint lies below the bifurcation");
+    c.Name = "proximal point on the second iliac";
+    c.Proximal = AlongPath(phantom.Centerlines, distal2, -25.0);
     ExpectRefused(c, "ProximalPoint lies below the bifurcation");
   }
   {
@@ -346,6 +383,24 @@ TEST(VirtualBifurcatedStentGraft, BadInputGivesOneErrorAndAnEmptyOutput)
     c.Distal2 = distal2;
     c.LimbRadius1 = c.LimbRadius2 = 13.0; // the iliacs' 5.5 at the cuts, within the radius check's 2.5 times
     ExpectRefused(c, "LimbRadius1 and LimbRadius2");
+  }
+  {
+    // The Tube phantom has no landmarks of these names.
+    const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
+    GraftCase c;
+    c.Name = "unset points on a tube";
+    c.Surface = tube.Surface;
+    c.Centerlines = tube.Centerlines;
+    ExpectRefused(c, "unset");
+  }
+  {
+    GraftCase c = phantom;
+    c.Name = "a limb far wider than its iliac";
+    c.Proximal = proximal;
+    c.Distal1 = distal1;
+    c.Distal2 = distal2;
+    c.LimbRadius2 = 20.0;
+    ExpectRefused(c, "LimbRadius2 20 is far from the vessel's radius");
   }
   {
     // The left main of the coronary tree divides into the LAD and the
