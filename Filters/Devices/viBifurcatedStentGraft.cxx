@@ -485,6 +485,7 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
   }
 
   result.DevicePaths = bisection.Paths;
+  result.Contours = { bisection.Parent, bisection.Children[0], bisection.Children[1] };
   result.MainRadius = morphs[0].Radius;
   result.LimbRadii = { morphs[1].Radius, morphs[2].Radius };
   for (int c = 0; c < 3; ++c)

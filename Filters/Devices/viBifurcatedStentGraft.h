@@ -52,6 +52,9 @@ struct BifurcatedStentGraftResult : TriangleSurface
   std::array<Point3, 3> CutPoints, CutNormals;
   std::array<double, 3> TransitionLengths{ 0.0, 0.0, 0.0 }; // as used
   std::vector<vtkIdType> TransitionPoints; // every vertex the morphs moved
+  // The circles on the cut planes (parent, child of DistalPoint1, of
+  // DistalPoint2), as the wall beside each runs along it.
+  std::array<std::vector<vtkIdType>, 3> Contours;
   BisectionResult Device;
 };
 
