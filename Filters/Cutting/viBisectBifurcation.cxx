@@ -14,10 +14,6 @@ namespace vi
 namespace
 {
 
-// The widest angle between the limbs' directions at the children's
-// contours that bisection takes; beyond it the limbs leave the body as side
-// branches, the joining algorithm's case (section 7).
-constexpr double MaximumLimbAngle = 75.0 * Pi / 180.0;
 // The septum's depth below its circles (the sagitta of the common chord)
 // and the gap between each limb's inner side and the septum's plane on the
 // first ring after it, in edges: small enough that the strips across them
@@ -634,23 +630,7 @@ BisectedSurface BisectCutContours(
     failure.Error = result.Device.Error;
     return failure;
   }
-  vtkIdType wall = 0;
-  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
-  {
-    if (std::find(parameters.Parent.begin(), parameters.Parent.end(), surface.Triangles[t][0]) != parameters.Parent.end())
-    {
-      wall = static_cast<vtkIdType>(t);
-      break;
-    }
-  }
-  result.Region.assign(surface.Triangles.size(), RegionValue(Region::Untouched));
-  for (const Triangle& tri : result.Device.Triangles)
-  {
-    result.Triangles.push_back(tri);
-    result.SourceTriangle.push_back(-1);
-    result.CellDataFrom.push_back(wall);
-    result.Region.push_back(RegionValue(Region::Device));
-  }
+  AppendDevice(result, result.Region, surface.Triangles.size(), result.Device.Triangles, parameters.Parent);
   return result;
 }
 

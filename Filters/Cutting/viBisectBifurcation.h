@@ -25,6 +25,11 @@
 namespace vi
 {
 
+// The widest angle between the limbs' directions at the children's
+// contours that bisection takes (radians); beyond it the limbs leave the
+// body as side branches, the joining algorithm's case (section 7).
+constexpr double MaximumLimbAngle = 75.0 * Pi / 180.0;
+
 struct BisectionParameters
 {
   // The contours, each ordered so that the surface beside it uses the

@@ -439,24 +439,30 @@ BridgedSurface BridgeCutContours(const TriangleSurface& surface, BridgeParameter
     failure.Error = result.Tube.Error;
     return failure;
   }
+  AppendDevice(result, result.Region, surface.Triangles.size(), result.Tube.Triangles, parameters.First);
+  return result;
+}
+
+void AppendDevice(TriangleSurface& surface, std::vector<unsigned char>& region, std::size_t inputTriangles,
+  const std::vector<Triangle>& device, const std::vector<vtkIdType>& contour)
+{
   vtkIdType wall = 0;
-  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+  for (std::size_t t = 0; t < inputTriangles; ++t)
   {
-    if (std::find(parameters.First.begin(), parameters.First.end(), surface.Triangles[t][0]) != parameters.First.end())
+    if (std::find(contour.begin(), contour.end(), surface.Triangles[t][0]) != contour.end())
     {
       wall = static_cast<vtkIdType>(t);
       break;
     }
   }
-  result.Region.assign(surface.Triangles.size(), RegionValue(Region::Untouched));
-  for (const Triangle& tri : result.Tube.Triangles)
+  region.assign(inputTriangles, RegionValue(Region::Untouched));
+  for (const Triangle& tri : device)
   {
-    result.Triangles.push_back(tri);
-    result.SourceTriangle.push_back(-1);
-    result.CellDataFrom.push_back(wall);
-    result.Region.push_back(RegionValue(Region::Device));
+    surface.Triangles.push_back(tri);
+    surface.SourceTriangle.push_back(-1);
+    surface.CellDataFrom.push_back(wall);
+    region.push_back(RegionValue(Region::Device));
   }
-  return result;
 }
 
 } // namespace vi

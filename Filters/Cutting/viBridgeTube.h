@@ -139,6 +139,13 @@ struct BridgedSurface : TriangleSurface
   BridgeResult Tube;
 };
 
+// Appends a device's triangles to `surface` (whose first `inputTriangles`
+// are the input's): new (no source triangle), InterventionRegion Device in
+// `region` (Untouched before them), taking the cell data of the first wall
+// triangle at `contour`. Shared by the bridge and the bisection.
+VIRTUALINTERVENTIONFILTERS_EXPORT void AppendDevice(TriangleSurface& surface, std::vector<unsigned char>& region,
+  std::size_t inputTriangles, const std::vector<Triangle>& device, const std::vector<vtkIdType>& contour);
+
 // BuildBridgeTube on a surface read from the input (no provenance yet); the
 // axis, when given, is first run from the first contour to the second.
 VIRTUALINTERVENTIONFILTERS_EXPORT BridgedSurface BridgeCutContours(

@@ -56,7 +56,6 @@ TransitionResult Failure(const std::string& error)
   return result;
 }
 
-constexpr double Pi = 3.14159265358979323846;
 
 // An angle in (-pi, pi].
 double Wrapped(double angle)

@@ -14,9 +14,6 @@ namespace vi
 namespace
 {
 
-// Bisection's widest angle between the limbs (viBisectBifurcation refuses
-// more); checked here first, on the centerline, before anything is cut.
-constexpr double MaximumLimbAngle = 75.0 * Pi / 180.0;
 
 BifurcatedStentGraftResult Failure(const std::string& error)
 {
@@ -200,16 +197,6 @@ std::array<std::vector<Point3>, 2> DeviceCenterline(const CenterlinePath& pathA,
   return device;
 }
 
-Point3 Centroid(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
-{
-  Point3 center = Point3::Zero();
-  for (vtkIdType v : loop)
-  {
-    center += points[v];
-  }
-  return center / static_cast<double>(loop.size());
-}
-
 } // namespace
 
 BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surface,
@@ -275,6 +262,8 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
   const Point3 limb1 = TangentAt(pathA.Points, distal1.Location);
   const Point3 limb2 = TangentAt(pathB.Points, distal2.Location);
   const double limbAngle = std::acos(std::clamp(limb1.dot(limb2), -1.0, 1.0));
+  // Bisection's limit, checked here first, on the centerline, before
+  // anything is cut.
   if (limbAngle > MaximumLimbAngle)
   {
     std::ostringstream message;

@@ -73,16 +73,6 @@ int ChoosePath(const std::vector<CenterlinePath>& paths, const Point3& a, const 
   return best;
 }
 
-Point3 Centroid(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
-{
-  Point3 center = Point3::Zero();
-  for (vtkIdType v : loop)
-  {
-    center += points[v];
-  }
-  return center / static_cast<double>(loop.size());
-}
-
 // Whether an edge of the closed loop `contour` crosses or touches the
 // plane (point, normal) within the reach of `section` (its farthest vertex
 // from its centroid) from the section's centroid.
@@ -220,6 +210,16 @@ std::vector<vtkIdType> OrientedLike(const std::vector<vtkIdType>& loop, const st
     }
   }
   return loop;
+}
+
+Point3 Centroid(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
+{
+  Point3 center = Point3::Zero();
+  for (vtkIdType v : loop)
+  {
+    center += points[v];
+  }
+  return center / static_cast<double>(loop.size());
 }
 
 double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)

@@ -81,6 +81,9 @@ VIRTUALINTERVENTIONFILTERS_EXPORT PlaneSplitParameters SquareCut(
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<vtkIdType> OrientedLike(
   const std::vector<vtkIdType>& loop, const std::vector<Triangle>& part);
 
+// The mean of a loop's vertices.
+VIRTUALINTERVENTIONFILTERS_EXPORT Point3 Centroid(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop);
+
 // The loop's mean distance from its centroid.
 VIRTUALINTERVENTIONFILTERS_EXPORT double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop);
 
