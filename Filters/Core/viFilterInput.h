@@ -4,6 +4,7 @@
 #ifndef viFilterInput_h
 #define viFilterInput_h
 
+#include "VirtualInterventionFiltersModule.h"
 #include "viCenterlineGeometry.h"
 #include "viSurfaceInput.h"
 #include "viTriangleSurface.h"
@@ -29,7 +30,8 @@ vtkSmartPointer<vtkPolyData> TriangleSurfaceOrError(
 // whose vertices the point array CutContour marks (the cuts
 // vtkSplitByPlane made), each ordered as its triangles run (they use the
 // directed edges loop[k] -> loop[k + 1]).
-std::vector<std::vector<vtkIdType>> MarkedContours(vtkPolyData* surface, const TriangleSurface& triangles);
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<std::vector<vtkIdType>> MarkedContours(
+  vtkPolyData* surface, const TriangleSurface& triangles);
 
 // The whole edited surface as vtkPolyData (MakeSurfacePart of every
 // triangle), its cells marked with `region` in the cell array

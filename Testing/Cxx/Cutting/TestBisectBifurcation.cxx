@@ -11,6 +11,7 @@
 // empty output for bad input.
 #include "viBisectBifurcation.h"
 #include "viBoundaryLoops.h"
+#include "viFilterInput.h"
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
 #include "viTestUtilities.h"
@@ -114,21 +115,7 @@ Run Bisect(vtkPolyData* surface, vtkPolyData* centerline, double position = 0.5,
 
 std::vector<std::vector<vtkIdType>> CutContours(vtkPolyData* surface)
 {
-  std::vector<std::vector<vtkIdType>> contours;
-  vtkDataArray* marks = surface->GetPointData()->GetArray("CutContour");
-  for (const vi::BoundaryLoop& loop : vi::ExtractBoundaryLoops(vi::ToTriangleSurface(surface)))
-  {
-    bool marked = marks != nullptr;
-    for (vtkIdType v : loop.PointIds)
-    {
-      marked = marked && marks->GetTuple1(v) != 0.0;
-    }
-    if (marked)
-    {
-      contours.push_back(loop.PointIds);
-    }
-  }
-  return contours;
+  return vi::MarkedContours(surface, vi::ToTriangleSurface(surface));
 }
 
 double MeanEdge(vtkPolyData* data, const std::vector<vtkIdType>& loop)

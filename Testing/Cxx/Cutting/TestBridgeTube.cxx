@@ -8,6 +8,7 @@
 // outward oriented, no self-intersections; bad input; and the core's
 // refusal of a radius that makes the tube cut into itself.
 #include "viBoundaryLoops.h"
+#include "viFilterInput.h"
 #include "viBridgeTube.h"
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
@@ -136,21 +137,7 @@ BridgeRun RunBridge(vtkPolyData* surface, vtkPolyData* axis, double firstRadius 
 // The surface's cut contours: its boundary loops that CutContour marks.
 std::vector<std::vector<vtkIdType>> CutContours(vtkPolyData* surface)
 {
-  std::vector<std::vector<vtkIdType>> contours;
-  vtkDataArray* marks = surface->GetPointData()->GetArray("CutContour");
-  for (const vi::BoundaryLoop& loop : vi::ExtractBoundaryLoops(vi::ToTriangleSurface(surface)))
-  {
-    bool marked = marks != nullptr;
-    for (vtkIdType v : loop.PointIds)
-    {
-      marked = marked && marks->GetTuple1(v) != 0.0;
-    }
-    if (marked)
-    {
-      contours.push_back(loop.PointIds);
-    }
-  }
-  return contours;
+  return vi::MarkedContours(surface, vi::ToTriangleSurface(surface));
 }
 
 struct Circle
