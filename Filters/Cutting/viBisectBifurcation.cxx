@@ -142,9 +142,9 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
   }
   const LoopCircle main = MeasureCircle(points, parent);
   const std::array<LoopCircle, 2> ends{ MeasureCircle(points, children[0]), MeasureCircle(points, children[1]) };
-  Redistribute(points, parent, main);
-  Redistribute(points, children[0], ends[0]);
-  Redistribute(points, children[1], ends[1]);
+  Redistribute(points, surface.Triangles, parent, main);
+  Redistribute(points, surface.Triangles, children[0], ends[0]);
+  Redistribute(points, surface.Triangles, children[1], ends[1]);
   const double mainRadius = parameters.MainRadius > 0.0 ? parameters.MainRadius : main.Radius;
   std::array<double, 2> limbRadius{};
   std::array<double, 2> endEdge{};

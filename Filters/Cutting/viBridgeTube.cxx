@@ -43,31 +43,93 @@ LoopCircle MeasureCircle(const std::vector<Point3>& points, const std::vector<vt
   return circle;
 }
 
-void Redistribute(std::vector<Point3>& points, const std::vector<vtkIdType>& loop, const LoopCircle& circle)
+void Redistribute(std::vector<Point3>& points, const std::vector<Triangle>& triangles,
+  const std::vector<vtkIdType>& loop, const LoopCircle& circle)
 {
+  // placeAt(k, f): vertex k moved the fraction f of the way from where it
+  // is to its even place, along the circle or along the polygon.
   const std::size_t n = loop.size();
+  std::function<Point3(std::size_t, double)> placeAt;
+  std::vector<Point3> polygon;
+  std::vector<double> arc;
+  Point3 ex = Point3::Zero(), ey = Point3::Zero();
   if (circle.IsCircle)
   {
-    Point3 ex = points[loop[0]] - circle.Center;
+    ex = points[loop[0]] - circle.Center;
     ex = (ex - circle.Normal * circle.Normal.dot(ex)).normalized();
-    const Point3 ey = circle.Normal.cross(ex);
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      const double angle = 2.0 * Pi * static_cast<double>(k) / static_cast<double>(n);
-      points[loop[k]] = circle.Center + circle.Radius * (std::cos(angle) * ex + std::sin(angle) * ey);
-    }
-    return;
+    ey = circle.Normal.cross(ex);
+    placeAt = [&](std::size_t k, double fraction) {
+      const double target = 2.0 * Pi * static_cast<double>(k) / static_cast<double>(n);
+      const double now = AngleIn(polygon[k], circle.Center, ex, ey);
+      const double turn = std::remainder(target - now, 2.0 * Pi);
+      const double angle = fraction == 1.0 ? target : now + fraction * turn;
+      return Point3(circle.Center + circle.Radius * (std::cos(angle) * ex + std::sin(angle) * ey));
+    };
   }
-  std::vector<Point3> polygon;
+  else
+  {
+    placeAt = [&](std::size_t k, double fraction) {
+      const double target = arc.back() * static_cast<double>(k) / static_cast<double>(n);
+      return LocateAbscissa(polygon, arc, arc[k] + fraction * (target - arc[k])).Point;
+    };
+  }
   for (vtkIdType v : loop)
   {
     polygon.push_back(points[v]);
   }
   polygon.push_back(points[loop[0]]);
-  const std::vector<double> arc = ArcLengths(polygon);
-  for (std::size_t k = 1; k < n; ++k)
+  arc = ArcLengths(polygon);
+
+  // A vertex slides along the contour only as far as its wall triangles
+  // keep facing the way they did: on an uneven cut (a plane section of a
+  // segmentation puts vertices a hair apart, then an edge apart) the full
+  // slide can carry it past the wall triangle beyond, folding the wall.
+  std::vector<int> slot(points.size(), -1);
+  for (std::size_t k = 0; k < n; ++k)
   {
-    points[loop[k]] = LocateAbscissa(polygon, arc, arc.back() * static_cast<double>(k) / static_cast<double>(n)).Point;
+    slot[loop[k]] = static_cast<int>(k);
+  }
+  std::vector<std::vector<std::size_t>> around(n);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (vtkIdType v : triangles[t])
+    {
+      if (v < static_cast<vtkIdType>(slot.size()) && slot[v] >= 0)
+      {
+        around[slot[v]].push_back(t);
+      }
+    }
+  }
+  auto normalOf = [&](const Triangle& t) {
+    return Point3((points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]));
+  };
+  std::vector<std::vector<Point3>> facing(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    for (std::size_t t : around[k])
+    {
+      facing[k].push_back(normalOf(triangles[t]));
+    }
+  }
+  constexpr double LeastFacing = 0.0; // cosine of the largest turn a wall triangle may take
+  for (std::size_t k = circle.IsCircle ? 0 : 1; k < n; ++k)
+  {
+    const Point3 start = points[loop[k]];
+    for (double fraction = 1.0; fraction > 0.1; fraction *= 0.5)
+    {
+      points[loop[k]] = placeAt(k, fraction);
+      bool keepsFacing = true;
+      for (std::size_t j = 0; j < around[k].size() && keepsFacing; ++j)
+      {
+        const Point3 now = normalOf(triangles[around[k][j]]);
+        keepsFacing = now.dot(facing[k][j]) > LeastFacing * now.norm() * facing[k][j].norm();
+      }
+      if (keepsFacing)
+      {
+        break;
+      }
+      points[loop[k]] = start;
+    }
   }
 }
 
@@ -272,8 +334,8 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
   adopt(second, parameters.SecondCenter, parameters.SecondNormal, parameters.SecondRadius);
   const double r0 = parameters.FirstRadius > 0.0 ? parameters.FirstRadius : first.Radius;
   const double r1 = parameters.SecondRadius > 0.0 ? parameters.SecondRadius : second.Radius;
-  Redistribute(points, parameters.First, first);
-  Redistribute(points, parameters.Second, second);
+  Redistribute(points, surface.Triangles, parameters.First, first);
+  Redistribute(points, surface.Triangles, parameters.Second, second);
   const double n0 = static_cast<double>(parameters.First.size()), n1 = static_cast<double>(parameters.Second.size());
   // Chord of the evenly spaced contours: the edge length the tube matches.
   const double edge = 0.5 * (2.0 * first.Radius * std::sin(Pi / n0) + 2.0 * second.Radius * std::sin(Pi / n1));

@@ -38,9 +38,10 @@ VIRTUALINTERVENTIONFILTERS_EXPORT LoopCircle MeasureCircle(
 
 // Even spacing along the contour, vertex 0 fixed: by angle on a circle (so
 // that it stays one), by arc length along the polygon otherwise (so that
-// its shape stays).
-VIRTUALINTERVENTIONFILTERS_EXPORT void Redistribute(
-  std::vector<Point3>& points, const std::vector<vtkIdType>& loop, const LoopCircle& circle);
+// its shape stays). A vertex goes only part of the way, or stays, where the
+// whole way would turn one of its `triangles` by more than 45 degrees.
+VIRTUALINTERVENTIONFILTERS_EXPORT void Redistribute(std::vector<Point3>& points, const std::vector<Triangle>& triangles,
+  const std::vector<vtkIdType>& loop, const LoopCircle& circle);
 
 // Angle of p about the axis point c in the frame (x, y).
 VIRTUALINTERVENTIONFILTERS_EXPORT double AngleIn(const Point3& p, const Point3& c, const Point3& x, const Point3& y);

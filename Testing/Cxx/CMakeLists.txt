@@ -68,7 +68,7 @@ vi_add_tests(Cutting
   SOURCES Cutting/TestSplitByPlane.cxx Cutting/TestMorphTransition.cxx Cutting/TestBridgeTube.cxx
           Cutting/TestRingStitch.cxx Cutting/TestSectionTrace.cxx Cutting/TestSurfacePatch.cxx
           Cutting/TestLoftedTransition.cxx Cutting/TestCutDefaults.cxx Cutting/TestBisectBifurcation.cxx
-  SLOW "*RandomCutsKeepEveryPromise*"
+  SLOW "*RandomCutsKeepEveryPromise*:*BisectionOfPhantom*Capped*:*AsTheSplitLeavesThem*"
   REAL_DATA "*Real*")
 vi_add_tests(Devices
   SOURCES Devices/StentChecks.cxx Devices/TestVirtualStent.cxx Devices/TestStentDefaults.cxx

@@ -87,6 +87,12 @@ Phantom MakePhantom(
 // 0.4 mm across), with the phantom's field-data landmarks.
 vtkSmartPointer<vtkPolyData> CoarseCoronaryTree();
 
+// TetGen (tetgen -pq1.414, with a time limit: its refinement runs without
+// end on some surfaces) meshes the surface, closed at each opening (a flat
+// polygon facet, which TetGen triangulates itself, or a fan), without
+// complaint; `name` names its scratch directory.
+bool TetGenMeshes(vtkPolyData* surface, const std::string& name);
+
 // `surface` closed at its openings by vtkFillHolesFilter, triangulated and
 // consistently oriented (vtkPolyDataNormals without splitting), as users
 // cap a segmentation.

@@ -7,18 +7,21 @@
 // within a time bound, and either report an error with every output empty,
 // or report none and give finite coordinates (and, from a filter that edits
 // a 2-manifold, a 2-manifold). A result on the unscaled model must also be
-// found on the scaled ones.
+// found on the scaled ones. The bisection and the bifurcated graft run on
+// the real aorta only: the phantom here does not divide.
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
 #include "viTestUtilities.h"
 #include "viTriangleSurface.h"
 
+#include <vtkBisectBifurcation.h>
 #include <vtkBridgeTube.h>
 #include <vtkMorphTransition.h>
 #include <vtkSplitByPlane.h>
 #include <vtkSurfaceIntegrity.h>
 #include <vtkVesselCenterline.h>
 #include <vtkVesselPhantomSource.h>
+#include <vtkVirtualBifurcatedStentGraft.h>
 #include <vtkVirtualStent.h>
 
 #include <vtkAppendPolyData.h>
@@ -418,7 +421,9 @@ vtkSmartPointer<vtkPolyData> ScaleCenterline(vtkPolyData* centerline, double sca
 // A model with what each filter takes: the whole surface, its centerline
 // and the stent's ends (path 0); the part upstream of a split at Proximal
 // (the morph's input); the vessel with the segment from Proximal to Distal
-// removed (the bridge's).
+// removed (the bridge's). A model with a bifurcation also has the
+// bifurcated graft's three points and the bisection's input: the outer
+// parts of the cuts there.
 struct Model
 {
   std::string Name;
@@ -429,6 +434,9 @@ struct Model
   double TransitionLength = 0.0;
   vtkSmartPointer<vtkPolyData> UpstreamPart;
   vtkSmartPointer<vtkPolyData> RemovedSegment;
+  bool Bifurcates = false;
+  vi::Point3 GraftProximal, GraftDistal1, GraftDistal2;
+  vtkSmartPointer<vtkPolyData> BifurcationCuts;
 };
 
 Model MakeModel(const std::string& name)
@@ -451,6 +459,20 @@ Model MakeModel(const std::string& name)
     model.Proximal = vi::LocateAbscissa(paths[0].Points, arc, 0.3 * parting).Point;
     model.Distal = vi::LocateAbscissa(paths[0].Points, arc, 0.65 * parting).Point;
     model.TransitionLength = 7.0;
+    // The graft of TestVirtualBifurcatedStentGraft: six radii above where
+    // the iliac paths part, two into each iliac.
+    const double radius = vi::InterpolateAt(paths[0].Radii, vi::LocateAbscissa(paths[0].Points, arc, parting));
+    model.Bifurcates = true;
+    model.GraftProximal = vi::LocateAbscissa(paths[0].Points, arc, parting - 6.0 * radius).Point;
+    model.GraftDistal1 = vi::LocateAbscissa(paths[0].Points, arc, parting + 2.0 * radius).Point;
+    model.GraftDistal2 =
+      vi::LocateAbscissa(paths[1].Points, vi::ArcLengths(paths[1].Points), parting + 2.0 * radius).Point;
+    vtkNew<vtkAppendPolyData> cuts;
+    cuts->AddInputData(Split(model.Surface, model.Centerlines, model.GraftProximal, 0));
+    cuts->AddInputData(Split(model.Surface, model.Centerlines, model.GraftDistal1, 1));
+    cuts->AddInputData(Split(model.Surface, model.Centerlines, model.GraftDistal2, 1));
+    cuts->Update();
+    model.BifurcationCuts = Copy(cuts->GetOutput());
   }
   else
   {
@@ -508,10 +530,17 @@ enum class FilterKind
   Split,
   Morph,
   Bridge,
-  Stent
+  Stent,
+  Bisect,
+  Graft
 };
 const std::vector<FilterKind> AllFilters = { FilterKind::Integrity, FilterKind::Centerline, FilterKind::Split,
-  FilterKind::Morph, FilterKind::Bridge, FilterKind::Stent };
+  FilterKind::Morph, FilterKind::Bridge, FilterKind::Stent, FilterKind::Bisect, FilterKind::Graft };
+
+bool NeedsABifurcation(FilterKind kind)
+{
+  return kind == FilterKind::Bisect || kind == FilterKind::Graft;
+}
 
 std::string FilterName(FilterKind kind)
 {
@@ -523,6 +552,8 @@ std::string FilterName(FilterKind kind)
     case FilterKind::Morph: return "vtkMorphTransition";
     case FilterKind::Bridge: return "vtkBridgeTube";
     case FilterKind::Stent: return "vtkVirtualStent";
+    case FilterKind::Bisect: return "vtkBisectBifurcation";
+    case FilterKind::Graft: return "vtkVirtualBifurcatedStentGraft";
   }
   return "?";
 }
@@ -534,6 +565,8 @@ vtkSmartPointer<vtkPolyData> InputOf(const Model& model, FilterKind kind, Corrup
   {
     case FilterKind::Morph: return Corrupt(model.UpstreamPart, model.InTransition, corruption);
     case FilterKind::Bridge: return Corrupt(model.RemovedSegment, model.Proximal, corruption);
+    case FilterKind::Bisect: return Corrupt(model.BifurcationCuts, model.GraftProximal, corruption);
+    case FilterKind::Graft: return Corrupt(model.Surface, model.GraftProximal, corruption);
     default: return Corrupt(model.Surface, model.Proximal, corruption);
   }
 }
@@ -590,6 +623,22 @@ FilterRun RunFilter(const Model& model, FilterKind kind, Corruption corruption, 
       stent->SetTransitionLength(scale * model.TransitionLength);
       return Run(stent, what);
     }
+    case FilterKind::Bisect:
+    {
+      vtkNew<vtkBisectBifurcation> bisect;
+      bisect->SetInputData(input);
+      return Run(bisect, what);
+    }
+    case FilterKind::Graft:
+    {
+      vtkNew<vtkVirtualBifurcatedStentGraft> graft;
+      graft->SetInputData(input);
+      graft->SetCenterlineData(centerlines);
+      graft->SetProximalPoint((scale * model.GraftProximal).eval().data());
+      graft->SetDistalPoint1((scale * model.GraftDistal1).eval().data());
+      graft->SetDistalPoint2((scale * model.GraftDistal2).eval().data());
+      return Run(graft, what);
+    }
   }
   return {};
 }
@@ -643,8 +692,7 @@ void ExpectErrorOrSoundResult(const FilterRun& run, FilterKind kind, vtkPolyData
       ASSERT_TRUE(std::isfinite(radius->GetTuple1(v))) << what << ": radius " << v << " is not finite";
     }
   }
-  const bool edits = kind == FilterKind::Split || kind == FilterKind::Morph || kind == FilterKind::Bridge ||
-    kind == FilterKind::Stent;
+  const bool edits = kind != FilterKind::Integrity && kind != FilterKind::Centerline;
   if (edits && IsManifold(input))
   {
     const int surfaces = kind == FilterKind::Split ? 2 : 1; // the split's third output is the contour
@@ -716,6 +764,10 @@ TEST_P(CorruptedInput, EveryFilterGivesAnErrorOrASoundResult)
   ExpectCorrupted(model, corruption, Corrupt(model.Surface, model.Proximal, corruption));
   for (FilterKind kind : AllFilters)
   {
+    if (NeedsABifurcation(kind) && !model.Bifurcates)
+    {
+      continue;
+    }
     const std::string what = model.Name + ", " + CorruptionName(corruption) + ", " + FilterName(kind);
     const vtkSmartPointer<vtkPolyData> input = InputOf(model, kind, corruption);
     const FilterRun run = RunFilter(model, kind, corruption, input);

@@ -1,9 +1,14 @@
 // vtkBisectBifurcation on the AbdominalAneurysm phantom cut above the
 // aneurysm and in both iliacs (the three outer parts in one surface), with
 // the default Y and with the phantom's centerline between the cuts, on
-// both triangulations: one clean manifold (no self-intersections, none
-// between the limbs or at the septum) whose only openings are the input's,
-// bit for bit; every vertex off the contours bit for bit; the body's
+// both triangulations, open and capped, in mm and in cm, and on the real
+// abdominal aorta cut where the bifurcated graft's test cuts it, its
+// contours circularized by vtkMorphTransition (and, for soundness alone, as
+// the split leaves them): one clean
+// manifold (no self-intersections, none between the limbs or at the septum)
+// whose only openings are the input's, bit for bit; every vertex off the
+// contours and every input triangle bit for bit (caps with their
+// ModelFaceID), a TetGen volume mesh when capped; the body's
 // circles and the limbs' rings circular to 1 % of their radius; the septum
 // in one plane at BisectionPosition; new triangles at least 20 degrees,
 // their edges from half the finer contour's to twice the wall's next to
@@ -18,6 +23,8 @@
 #include "viTriangleSurface.h"
 
 #include <vtkBisectBifurcation.h>
+#include <vtkMorphTransition.h>
+#include <vtkVesselCenterline.h>
 #include <vtkVesselPhantomSource.h>
 
 #include <vtkAppendPolyData.h>
@@ -38,6 +45,8 @@
 #include <iostream>
 #include <set>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace
@@ -51,7 +60,9 @@ using vitest::Split;
 
 struct Bifurcation
 {
-  std::string Name;
+  std::string Name; // also TetGen's scratch directory
+  bool Capped = false;
+  bool Circularized = false; // each cut part through vtkMorphTransition
   vtkSmartPointer<vtkPolyData> Surface; // the aorta above the cut and both iliacs below theirs
   vtkSmartPointer<vtkPolyData> Centerline; // the phantom's, parent cut to each child cut
 };
@@ -59,23 +70,37 @@ struct Bifurcation
 // Cut above the aneurysm (ProximalPoint) and in both iliacs (DistalPoint1
 // and 2), keep the outer parts. Each part comes from its own split, so its
 // CutContour marks only its own cut.
-Bifurcation CutBifurcation(int triangulation, double voxelFactor = 1.0, int seed = 0)
+// A cut part with its contour made a circle, evenly spaced, by
+// vtkMorphTransition with its defaults.
+vtkSmartPointer<vtkPolyData> Circularize(vtkPolyData* part, vtkPolyData* centerlines)
 {
-  const vitest::Phantom phantom =
-    vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM, voxelFactor, seed, 1.0, { triangulation });
-  const vi::Point3 proximal = Landmark(phantom.Surface, "ProximalPoint");
-  const vi::Point3 distal[2] = { Landmark(phantom.Surface, "DistalPoint1"), Landmark(phantom.Surface, "DistalPoint2") };
+  vtkNew<vtkMorphTransition> morph;
+  morph->SetInputData(part);
+  morph->SetCenterlineData(centerlines);
+  morph->Update();
+  return Copy(morph->GetOutput());
+}
+
+// The three outer parts of `surface` cut at `proximal` and the two distal
+// points (circularized or as the split leaves them), and its centerline
+// between the cuts.
+Bifurcation CutAt(const std::string& name, vtkPolyData* surface, vtkPolyData* centerlines, const vi::Point3& proximal,
+  const vi::Point3 (&distal)[2], bool circularized)
+{
   vtkNew<vtkAppendPolyData> append;
-  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, proximal, 0));
-  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, distal[0], 1));
-  append->AddInputData(Split(phantom.Surface, phantom.Centerlines, distal[1], 1));
+  const std::pair<vi::Point3, int> cuts[3] = { { proximal, 0 }, { distal[0], 1 }, { distal[1], 1 } };
+  for (const auto& [at, side] : cuts)
+  {
+    const vtkSmartPointer<vtkPolyData> part = Split(surface, centerlines, at, side);
+    append->AddInputData(circularized ? Circularize(part, centerlines) : part);
+  }
   append->Update();
   Bifurcation cut;
-  cut.Name = "AbdominalAneurysm (" + vitest::TriangulationName(triangulation) + ", voxel x" +
-    std::to_string(voxelFactor) + ", seed " + std::to_string(seed) + ")";
+  cut.Name = name + (circularized ? "Circularized" : "AsCut");
+  cut.Circularized = circularized;
   cut.Surface = Copy(append->GetOutput());
   std::vector<vi::CenterlinePath> between;
-  for (const vi::CenterlinePath& path : vi::ReadCenterlinePaths(phantom.Centerlines))
+  for (const vi::CenterlinePath& path : vi::ReadCenterlinePaths(centerlines))
   {
     const vi::PolylineLocation top = vi::ClosestPointOnPolyline(path.Points, proximal);
     const vi::PolylineLocation a = vi::ClosestPointOnPolyline(path.Points, distal[0]);
@@ -86,6 +111,23 @@ Bifurcation CutBifurcation(int triangulation, double voxelFactor = 1.0, int seed
     between.push_back(piece);
   }
   cut.Centerline = vi::MakeCenterlinePolyData(between);
+  return cut;
+}
+
+Bifurcation CutBifurcation(
+  int triangulation, bool capped = false, int seed = 0, double unitScale = 1.0, bool circularized = true)
+{
+  vitest::PhantomMesh mesh;
+  mesh.Triangulation = triangulation;
+  mesh.Capped = capped;
+  const vitest::Phantom phantom =
+    vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM, 1.0, seed, unitScale, mesh);
+  const vi::Point3 proximal = Landmark(phantom.Surface, "ProximalPoint");
+  const vi::Point3 distal[2] = { Landmark(phantom.Surface, "DistalPoint1"), Landmark(phantom.Surface, "DistalPoint2") };
+  Bifurcation cut = CutAt("AbdominalAneurysm" + vitest::TriangulationName(triangulation) +
+      (capped ? "Capped" : "Open") + "Seed" + std::to_string(seed) + (unitScale == 1.0 ? "Mm" : "Cm"),
+    phantom.Surface, phantom.Centerlines, proximal, distal, circularized);
+  cut.Capped = capped;
   return cut;
 }
 
@@ -137,9 +179,11 @@ double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& 
 }
 
 // Everything the filter promises, for one cut bifurcation.
-void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double position)
+// A capped result is also volume-meshed where `volumeMesh` says so (TetGen
+// takes tens of seconds here).
+void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double position, bool volumeMesh = false)
 {
-  SCOPED_TRACE(cut.Name + (centerline ? ", phantom centerline" : ", default Y") + ", position " +
+  SCOPED_TRACE(cut.Name + (centerline ? ", given centerline" : ", default Y") + ", position " +
     std::to_string(position));
   vtkPolyData* input = cut.Surface;
   const std::vector<std::vector<vtkIdType>> contours = CutContours(input);
@@ -194,7 +238,7 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
       openings.insert(std::set<vtkIdType>(loop.PointIds.begin(), loop.PointIds.end()));
     }
   }
-  ASSERT_EQ(openings.size(), 3u);
+  ASSERT_EQ(openings.size(), cut.Capped ? 0u : 3u);
   const std::vector<vi::BoundaryLoop> outputLoops = vi::ExtractBoundaryLoops(vi::ToTriangleSurface(output));
   EXPECT_EQ(outputLoops.size(), openings.size());
   for (const vi::BoundaryLoop& loop : outputLoops)
@@ -207,6 +251,38 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
         SameBits(PointOf(output, v), PointOf(input, pointIds->GetValue(v))));
     }
     EXPECT_TRUE(openings.count(originals)) << "a boundary loop that is not an opening of the input";
+  }
+
+  // Every input triangle as it was (the caps with their ModelFaceID).
+  vtkDataArray* faceIds = input->GetCellData()->GetArray("ModelFaceID");
+  vtkDataArray* outputFaceIds = output->GetCellData()->GetArray("ModelFaceID");
+  ASSERT_EQ(faceIds != nullptr, cut.Capped);
+  ASSERT_EQ(outputFaceIds != nullptr, cut.Capped);
+  std::vector<char> kept(input->GetNumberOfCells(), 0);
+  for (vtkIdType cell = 0; cell < output->GetNumberOfCells(); ++cell)
+  {
+    const vtkIdType original = cellIds->GetValue(cell);
+    if (original < 0)
+    {
+      continue;
+    }
+    ASSERT_FALSE(kept[original]) << "input triangle " << original << " twice";
+    kept[original] = 1;
+    const auto ids = CellPoints(output, cell);
+    const auto originalIds = CellPoints(input, original);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(pointIds->GetValue(ids[k]), originalIds[k]) << "input triangle " << original << " changed";
+    }
+    if (faceIds)
+    {
+      EXPECT_EQ(outputFaceIds->GetTuple1(cell), faceIds->GetTuple1(original));
+    }
+  }
+  EXPECT_EQ(std::count(kept.begin(), kept.end(), 1), input->GetNumberOfCells()) << "input triangles lost";
+  if (cut.Capped && volumeMesh)
+  {
+    EXPECT_TRUE(vitest::TetGenMeshes(output, cut.Name)) << "TetGen failed";
   }
 
   // The patient's wall next to the device: its triangles within two radii
@@ -263,9 +339,12 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
       longest = std::max(longest, length);
     }
   }
-  EXPECT_GE(worstAngle, 20.0);
-  EXPECT_GE(shortest, 0.5 * finest);
-  EXPECT_LE(longest, 2.0 * std::max(wallEdge, coarsest));
+  if (cut.Circularized)
+  {
+    EXPECT_GE(worstAngle, 20.0);
+    EXPECT_GE(shortest, 0.5 * finest);
+    EXPECT_LE(longest, 2.0 * std::max(wallEdge, coarsest));
+  }
 
   // The core's rings: body circles and limb rings circular to 1 %, the
   // septum in its plane, at BisectionPosition along the device centerline.
@@ -323,7 +402,7 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
     }
     EXPECT_NEAR(meanAbscissa, position * meanLength, 2.0 * coarsest);
   }
-  std::cout << cut.Name << (centerline ? ", phantom centerline" : ", default Y") << ", position " << position << ": "
+  std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position << ": "
             << deviceCells << " device triangles, " << device.BodyHalves.size() << " body rings, "
             << device.LimbRings[0].size() << "+" << device.LimbRings[1].size() << " limb rings, septum "
             << device.Septum.size() << " vertices; min angle " << worstAngle << " (whole surface "
@@ -334,27 +413,76 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
 
 } // namespace
 
-class BisectionOfPhantom : public ::testing::TestWithParam<int>
+// (triangulation, capped, seed, unit scale)
+class BisectionOfPhantom : public ::testing::TestWithParam<std::tuple<int, bool, int, double>>
 {
+protected:
+  Bifurcation Cut() const
+  {
+    const auto [triangulation, capped, seed, unitScale] = GetParam();
+    return CutBifurcation(triangulation, capped, seed, unitScale);
+  }
 };
 
 TEST_P(BisectionOfPhantom, DefaultY)
 {
-  const Bifurcation cut = CutBifurcation(GetParam());
-  CheckBisection(cut, nullptr, 0.5);
+  const Bifurcation cut = this->Cut();
+  CheckBisection(cut, nullptr, 0.5, true);
   CheckBisection(cut, nullptr, 0.7);
 }
 
 TEST_P(BisectionOfPhantom, PhantomCenterline)
 {
   // The phantom's iliacs part about 70 % of the way from the upper cut.
-  const Bifurcation cut = CutBifurcation(GetParam());
+  const Bifurcation cut = this->Cut();
   CheckBisection(cut, cut.Centerline, 0.8);
 }
 
-INSTANTIATE_TEST_SUITE_P(Triangulations, BisectionOfPhantom,
-  ::testing::Range(0, vitest::NumberOfPhantomTriangulations),
-  [](const ::testing::TestParamInfo<int>& info) { return vitest::TriangulationName(info.param); });
+INSTANTIATE_TEST_SUITE_P(AbdominalAneurysm, BisectionOfPhantom,
+  ::testing::Combine(::testing::Range(0, vitest::NumberOfPhantomTriangulations), ::testing::Bool(),
+    ::testing::Values(0, 1), ::testing::Values(1.0, 10.0)),
+  [](const auto& info) {
+    return vitest::TriangulationName(std::get<0>(info.param)) + (std::get<1>(info.param) ? "Capped" : "Open") +
+      "Seed" + std::to_string(std::get<2>(info.param)) + (std::get<3>(info.param) == 1.0 ? "Mm" : "Cm");
+  });
+
+TEST(BisectBifurcation, RealAbdominalAortaCutWhereTheGraftIsCut)
+{
+  const vtkSmartPointer<vtkPolyData> surface = vitest::ReadTestSurface("abdominal_aorta_open_ends.stl");
+  vtkNew<vtkVesselCenterline> centerline;
+  centerline->SetInputData(surface);
+  centerline->Update();
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(centerline->GetOutput());
+  ASSERT_EQ(paths.size(), 2u);
+  const double parting = vitest::PartingAbscissa(paths);
+  const std::vector<double> arcA = vi::ArcLengths(paths[0].Points), arcB = vi::ArcLengths(paths[1].Points);
+  const double radius = vi::InterpolateAt(paths[0].Radii, vi::LocateAbscissa(paths[0].Points, arcA, parting));
+  const vi::Point3 proximal = vi::LocateAbscissa(paths[0].Points, arcA, parting - 6.0 * radius).Point;
+  const vi::Point3 distal[2] = { vi::LocateAbscissa(paths[0].Points, arcA, parting + 2.0 * radius).Point,
+    vi::LocateAbscissa(paths[1].Points, arcB, parting + 2.0 * radius).Point };
+  for (bool circularized : { true, false })
+  {
+    const Bifurcation cut = CutAt("RealAbdominalAorta", surface, centerline->GetOutput(), proximal, distal, circularized);
+    // The septum halfway: the paths part about 0.75 of the way from the
+    // upper cut, and a septum nearer the iliac cuts, two radii below the
+    // crotch, leaves the limbs too short to turn in.
+    CheckBisection(cut, nullptr, 0.5);
+    CheckBisection(cut, cut.Centerline, 0.5);
+  }
+}
+
+TEST(BisectBifurcation, ContoursAsTheSplitLeavesThemGiveAValidSurface)
+{
+  // A plane's section of a segmentation puts contour vertices a hair
+  // apart where it passes near a mesh vertex. Spaced evenly they would fold
+  // the wall beside them, so they stay, and the triangles next to them are
+  // as thin as the wall's there: only the surface's soundness is asserted.
+  for (int seed : { 0, 1 })
+  {
+    CheckBisection(CutBifurcation(vtkVesselPhantomSource::SEGMENTATION, false, seed, 1.0, false), nullptr, 0.5);
+  }
+  CheckBisection(CutBifurcation(vtkVesselPhantomSource::SEGMENTATION, true, 1, 1.0, false), nullptr, 0.5, true);
+}
 
 namespace
 {

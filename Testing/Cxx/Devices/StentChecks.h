@@ -24,11 +24,6 @@ struct StentCase
   double TransitionLength = 0.0;
 };
 
-// TetGen (tetgen -pq1.414) meshes the surface, closed at each opening (a
-// flat polygon facet, which TetGen triangulates itself, or a fan), without
-// complaint; `name` names its scratch directory.
-bool TetGenMeshes(vtkPolyData* surface, const std::string& name);
-
 // The core on the case's input.
 vi::TubularStentResult PlaceStent(const StentCase& c);
 

@@ -292,7 +292,7 @@ void ExpectEveryPromiseKept(const GraftCase& c)
 
   if (c.Capped)
   {
-    EXPECT_TRUE(stenttest::TetGenMeshes(output, c.Name)) << "TetGen failed";
+    EXPECT_TRUE(vitest::TetGenMeshes(output, c.Name)) << "TetGen failed";
   }
 }
 
