@@ -181,6 +181,79 @@ std::optional<std::pair<Point3, Point3>> DefaultDeviceEnds(
     PointAlongStretch(paths, *stretch, 1.0 / 3.0).Point, PointAlongStretch(paths, *stretch, 2.0 / 3.0).Point);
 }
 
+namespace
+{
+// The first abscissa along `path` whose point lies farther from `other`
+// than `factor` times other's radius there; unset when none does.
+std::optional<double> FirstAwayFrom(const CenterlinePath& path, const CenterlinePath& other, double factor)
+{
+  const std::vector<double> arc = ArcLengths(path.Points);
+  const double otherLength = ArcLengths(other.Points).back();
+  for (std::size_t k = 0; k < path.Points.size(); ++k)
+  {
+    const PolylineLocation location = ClosestPointOnPolyline(other.Points, path.Points[k]);
+    if (location.Distance > factor * Tolerance(other, location, otherLength))
+    {
+      return arc[k];
+    }
+  }
+  return std::nullopt;
+}
+
+double RadiusAt(const CenterlinePath& path, const std::vector<double>& arc, double abscissa)
+{
+  return Tolerance(path, LocateAbscissa(path.Points, arc, abscissa), arc.back());
+}
+} // namespace
+
+std::optional<std::array<Point3, 3>> DefaultBifurcationPoints(
+  std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths)
+{
+  const std::optional<Point3> landmarks[3] = { FindLandmark(sources, "ProximalPoint"),
+    FindLandmark(sources, "DistalPoint1"), FindLandmark(sources, "DistalPoint2") };
+  if (landmarks[0] && landmarks[1] && landmarks[2])
+  {
+    return std::array<Point3, 3>{ *landmarks[0], *landmarks[1], *landmarks[2] };
+  }
+  // A distal point lies where its child is three of the other child's
+  // radii away from it: clear of the other child, as the device needs.
+  constexpr double ChildClearance = 3.0;
+  std::optional<std::array<Point3, 3>> best;
+  double widest = 0.0;
+  for (std::size_t a = 0; a < paths.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < paths.size(); ++b)
+    {
+      if (paths[a].Points.size() < 2 || paths[b].Points.size() < 2)
+      {
+        continue;
+      }
+      const std::optional<double> parting = FirstAwayFrom(paths[a], paths[b], 1.0);
+      const std::optional<double> intoA = FirstAwayFrom(paths[a], paths[b], ChildClearance);
+      const std::optional<double> intoB = FirstAwayFrom(paths[b], paths[a], ChildClearance);
+      if (!parting || !intoA || !intoB)
+      {
+        continue;
+      }
+      const std::vector<double> arcA = ArcLengths(paths[a].Points), arcB = ArcLengths(paths[b].Points);
+      const double radius = RadiusAt(paths[a], arcA, *parting);
+      if (!(*intoA < arcA.back() - radius && *intoB < arcB.back() - radius && *parting > 2.0 * radius))
+      {
+        continue;
+      }
+      const double narrower = std::min(RadiusAt(paths[a], arcA, *intoA), RadiusAt(paths[b], arcB, *intoB));
+      if (narrower > widest)
+      {
+        widest = narrower;
+        const double above = std::max(*parting - 6.0 * radius, 0.5 * *parting);
+        best = std::array<Point3, 3>{ LocateAbscissa(paths[a].Points, arcA, above).Point,
+          LocateAbscissa(paths[a].Points, arcA, *intoA).Point, LocateAbscissa(paths[b].Points, arcB, *intoB).Point };
+      }
+    }
+  }
+  return best;
+}
+
 std::optional<CutPlace> DefaultCutPlace(
   std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths)
 {

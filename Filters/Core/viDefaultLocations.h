@@ -12,6 +12,7 @@
 #include "viCenterlineGeometry.h"
 #include "viTypes.h"
 
+#include <array>
 #include <initializer_list>
 #include <optional>
 #include <utility>
@@ -72,6 +73,16 @@ VIRTUALINTERVENTIONFILTERS_EXPORT bool NoBranchBetween(
 // branch leaves between them, else the points at a third and two thirds of
 // the longest branch-free stretch. Unset without landmarks or paths.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<std::pair<Point3, Point3>> DefaultDeviceEnds(
+  std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths);
+
+// The three points of a bifurcated device placed without points: the
+// landmarks ProximalPoint, DistalPoint1 and DistalPoint2 of `sources` when
+// there are all three, else on the centerline's widest bifurcation (the
+// two paths whose narrower child is widest): six parent radii above where
+// the paths part (less where the parent is shorter), and on each child
+// where it lies three of the other child's radii from that one. Unset
+// without landmarks or two paths that part.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<std::array<Point3, 3>> DefaultBifurcationPoints(
   std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths);
 
 // A place for one cut with its normal: the landmark LesionPoint of

@@ -92,32 +92,33 @@ bool vtkVirtualBifurcatedStentGraft::UpdateDefaults(vtkPolyData* surface, vtkPol
 void vtkVirtualBifurcatedStentGraft::EditSurface(
   vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
 {
-  vi::BifurcatedStentGraftParameters parameters;
-  parameters.ProximalPoint = Read(this->ProximalPoint);
-  parameters.DistalPoint1 = Read(this->DistalPoint1);
-  parameters.DistalPoint2 = Read(this->DistalPoint2);
-  if (this->PointsUnset())
-  {
-    const auto landmarks = FindLandmarks(triangles, centerline);
-    if (!landmarks)
-    {
-      vtkErrorMacro("ProximalPoint, DistalPoint1 and DistalPoint2 are unset (equal), and the input has no landmarks "
-                    "of those names; set them on the parent above the aneurysm and on each child below it.");
-      return;
-    }
-    parameters.ProximalPoint = (*landmarks)[0];
-    parameters.DistalPoint1 = (*landmarks)[1];
-    parameters.DistalPoint2 = (*landmarks)[2];
-    Store((*landmarks)[0], this->DefaultProximalPoint);
-    Store((*landmarks)[1], this->DefaultDistalPoint1);
-    Store((*landmarks)[2], this->DefaultDistalPoint2);
-  }
   const vi::TriangleSurface surface = vi::ToTriangleSurface(triangles);
   const std::vector<vi::CenterlinePath> paths = this->Internals->Centerlines.PathsOrError(
     this, vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0)), triangles, surface, centerline);
   if (paths.empty())
   {
     return;
+  }
+  vi::BifurcatedStentGraftParameters parameters;
+  parameters.ProximalPoint = Read(this->ProximalPoint);
+  parameters.DistalPoint1 = Read(this->DistalPoint1);
+  parameters.DistalPoint2 = Read(this->DistalPoint2);
+  if (this->PointsUnset())
+  {
+    const auto defaults = vi::DefaultBifurcationPoints({ triangles, centerline }, paths);
+    if (!defaults)
+    {
+      vtkErrorMacro("ProximalPoint, DistalPoint1 and DistalPoint2 are unset (equal), and the input has neither "
+                    "landmarks of those names nor a centerline that divides; set them on the parent above the "
+                    "aneurysm and on each child below it.");
+      return;
+    }
+    parameters.ProximalPoint = (*defaults)[0];
+    parameters.DistalPoint1 = (*defaults)[1];
+    parameters.DistalPoint2 = (*defaults)[2];
+    Store((*defaults)[0], this->DefaultProximalPoint);
+    Store((*defaults)[1], this->DefaultDistalPoint1);
+    Store((*defaults)[2], this->DefaultDistalPoint2);
   }
   this->UpdateProgress(0.2);
   parameters.MainRadius = this->MainRadius;

@@ -23,8 +23,11 @@
  * input's field-data landmarks ProximalPoint, DistalPoint1 and
  * DistalPoint2 (one-tuple, three-component arrays, as
  * vtkVesselPhantomSource writes them for its AbdominalAneurysm) of the
- * surface or else of the centerline. DefaultProximalPoint,
- * DefaultDistalPoint1 and DefaultDistalPoint2 report them.
+ * surface or else of the centerline; without all three, the centerline's
+ * widest bifurcation places them: ProximalPoint six parent radii above
+ * where the children's paths part, a distal point two radii into each
+ * child. DefaultProximalPoint, DefaultDistalPoint1 and DefaultDistalPoint2
+ * report them (the landmarks before an update, the points used after it).
  *
  * MainRadius, LimbRadius1 and LimbRadius2 <= 0 keep the cut contours'
  * radii. TransitionLength <= 0 takes one vessel diameter at each end, or,

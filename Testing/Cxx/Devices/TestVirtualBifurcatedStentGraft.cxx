@@ -206,14 +206,6 @@ void ExpectEveryPromiseKept(const GraftCase& c)
   parameters.ProximalPoint = c.Proximal;
   parameters.DistalPoint1 = c.Distal1;
   parameters.DistalPoint2 = c.Distal2;
-  if (c.Proximal == c.Distal1 && c.Distal1 == c.Distal2)
-  {
-    parameters.ProximalPoint = Landmark(input, "ProximalPoint");
-    parameters.DistalPoint1 = Landmark(input, "DistalPoint1");
-    parameters.DistalPoint2 = Landmark(input, "DistalPoint2");
-  }
-  parameters.LimbRadius1 = c.LimbRadius1;
-  parameters.LimbRadius2 = c.LimbRadius2;
   vtkSmartPointer<vtkPolyData> centerlines = c.Centerlines;
   if (!centerlines)
   {
@@ -222,6 +214,18 @@ void ExpectEveryPromiseKept(const GraftCase& c)
     compute->Update();
     centerlines = compute->GetOutput();
   }
+  if (c.Proximal == c.Distal1 && c.Distal1 == c.Distal2)
+  {
+    // What the filter took (the landmarks, or the centerline's defaults,
+    // which DefaultsOnTheRealAortaAreWhereItsTestPutsThePoints checks).
+    const auto defaults = vi::DefaultBifurcationPoints({ input, centerlines }, vi::ReadCenterlinePaths(centerlines));
+    ASSERT_TRUE(defaults.has_value());
+    parameters.ProximalPoint = (*defaults)[0];
+    parameters.DistalPoint1 = (*defaults)[1];
+    parameters.DistalPoint2 = (*defaults)[2];
+  }
+  parameters.LimbRadius1 = c.LimbRadius1;
+  parameters.LimbRadius2 = c.LimbRadius2;
   const vi::BifurcatedStentGraftResult graft =
     vi::PlaceBifurcatedStentGraft(vi::ToTriangleSurface(input), vi::ReadCenterlinePaths(centerlines), parameters);
   ASSERT_TRUE(graft.Error.empty()) << graft.Error;
@@ -481,5 +485,25 @@ TEST(VirtualBifurcatedStentGraft, RealAbdominalAortaAboveAndBelowTheIliacBifurca
   // The longest device edge here is 2.04 times the coarsest contour's mean
   // edge (bisection's rings, not this filter's): logged, not asserted.
   c.ExpectEdgesSized = false;
+  ExpectEveryPromiseKept(c);
+
+  // Unset, the points are placed about as above (where the paths part
+  // depends, by a radius, on whose radius measures it): the proximal one
+  // about six radii above the parting, the distal ones one on each iliac,
+  // past the parting and within two radii of the points above.
+  const auto defaults = vi::DefaultBifurcationPoints({ c.Surface, c.Centerlines }, paths);
+  ASSERT_TRUE(defaults.has_value());
+  const vi::CenterlineLocation on0 = vi::ProjectOntoCenterlines(paths, (*defaults)[0]);
+  EXPECT_NEAR(parting - on0.Location.Abscissa, 6.0 * radius, 1.5 * radius);
+  const vi::CenterlineLocation on1 = vi::ProjectOntoCenterlines(paths, (*defaults)[1]);
+  const vi::CenterlineLocation on2 = vi::ProjectOntoCenterlines(paths, (*defaults)[2]);
+  EXPECT_NE(on1.Path, on2.Path);
+  EXPECT_GT(on1.Location.Abscissa, parting);
+  EXPECT_GT(on2.Location.Abscissa, parting);
+  EXPECT_LT(std::min(((*defaults)[1] - c.Distal1).norm(), ((*defaults)[1] - c.Distal2).norm()), 2.0 * radius);
+  EXPECT_LT(std::min(((*defaults)[2] - c.Distal1).norm(), ((*defaults)[2] - c.Distal2).norm()), 2.0 * radius);
+  c.Name += "Defaults";
+  c.Proximal = c.Distal1 = c.Distal2 = vi::Point3::Zero();
+  c.Centerlines = nullptr;
   ExpectEveryPromiseKept(c);
 }
