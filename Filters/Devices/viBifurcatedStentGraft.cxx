@@ -128,19 +128,6 @@ bool OtherBranchBetween(const std::vector<double>& breaks, double from, double t
   return false;
 }
 
-// The room for a transition beyond `at` along a path with these breaks,
-// away from the device (`forward`: downstream).
-double RoomBeyond(const std::vector<double>& breaks, double at, bool forward)
-{
-  if (forward)
-  {
-    const auto next = std::upper_bound(breaks.begin(), breaks.end(), at);
-    return next == breaks.end() ? 0.0 : *next - at;
-  }
-  const auto next = std::lower_bound(breaks.begin(), breaks.end(), at);
-  return next == breaks.begin() ? 0.0 : at - *(next - 1);
-}
-
 // The device centerline (section 6.2, step 4), as two paths from the
 // parent's circle's centre `top` to each child's `ends[i]`: the computed
 // centerline down the parent to the device's branch point, and from there

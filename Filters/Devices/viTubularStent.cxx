@@ -286,6 +286,17 @@ vtkIdType CountIntersectionsAmong(const TriangleSurface& surface, const std::fun
   return CountSelfIntersections(subset);
 }
 
+double RoomBeyond(const std::vector<double>& breaks, double at, bool forward)
+{
+  if (forward)
+  {
+    const auto next = std::upper_bound(breaks.begin(), breaks.end(), at);
+    return next == breaks.end() ? 0.0 : *next - at;
+  }
+  const auto next = std::lower_bound(breaks.begin(), breaks.end(), at);
+  return next == breaks.begin() ? 0.0 : at - *(next - 1);
+}
+
 // The second plane of a transition tilts to the least section area, by up
 // to 20 degrees, and must cross the vessel as one loop: right at an opening
 // or branch it does not; hence the radius to spare.
@@ -366,10 +377,8 @@ TubularStentResult PlaceTubularStent(
   {
     return Failure(SegmentWithAnotherOpening);
   }
-  // The room for each transition: from the cut back to the last opening or
-  // branch before it, and on to the first after the other.
-  const double roomUpstream = proximal.Abscissa - *(pastProximal - 1);
-  const double roomDownstream = *atDistal - distal.Abscissa;
+  const double roomUpstream = RoomBeyond(breaks, proximal.Abscissa, false);
+  const double roomDownstream = RoomBeyond(breaks, distal.Abscissa, true);
 
   // Two cuts: upstream part | diseased segment | downstream part.
   PlaneSplitParameters cut = SquareCut(path.Points, proximal, radiusAtProximal);

@@ -103,6 +103,11 @@ VIRTUALINTERVENTIONFILTERS_EXPORT vtkIdType CountIntersectionsAmong(
 // is less than a radius).
 VIRTUALINTERVENTIONFILTERS_EXPORT double DefaultTransitionLength(double radius, double room);
 
+// The room for a transition beyond the cut at abscissa `at` of a path whose
+// openings and branches lie at `breaks` (BranchAbscissas, sorted): to the
+// first break after it (`forward`, downstream) or the last before it.
+VIRTUALINTERVENTIONFILTERS_EXPORT double RoomBeyond(const std::vector<double>& breaks, double at, bool forward);
+
 struct DeviceEndParameters
 {
   std::vector<Point3> IntoPart; // the centerline from the cut into the part
