@@ -7,6 +7,7 @@ add_executable(viBenchmarks
   Centerlines/BenchVesselCenterline.cxx
   Cutting/BenchBisectBifurcation.cxx
   Cutting/BenchSplitByPlane.cxx
+  Devices/BenchVirtualBifurcatedStentGraft.cxx
   Devices/BenchVirtualStent.cxx
   Sources/BenchVesselPhantomSource.cxx)
 target_link_libraries(viBenchmarks PRIVATE

@@ -1,7 +1,8 @@
 // vtkBisectBifurcation against one vtkCleanPolyData pass of the same input:
-// the AbdominalAneurysm phantom at its default voxel size and at 0.5 of it,
-// cut above the aneurysm and in both iliacs (the three outer parts in one
-// surface), bisected with the default Y.
+// the AbdominalAneurysm phantom cut above the aneurysm and in both iliacs
+// (the three outer parts in one surface), bisected with the default Y. The
+// voxel sizes (0.4 and 0.2 of the default) make inputs of about 50k and 200k
+// triangles, the sizes the goal (under 150 ms at 200k) is set at.
 #include "viTypes.h"
 
 #include <vtkBisectBifurcation.h>
@@ -36,11 +37,11 @@ vtkSmartPointer<vtkPolyData> Part(vtkPolyData* surface, vtkPolyData* centerlines
   return copy;
 }
 
-// range: 0 the default voxel size, 1 half of it.
-vtkPolyData* GetCase(int which)
+// range: the voxel size in hundredths of the default.
+vtkPolyData* GetCase(int hundredths)
 {
   static std::map<int, vtkSmartPointer<vtkPolyData>> cases;
-  auto found = cases.find(which);
+  auto found = cases.find(hundredths);
   if (found != cases.end())
   {
     return found->second;
@@ -48,11 +49,8 @@ vtkPolyData* GetCase(int which)
   vtkNew<vtkVesselPhantomSource> source;
   source->SetModelToAbdominalAneurysm();
   source->Update();
-  if (which == 1)
-  {
-    source->SetVoxelSize(0.5 * source->GetVoxelSizeUsed());
-    source->Update();
-  }
+  source->SetVoxelSize(source->GetVoxelSizeUsed() * hundredths / 100.0);
+  source->Update();
   vtkPolyData* surface = source->GetOutput(0);
   vtkPolyData* centerlines = source->GetOutput(1);
   vtkNew<vtkAppendPolyData> append;
@@ -62,7 +60,7 @@ vtkPolyData* GetCase(int which)
   append->Update();
   auto cut = vtkSmartPointer<vtkPolyData>::New();
   cut->DeepCopy(append->GetOutput());
-  return cases.emplace(which, cut).first->second;
+  return cases.emplace(hundredths, cut).first->second;
 }
 
 } // namespace
@@ -80,7 +78,7 @@ static void BM_vtkBisectBifurcation(benchmark::State& state)
   state.counters["triangles"] = static_cast<double>(input->GetNumberOfCells());
   state.counters["output"] = static_cast<double>(bisect->GetOutput()->GetNumberOfCells());
 }
-BENCHMARK(BM_vtkBisectBifurcation)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vtkBisectBifurcation)->Arg(40)->Arg(20)->Unit(benchmark::kMillisecond);
 
 static void BM_vtkCleanPolyData_BisectInput(benchmark::State& state)
 {
@@ -94,4 +92,4 @@ static void BM_vtkCleanPolyData_BisectInput(benchmark::State& state)
   }
   state.counters["triangles"] = static_cast<double>(input->GetNumberOfCells());
 }
-BENCHMARK(BM_vtkCleanPolyData_BisectInput)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vtkCleanPolyData_BisectInput)->Arg(40)->Arg(20)->Unit(benchmark::kMillisecond);
