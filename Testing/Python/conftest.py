@@ -1,6 +1,7 @@
 import os
 
 import pytest
+import vtk
 
 
 @pytest.fixture(scope="session")
@@ -9,15 +10,23 @@ def data_dir():
 
 
 class Messages:
-    """Collects the error and warning events of VTK objects."""
+    """Collects the error and warning sentences of VTK objects."""
 
     def __init__(self):
         self.errors = []
         self.warnings = []
 
     def watch(self, obj):
-        obj.AddObserver("ErrorEvent", lambda o, e: self.errors.append(e))
-        obj.AddObserver("WarningEvent", lambda o, e: self.warnings.append(e))
+        @vtk.calldata_type(vtk.VTK_STRING)
+        def on_error(caller, event, text):
+            self.errors.append(text)
+
+        @vtk.calldata_type(vtk.VTK_STRING)
+        def on_warning(caller, event, text):
+            self.warnings.append(text)
+
+        obj.AddObserver("ErrorEvent", on_error)
+        obj.AddObserver("WarningEvent", on_warning)
         return obj
 
 

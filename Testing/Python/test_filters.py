@@ -286,17 +286,62 @@ def test_virtual_stent_in_one_filter():
     check_watertight_stent(stent.GetOutput(), 2)
 
 
-def test_bifurcated_stent_graft_at_the_phantoms_landmarks():
-    phantom = vi.vtkVesselPhantomSource()
-    phantom.SetModelToAbdominalAneurysm()
+def bifurcated_graft_of(phantom):
     graft = vi.vtkVirtualBifurcatedStentGraft()
     graft.SetInputConnection(phantom.GetOutputPort(0))
     graft.SetCenterlineConnection(phantom.GetOutputPort(1))
+    return graft
+
+
+@pytest.mark.parametrize("capped", [False, True])
+def test_bifurcated_stent_graft_at_the_phantoms_landmarks(capped):
+    phantom = phantom_of("AbdominalAneurysm")
+    phantom.SetCapped(capped)
+    graft = bifurcated_graft_of(phantom)
     # No points set: the landmarks, reported as the defaults.
     graft.Update()
     surface = phantom.GetOutput(0)
-    assert graft.GetDefaultDistalPoint1() == pytest.approx(landmark(surface, "DistalPoint1"))
-    check_watertight_stent(graft.GetOutput(), 3)
+    for name in ("ProximalPoint", "DistalPoint1", "DistalPoint2"):
+        assert getattr(graft, "GetDefault" + name)() == pytest.approx(landmark(surface, name)), name
+    # Open, the aorta's inlet and the two iliac outlets stay; capped, the
+    # caps keep their faces and the surface stays closed.
+    check_watertight_stent(graft.GetOutput(), 0 if capped else 3)
+    face_ids = graft.GetOutput().GetCellData().GetArray(ARRAYS.ModelFaceIDArrayName())
+    if capped:
+        assert face_ids.GetRange() == (1.0, 4.0)
+
+
+def point_along_path_past(centerline, point, length):
+    """The point `length` farther along the centerline path that passes
+    nearest to `point`."""
+    abscissas = centerline.GetPointData().GetArray(ARRAYS.AbscissaArrayName())
+    ids = vtk.vtkIdList()
+    nearest = None
+    for cell in range(centerline.GetNumberOfCells()):
+        centerline.GetCellPoints(cell, ids)
+        path = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
+        for k, i in enumerate(path):
+            d = vtk.vtkMath.Distance2BetweenPoints(centerline.GetPoint(i), point)
+            if nearest is None or d < nearest[0]:
+                nearest = (d, path, k)
+    _, path, k = nearest
+    target = abscissas.GetValue(path[k]) + length
+    return next(centerline.GetPoint(i) for i in path[k:] if abscissas.GetValue(i) >= target)
+
+
+def test_bifurcated_stent_graft_refuses_both_distal_points_on_one_child(messages):
+    phantom = phantom_of("AbdominalAneurysm")
+    phantom.Update()
+    surface = phantom.GetOutput(0)
+    graft = messages.watch(bifurcated_graft_of(phantom))
+    graft.SetProximalPoint(landmark(surface, "ProximalPoint"))
+    graft.SetDistalPoint1(landmark(surface, "DistalPoint1"))
+    graft.SetDistalPoint2(point_along_path_past(phantom.GetOutput(1), landmark(surface, "DistalPoint1"), 15.0))
+    graft.Update()
+    assert len(messages.errors) == 1
+    assert "both on the same child" in messages.errors[0]
+    assert graft.GetOutput().GetNumberOfPoints() == 0
+    assert graft.GetOutput().GetNumberOfCells() == 0
 
 
 def test_split_morph_and_bridge_compose_the_same_operation():
