@@ -8,3 +8,7 @@ vi_target_warnings(PhantomCheck)
 add_executable(StentGraft Cxx/StentGraft.cxx)
 target_link_libraries(StentGraft PRIVATE VirtualIntervention::Filters VTK::IOXML)
 vi_target_warnings(StentGraft)
+
+add_executable(BifurcatedStentGraft Cxx/BifurcatedStentGraft.cxx)
+target_link_libraries(BifurcatedStentGraft PRIVATE VirtualIntervention::Filters VTK::IOXML)
+vi_target_warnings(BifurcatedStentGraft)
