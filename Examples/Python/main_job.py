@@ -12,7 +12,7 @@ import sys
 import vtk
 
 import virtualintervention as vi
-from pictures import add_caption, add_tube, save_window
+from pictures import REGION_COLOURS, add_caption, add_tube, colour_by_region, save_window
 
 
 def render(surface, centerline, path, title):
@@ -25,23 +25,10 @@ def render(surface, centerline, path, title):
     surface_mapper = vtk.vtkPolyDataMapper()
     surface_mapper.SetInputData(surface)
     surface_mapper.ScalarVisibilityOff()
-    if surface.GetCellData().GetArray("InterventionRegion") is not None:
-        colours = vtk.vtkLookupTable()
-        colours.SetNumberOfTableValues(3)
-        colours.SetTableValue(0, 0.85, 0.35, 0.3, 1.0)
-        colours.SetTableValue(1, 0.95, 0.65, 0.2, 1.0)
-        colours.SetTableValue(2, 0.6, 0.6, 0.65, 1.0)
-        colours.SetTableRange(0, 2)
-        colours.Build()
-        surface_mapper.SetScalarModeToUseCellFieldData()
-        surface_mapper.SelectColorArray("InterventionRegion")
-        surface_mapper.SetLookupTable(colours)
-        surface_mapper.SetScalarRange(0, 2)
-        surface_mapper.SetColorModeToMapScalars()  # unsigned char would be taken as colours
-        surface_mapper.ScalarVisibilityOn()
+    colour_by_region(surface_mapper, surface)
     surface_actor = vtk.vtkActor()
     surface_actor.SetMapper(surface_mapper)
-    surface_actor.GetProperty().SetColor(0.85, 0.35, 0.3)
+    surface_actor.GetProperty().SetColor(REGION_COLOURS[0])
     surface_actor.GetProperty().SetOpacity(0.6)
     renderer.AddActor(surface_actor)
 

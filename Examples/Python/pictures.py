@@ -1,6 +1,10 @@
 """Off-screen pictures for the example scripts: a line drawn as a tube, a
-caption in a corner and a window saved as PNG, written once for all of them."""
+surface coloured by InterventionRegion, a caption in a corner and a window
+saved as PNG, written once for all of them."""
 import vtk
+
+# Wall, transition, device: the InterventionRegion values 0, 1, 2.
+REGION_COLOURS = ((0.85, 0.35, 0.3), (0.95, 0.65, 0.2), (0.6, 0.6, 0.65))
 
 
 def add_tube(renderer, line, radius, color, sides=10):
@@ -15,6 +19,26 @@ def add_tube(renderer, line, radius, color, sides=10):
     actor.SetMapper(mapper)
     actor.GetProperty().SetColor(color)
     renderer.AddActor(actor)
+
+
+def colour_by_region(mapper, surface):
+    """Colours the mapper's cells by the surface's InterventionRegion, where
+    it has one; returns whether it had."""
+    if surface.GetCellData().GetArray("InterventionRegion") is None:
+        return False
+    colours = vtk.vtkLookupTable()
+    colours.SetNumberOfTableValues(len(REGION_COLOURS))
+    for value, colour in enumerate(REGION_COLOURS):
+        colours.SetTableValue(value, *colour, 1.0)
+    colours.SetTableRange(0, len(REGION_COLOURS) - 1)
+    colours.Build()
+    mapper.SetScalarModeToUseCellFieldData()
+    mapper.SelectColorArray("InterventionRegion")
+    mapper.SetLookupTable(colours)
+    mapper.SetScalarRange(0, len(REGION_COLOURS) - 1)
+    mapper.SetColorModeToMapScalars()  # unsigned char would be taken as colours
+    mapper.ScalarVisibilityOn()
+    return True
 
 
 def add_caption(renderer, caption):
