@@ -143,6 +143,20 @@ def run():
     check_surface("VirtualStent on the real aorta", real_stent, 6)
     screenshot(real_stent, "stent_real_aorta", "InterventionRegion")
 
+    # VirtualBifurcatedStentGraft on the abdominal aneurysm phantom: the
+    # three handles at its landmarks.
+    abdominal = VesselPhantomSource(Model="AbdominalAneurysm")
+    abdominal_surface = apply(abdominal)
+    graft = VirtualBifurcatedStentGraft(Input=abdominal)
+    for name in ("ProximalPoint", "DistalPoint1", "DistalPoint2"):
+        check(distance(getattr(graft, name), landmark(abdominal_surface, name)) < 1e-9,
+              "VirtualBifurcatedStentGraft: %s %s is not the phantom's landmark" % (name, list(getattr(graft, name))))
+    data = apply(graft)
+    check_surface("VirtualBifurcatedStentGraft on AbdominalAneurysm", graft, 3)
+    regions = data.GetCellData().GetArray("InterventionRegion")
+    check(regions is not None and regions.GetRange()[1] == 2, "VirtualBifurcatedStentGraft: no device cells")
+    screenshot(graft, "bifurcated_abdominal", "InterventionRegion")
+
     # SplitByPlane on the coarctation: the plane at the lesion, across the
     # vessel (the normal along the centerline).
     coarctation = VesselPhantomSource(Model="Coarctation")

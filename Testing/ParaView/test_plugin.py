@@ -18,6 +18,7 @@ MorphTransition = globals()["MorphTransition"]
 BridgeTube = globals()["BridgeTube"]
 BisectBifurcation = globals()["BisectBifurcation"]
 VirtualStent = globals()["VirtualStent"]
+VirtualBifurcatedStentGraft = globals()["VirtualBifurcatedStentGraft"]
 
 
 def field_value(data, name):
@@ -126,4 +127,50 @@ bisect = BisectBifurcation(Input=phantom)
 check(bisect.BisectionPosition == 0.5, "BisectionPosition should default to 0.5")
 check(servermanager.Fetch(bisect).GetNumberOfCells() == 0, "a surface without cut contours should give nothing")
 print("bisection proxy ok")
+
+
+def point_along_path_past(centerline, point, length):
+    """The point `length` farther along the centerline path that passes
+    nearest to `point`."""
+    abscissas = centerline.GetPointData().GetArray("Abscissa")
+    nearest = None
+    for cell in range(centerline.GetNumberOfCells()):
+        ids = centerline.GetCell(cell).GetPointIds()
+        path = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
+        for k, i in enumerate(path):
+            d = sum((a - b) ** 2 for a, b in zip(centerline.GetPoint(i), point))
+            if nearest is None or d < nearest[0]:
+                nearest = (d, path, k)
+    _, path, k = nearest
+    target = abscissas.GetValue(path[k]) + length
+    return list(next(centerline.GetPoint(i) for i in path[k:] if abscissas.GetValue(i) >= target))
+
+
+# A bifurcated stent graft in the abdominal aneurysm phantom at its
+# landmarks: one clean manifold with the three openings and device cells.
+phantom = VesselPhantomSource(Model="AbdominalAneurysm")
+phantom.UpdatePipeline()
+field = servermanager.Fetch(phantom).GetFieldData()
+proximal, distal1, distal2 = (list(field.GetArray(name).GetTuple3(0))
+                              for name in ("ProximalPoint", "DistalPoint1", "DistalPoint2"))
+graft = VirtualBifurcatedStentGraft(Input=phantom, Centerline=OutputPort(phantom, 1), ProximalPoint=proximal,
+                                    DistalPoint1=distal1, DistalPoint2=distal2)
+check(graft.BisectionPosition == 0.5, "BisectionPosition should default to 0.5")
+data = servermanager.Fetch(graft)
+check(data.GetNumberOfCells() > 1000, "the grafted phantom should not be empty")
+regions = data.GetCellData().GetArray("InterventionRegion")
+check(regions is not None, "the grafted phantom should carry InterventionRegion")
+device_cells = sum(1 for i in range(regions.GetNumberOfTuples()) if regions.GetValue(i) == 2)
+check(device_cells > 100, "the grafted phantom should have device cells (InterventionRegion 2), has %d" % device_cells)
+integrity = servermanager.Fetch(SurfaceIntegrity(Input=graft))
+check(field_value(integrity, "NumberOfConnectedComponents") == 1, "the grafted phantom should be one piece")
+check(field_value(integrity, "NumberOfNonManifoldEdges") == 0, "the grafted phantom should be manifold")
+check(field_value(integrity, "NumberOfBoundaryLoops") == 3, "the grafted phantom should keep its 3 openings")
+check(field_value(integrity, "NumberOfSelfIntersections") == 0, "the grafted phantom should not self-intersect")
+# Both distal points on the first iliac: refused, with an empty output.
+same_child = VirtualBifurcatedStentGraft(
+    Input=phantom, Centerline=OutputPort(phantom, 1), ProximalPoint=proximal, DistalPoint1=distal1,
+    DistalPoint2=point_along_path_past(servermanager.Fetch(phantom, idx=1), distal1, 15.0))
+check(servermanager.Fetch(same_child).GetNumberOfCells() == 0, "both distal points on one child should give nothing")
+print("bifurcated stent graft ok:", data.GetNumberOfCells(), "triangles,", device_cells, "of the device")
 print("1 passed, 0 failed")
