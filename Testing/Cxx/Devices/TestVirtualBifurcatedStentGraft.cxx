@@ -49,9 +49,6 @@ struct GraftCase
   // Unset (all zero): the filter takes the landmarks.
   vi::Point3 Proximal = vi::Point3::Zero(), Distal1 = vi::Point3::Zero(), Distal2 = vi::Point3::Zero();
   double LimbRadius1 = 0.0, LimbRadius2 = 0.0;
-  // Device edges within 0.5-2 times the contours' (the finest's, the
-  // coarsest's mean edge).
-  bool ExpectEdgesSized = true;
 };
 
 struct GraftRun
@@ -264,7 +261,27 @@ void ExpectEveryPromiseKept(const GraftCase& c)
     EXPECT_TRUE(edited) << "moved vertex " << original << " on untouched cells only";
   }
 
-  // The contours' mean edges, for the log.
+  // Device edges from half the finest contour's mean edge to twice the
+  // patient's next to the device (the transitions' mean edge) or the
+  // coarsest contour's, whichever is longer: a plane's section has about
+  // 1.7 vertices per wall edge, so the contours alone would ask the device
+  // for edges finer than the wall it continues (as the bisection's test).
+  double transitionEdge = 0.0;
+  int transitionEdges = 0;
+  for (vtkIdType cell = 0; cell < output->GetNumberOfCells(); ++cell)
+  {
+    if (region->GetValue(cell) == 1)
+    {
+      const auto ids = CellPoints(output, cell);
+      for (int k = 0; k < 3; ++k)
+      {
+        transitionEdge += (PointOf(output, ids[k]) - PointOf(output, ids[(k + 1) % 3])).norm();
+        ++transitionEdges;
+      }
+    }
+  }
+  ASSERT_GT(transitionEdges, 0);
+  transitionEdge /= transitionEdges;
   double finest = 1e300, coarsest = 0.0;
   for (const std::vector<vtkIdType>& contour : graft.Contours)
   {
@@ -276,11 +293,8 @@ void ExpectEveryPromiseKept(const GraftCase& c)
     finest = std::min(finest, sum / static_cast<double>(contour.size()));
     coarsest = std::max(coarsest, sum / static_cast<double>(contour.size()));
   }
-  if (c.ExpectEdgesSized)
-  {
-    EXPECT_GE(shortest, 0.5 * finest);
-    EXPECT_LE(longest, 2.0 * coarsest);
-  }
+  EXPECT_GE(shortest, 0.5 * finest);
+  EXPECT_LE(longest, 2.0 * std::max(coarsest, transitionEdge));
   const double deviceRadius = std::max({ graft.MainRadius, graft.LimbRadii[0], graft.LimbRadii[1] });
   EXPECT_EQ(CountFarBetweenCuts(graft, PointsOf(output), 1.3 * deviceRadius), 0u);
   const std::size_t sacBefore = CountFarBetweenCuts(graft, PointsOf(input), 1.3 * deviceRadius);
@@ -291,8 +305,9 @@ void ExpectEveryPromiseKept(const GraftCase& c)
   std::cout << c.Name << ": " << output->GetNumberOfCells() << " triangles, " << deviceCells
             << " device, worst angle " << worstAngle << " deg, radii " << graft.MainRadius << " / "
             << graft.LimbRadii[0] << " / " << graft.LimbRadii[1] << ", input vertices in the sac " << sacBefore
-            << ", device edges " << shortest / finest << " of the finest contour's mean edge to " << longest / coarsest
-            << " of the coarsest's\n";
+            << ", device edges " << shortest / finest << " of the finest contour's mean edge to "
+            << longest / std::max(coarsest, transitionEdge) << " of the coarsest's or the transitions' (contours "
+            << finest << "-" << coarsest << ", transitions " << transitionEdge << ")\n";
 
   if (c.Capped)
   {
@@ -482,9 +497,6 @@ TEST(VirtualBifurcatedStentGraft, RealAbdominalAortaAboveAndBelowTheIliacBifurca
   c.Distal2 = vi::LocateAbscissa(paths[1].Points, arcB, parting + 2.0 * radius).Point;
   std::cout << "real: paths part at " << parting << " of " << arcA.back() << " and " << arcB.back() << ", radius "
             << radius << "\n";
-  // The longest device edge here is 2.04 times the coarsest contour's mean
-  // edge (bisection's rings, not this filter's): logged, not asserted.
-  c.ExpectEdgesSized = false;
   ExpectEveryPromiseKept(c);
 
   // Unset, the points are placed about as above (where the paths part
