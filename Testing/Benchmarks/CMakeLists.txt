@@ -3,6 +3,7 @@
 # test; run it by hand (see README).
 find_package(benchmark REQUIRED)
 add_executable(viBenchmarks
+  viBenchPhantoms.cxx
   Core/BenchSurfaceIntegrity.cxx
   Centerlines/BenchVesselCenterline.cxx
   Cutting/BenchBisectBifurcation.cxx
@@ -13,5 +14,6 @@ add_executable(viBenchmarks
 target_link_libraries(viBenchmarks PRIVATE
   VirtualIntervention::Filters benchmark::benchmark benchmark::benchmark_main CGAL::CGAL Eigen3::Eigen
   VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOXML)
+target_include_directories(viBenchmarks PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(viBenchmarks PRIVATE VI_TEST_DATA_DIR="${VI_TEST_DATA_DIR}")
 vi_target_warnings(viBenchmarks)

@@ -16,6 +16,8 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include "viBenchPhantoms.h"
+
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -46,13 +48,9 @@ vtkPolyData* GetCase(int hundredths)
   {
     return found->second;
   }
-  vtkNew<vtkVesselPhantomSource> source;
-  source->SetModelToAbdominalAneurysm();
-  source->Update();
-  source->SetVoxelSize(source->GetVoxelSizeUsed() * hundredths / 100.0);
-  source->Update();
-  vtkPolyData* surface = source->GetOutput(0);
-  vtkPolyData* centerlines = source->GetOutput(1);
+  const vibench::Phantom& phantom = vibench::CachedPhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM, hundredths);
+  vtkPolyData* surface = phantom.Surface;
+  vtkPolyData* centerlines = phantom.Centerline;
   vtkNew<vtkAppendPolyData> append;
   append->AddInputData(Part(surface, centerlines, "ProximalPoint", 0));
   append->AddInputData(Part(surface, centerlines, "DistalPoint1", 1));

@@ -17,37 +17,20 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include "viBenchPhantoms.h"
+
 #include <benchmark/benchmark.h>
 
 #include <array>
-#include <map>
 
 namespace
 {
-struct Phantom
-{
-  vtkSmartPointer<vtkPolyData> Surface;
-  vtkSmartPointer<vtkPolyData> Centerline;
-};
+using vibench::Phantom;
 
 // range: the voxel size in hundredths of the default.
 const Phantom& GetPhantom(int hundredths)
 {
-  static std::map<int, Phantom> phantoms;
-  auto found = phantoms.find(hundredths);
-  if (found != phantoms.end())
-  {
-    return found->second;
-  }
-  vtkNew<vtkVesselPhantomSource> source;
-  source->SetModelToAbdominalAneurysm();
-  source->Update();
-  source->SetVoxelSize(source->GetVoxelSizeUsed() * hundredths / 100.0);
-  source->Update();
-  Phantom phantom;
-  phantom.Surface = source->GetOutput(0);
-  phantom.Centerline = source->GetOutput(1);
-  return phantoms.emplace(hundredths, phantom).first->second;
+  return vibench::CachedPhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM, hundredths);
 }
 
 std::array<double, 3> Landmark(const Phantom& phantom, const char* name)
