@@ -27,4 +27,18 @@ const Phantom& CachedPhantom(int model, int hundredths)
   phantom.Centerline = source->GetOutput(1);
   return phantoms.emplace(key, phantom).first->second;
 }
+
+void TimeUpdates(benchmark::State& state, vtkPolyDataAlgorithm* filter, vtkPolyData* input, bool countOutput)
+{
+  for (auto _ : state)
+  {
+    filter->Modified();
+    filter->Update();
+  }
+  state.counters["triangles"] = static_cast<double>(input->GetNumberOfCells());
+  if (countOutput)
+  {
+    state.counters["output"] = static_cast<double>(filter->GetOutput()->GetNumberOfCells());
+  }
+}
 } // namespace vibench

@@ -68,13 +68,7 @@ static void BM_vtkBisectBifurcation(benchmark::State& state)
   vtkPolyData* input = GetCase(static_cast<int>(state.range(0)));
   vtkNew<vtkBisectBifurcation> bisect;
   bisect->SetInputData(input);
-  for (auto _ : state)
-  {
-    bisect->Modified();
-    bisect->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(input->GetNumberOfCells());
-  state.counters["output"] = static_cast<double>(bisect->GetOutput()->GetNumberOfCells());
+  vibench::TimeUpdates(state, bisect, input);
 }
 BENCHMARK(BM_vtkBisectBifurcation)->Arg(40)->Arg(20)->Unit(benchmark::kMillisecond);
 
@@ -83,11 +77,6 @@ static void BM_vtkCleanPolyData_BisectInput(benchmark::State& state)
   vtkPolyData* input = GetCase(static_cast<int>(state.range(0)));
   vtkNew<vtkCleanPolyData> clean;
   clean->SetInputData(input);
-  for (auto _ : state)
-  {
-    clean->Modified();
-    clean->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(input->GetNumberOfCells());
+  vibench::TimeUpdates(state, clean, input, false);
 }
 BENCHMARK(BM_vtkCleanPolyData_BisectInput)->Arg(40)->Arg(20)->Unit(benchmark::kMillisecond);

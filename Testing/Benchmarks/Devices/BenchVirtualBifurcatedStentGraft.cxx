@@ -50,13 +50,7 @@ static void BM_vtkVirtualBifurcatedStentGraft(benchmark::State& state)
   graft->SetProximalPoint(Landmark(phantom, "ProximalPoint").data());
   graft->SetDistalPoint1(Landmark(phantom, "DistalPoint1").data());
   graft->SetDistalPoint2(Landmark(phantom, "DistalPoint2").data());
-  for (auto _ : state)
-  {
-    graft->Modified();
-    graft->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(phantom.Surface->GetNumberOfCells());
-  state.counters["output"] = static_cast<double>(graft->GetOutput()->GetNumberOfCells());
+  vibench::TimeUpdates(state, graft, phantom.Surface);
 }
 BENCHMARK(BM_vtkVirtualBifurcatedStentGraft)->Arg(84)->Arg(42)->Unit(benchmark::kMillisecond);
 
@@ -78,13 +72,7 @@ static void BM_vtkVirtualStent_AbdominalAneurysm(benchmark::State& state)
   stent->SetCenterlineData(phantom.Centerline);
   stent->SetProximalPoint(proximal.data());
   stent->SetDistalPoint(distal);
-  for (auto _ : state)
-  {
-    stent->Modified();
-    stent->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(phantom.Surface->GetNumberOfCells());
-  state.counters["output"] = static_cast<double>(stent->GetOutput()->GetNumberOfCells());
+  vibench::TimeUpdates(state, stent, phantom.Surface);
 }
 BENCHMARK(BM_vtkVirtualStent_AbdominalAneurysm)->Arg(84)->Arg(42)->Unit(benchmark::kMillisecond);
 
@@ -93,11 +81,6 @@ static void BM_vtkCleanPolyData_AbdominalAneurysm(benchmark::State& state)
   const Phantom& phantom = GetPhantom(static_cast<int>(state.range(0)));
   vtkNew<vtkCleanPolyData> clean;
   clean->SetInputData(phantom.Surface);
-  for (auto _ : state)
-  {
-    clean->Modified();
-    clean->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(phantom.Surface->GetNumberOfCells());
+  vibench::TimeUpdates(state, clean, phantom.Surface, false);
 }
 BENCHMARK(BM_vtkCleanPolyData_AbdominalAneurysm)->Arg(84)->Arg(42)->Unit(benchmark::kMillisecond);

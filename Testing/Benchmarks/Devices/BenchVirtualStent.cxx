@@ -37,13 +37,7 @@ static void BM_vtkVirtualStent(benchmark::State& state)
   stent->SetCenterlineData(phantom.Centerline);
   stent->SetProximalPoint(phantom.Surface->GetFieldData()->GetArray("ProximalPoint")->GetTuple3(0));
   stent->SetDistalPoint(phantom.Surface->GetFieldData()->GetArray("DistalPoint")->GetTuple3(0));
-  for (auto _ : state)
-  {
-    stent->Modified();
-    stent->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(phantom.Surface->GetNumberOfCells());
-  state.counters["output"] = static_cast<double>(stent->GetOutput()->GetNumberOfCells());
+  vibench::TimeUpdates(state, stent, phantom.Surface);
 }
 BENCHMARK(BM_vtkVirtualStent)->Arg(68)->Arg(38)->Unit(benchmark::kMillisecond);
 
@@ -52,11 +46,6 @@ static void BM_vtkCleanPolyData(benchmark::State& state)
   const Phantom& phantom = GetPhantom(static_cast<int>(state.range(0)));
   vtkNew<vtkCleanPolyData> clean;
   clean->SetInputData(phantom.Surface);
-  for (auto _ : state)
-  {
-    clean->Modified();
-    clean->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(phantom.Surface->GetNumberOfCells());
+  vibench::TimeUpdates(state, clean, phantom.Surface, false);
 }
 BENCHMARK(BM_vtkCleanPolyData)->Arg(68)->Arg(38)->Unit(benchmark::kMillisecond);
