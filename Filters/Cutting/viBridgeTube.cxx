@@ -153,13 +153,22 @@ std::vector<double> Unwrapped(std::vector<double> angles)
 
 std::vector<Point3> SmoothedAxis(const std::vector<Point3>& axis, double edge, double radius)
 {
+  // The smoothing is diffusion: a pass at spacing h spreads by variance
+  // h^2 / 2, so (radius / edge)^2 passes at half an edge spread over a
+  // length that does not depend on the edge. A fine mesh (small edge)
+  // would pay for it in points times passes; the same spread is reached at
+  // a spacing of radius / 40, and far fewer passes, wherever that spacing
+  // is coarser than half an edge.
+  const double halfEdge = 0.5 * edge;
+  const double scale = radius / edge; // half the radius, in half edges
+  const double spread = std::clamp(scale * scale, 40.0, 4000.0) * halfEdge * halfEdge / 2.0;
+  const double spacing = std::max(halfEdge, radius / 40.0);
+  const int passes = std::max(1, static_cast<int>(std::lround(2.0 * spread / (spacing * spacing))));
   CenterlinePath path;
   path.Points = axis;
   path.Radii.assign(axis.size(), 0.0);
-  std::vector<Point3> points = ResamplePath(path, 0.5 * edge).Points;
+  std::vector<Point3> points = ResamplePath(path, spacing).Points;
   std::vector<Point3> next = points;
-  const double scale = radius / edge; // half the radius, in half edges
-  const int passes = static_cast<int>(std::clamp(scale * scale, 40.0, 4000.0));
   for (int iteration = 0; iteration < passes; ++iteration)
   {
     for (std::size_t k = 1; k + 1 < points.size(); ++k)

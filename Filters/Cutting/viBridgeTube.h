@@ -54,7 +54,9 @@ VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<double> Unwrapped(std::vector<doub
 // centerline's wiggles at that scale would tilt neighbouring rings against
 // each other, and on the inside of an S-bend bring the wall closer to the
 // axis than the radius. Each pass spreads a kink by about half an edge, so
-// n passes smooth over sqrt(n) half-edges.
+// n passes smooth over sqrt(n) half-edges; where the radius exceeds 20
+// edges, the same spread is taken at a spacing of radius / 40 in fewer
+// passes.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> SmoothedAxis(
   const std::vector<Point3>& axis, double edge, double radius);
 
