@@ -209,7 +209,11 @@ vtkSmartPointer<vtkPolyData> MakeSurfacePart(vtkPolyData* input, const TriangleS
   pointData->CopyData(input->GetPointData(), fromOriginal, toPart);
   // Inserted points may derive from points inserted before them: expand to
   // input points, in order, so that each expansion reads finished ones.
-  std::vector<std::vector<std::pair<vtkIdType, double>>> fromInput(surface.Inserted.size());
+  // The expansions are kept in one flat list (inserted point k's terms at
+  // termStart[k] .. termStart[k + 1]): a device adds hundreds of thousands.
+  std::vector<std::size_t> termStart(surface.Inserted.size() + 1, 0);
+  std::vector<vtkIdType> termPoint;
+  std::vector<double> termWeight;
   for (std::size_t k = 0; k < surface.Inserted.size(); ++k)
   {
     const InsertedPoint& inserted = surface.Inserted[k];
@@ -218,34 +222,38 @@ vtkSmartPointer<vtkPolyData> MakeSurfacePart(vtkPolyData* input, const TriangleS
       const vtkIdType from = inserted.From[j];
       if (from < inputPoints)
       {
-        fromInput[k].emplace_back(from, inserted.Weights[j]);
+        termPoint.push_back(from);
+        termWeight.push_back(inserted.Weights[j]);
       }
       else
       {
-        for (const auto& term : fromInput[from - inputPoints])
+        const std::size_t earlier = static_cast<std::size_t>(from - inputPoints);
+        for (std::size_t term = termStart[earlier]; term < termStart[earlier + 1]; ++term)
         {
-          fromInput[k].emplace_back(term.first, term.second * inserted.Weights[j]);
+          const vtkIdType point = termPoint[term];
+          const double weight = termWeight[term] * inserted.Weights[j];
+          termPoint.push_back(point);
+          termWeight.push_back(weight);
         }
       }
     }
+    termStart[k + 1] = termPoint.size();
   }
   auto ids = vtkSmartPointer<vtkIdList>::New();
-  std::vector<double> weights;
   for (std::size_t k = 0; k < surface.Inserted.size(); ++k)
   {
     const vtkIdType id = local[inputPoints + static_cast<vtkIdType>(k)];
-    if (id < 0 || fromInput[k].empty())
+    const std::size_t first = termStart[k], count = termStart[k + 1] - first;
+    if (id < 0 || count == 0)
     {
       continue;
     }
-    ids->SetNumberOfIds(static_cast<vtkIdType>(fromInput[k].size()));
-    weights.resize(fromInput[k].size());
-    for (std::size_t j = 0; j < fromInput[k].size(); ++j)
+    ids->SetNumberOfIds(static_cast<vtkIdType>(count));
+    for (std::size_t j = 0; j < count; ++j)
     {
-      ids->SetId(static_cast<vtkIdType>(j), fromInput[k][j].first);
-      weights[j] = fromInput[k][j].second;
+      ids->SetId(static_cast<vtkIdType>(j), termPoint[first + j]);
     }
-    pointData->InterpolatePoint(input->GetPointData(), id, ids, weights.data());
+    pointData->InterpolatePoint(input->GetPointData(), id, ids, termWeight.data() + first);
   }
   pointData->AddArray(originalPointIds);
 
