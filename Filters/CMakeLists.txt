@@ -3,13 +3,20 @@
 # installed flat, so that users include <vtkSplitByPlane.h>; geometry cores
 # (vi*) are free functions that know nothing of the pipeline, tested on
 # their own (Testing/Cxx), not wrapped, not installed.
-set(vi_domains Core Centerlines Cutting Devices Sources)
+set(vi_domains Core Booleans Centerlines Cutting Devices Sources)
 
 set(Core_classes vtkInterventionArrays vtkSurfaceIntegrity vtkVesselEditAlgorithm)
 set(Core_cores
   viBoundaryLoops viCenterlineGeometry viClosestTriangleSearch viConjugateGradient viDefaultLocations viFilterInput
   viMeshIntegrity viMessageCapture viOpenings viOrientation viSurfaceInput viSurfaceMesh viTriangleSurface)
 set(Core_headers viCgalKernel.h viConventions.h viDisjointSets.h viIndexedHeap.h viTypes.h)
+
+set(Booleans_classes)
+set(Booleans_cores viJoinBranch viJoinInputs)
+# One translation unit per CGAL boolean (each takes a minute and 2-3 GB to
+# compile), behind the one header viLocalUnion.h.
+set(Booleans_sources viCorefineUnion viNefUnion)
+set(Booleans_headers viLocalUnion.h)
 
 set(Centerlines_classes vtkVesselCenterline)
 set(Centerlines_cores
@@ -40,6 +47,9 @@ foreach(domain IN LISTS vi_domains)
   foreach(core IN LISTS ${domain}_cores)
     list(APPEND core_sources "${domain}/${core}.cxx")
     list(APPEND core_headers "${domain}/${core}.h")
+  endforeach()
+  foreach(source IN LISTS ${domain}_sources)
+    list(APPEND core_sources "${domain}/${source}.cxx")
   endforeach()
   foreach(header IN LISTS ${domain}_headers)
     list(APPEND core_headers "${domain}/${header}")

@@ -61,6 +61,9 @@ vi_add_tests(Core CGAL
           Core/TestIndexedHeap.cxx Core/TestOrientation.cxx Core/TestSurfaceIntegrity.cxx Core/TestSurfaceMesh.cxx
   SLOW "*CorruptedInput*Phantom*:*CorruptedInput*Scaled*"
   REAL_DATA "*Real*")
+vi_add_tests(Booleans CGAL
+  SOURCES Booleans/TestJoinBranch.cxx
+  REAL_DATA "*Real*")
 vi_add_tests(Centerlines
   SOURCES Centerlines/TestVesselCenterline.cxx Centerlines/TestInletDefault.cxx
   REAL_DATA "*Real*:*Abdominal*:*Vmtk*")

@@ -1,0 +1,489 @@
+#include "viJoinBranch.h"
+
+#include "viBoundaryLoops.h"
+#include "viConventions.h"
+#include "viLocalUnion.h"
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Box_intersection_d/Box_with_info_d.h>
+#include <CGAL/box_intersection_d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace vi
+{
+namespace
+{
+
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+
+CGAL::Bbox_3 TriangleBox(const std::vector<Point3>& points, const Triangle& tri)
+{
+  const Point3 lo = points[tri[0]].cwiseMin(points[tri[1]]).cwiseMin(points[tri[2]]);
+  const Point3 hi = points[tri[0]].cwiseMax(points[tri[1]]).cwiseMax(points[tri[2]]);
+  return CGAL::Bbox_3(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
+}
+
+// Six times the volume of the cones from `apex` over the triangles: the
+// enclosed volume when the surface is closed. On an open vessel the
+// missing caps' cones are small beside the wall's, so the sign still says
+// whether the triangles face outwards.
+double ConeVolume(const std::vector<Point3>& points, const std::vector<Triangle>& triangles, const Point3& apex)
+{
+  double volume = 0.0;
+  for (const Triangle& tri : triangles)
+  {
+    volume += (points[tri[0]] - apex).dot((points[tri[1]] - apex).cross(points[tri[2]] - apex));
+  }
+  return volume;
+}
+
+Point3 MeanPoint(const std::vector<Point3>& points)
+{
+  Point3 sum = Point3::Zero();
+  for (const Point3& p : points)
+  {
+    sum += p;
+  }
+  return points.empty() ? sum : Point3(sum / static_cast<double>(points.size()));
+}
+
+void Flip(std::vector<Triangle>& triangles)
+{
+  for (Triangle& tri : triangles)
+  {
+    std::swap(tri[1], tri[2]);
+  }
+}
+
+// The branch's volume with its openings closed by fans around their
+// centroids: the branch is small, and a short tube's open ends would make
+// the cone test unreliable.
+double ClosedVolume(const TriangleSurface& surface)
+{
+  const Point3 apex = MeanPoint(surface.Points);
+  double volume = ConeVolume(surface.Points, surface.Triangles, apex);
+  for (const BoundaryLoop& loop : ExtractBoundaryLoops(surface))
+  {
+    const std::size_t n = loop.PointIds.size();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      // The cap runs against the loop, which runs as its triangles do.
+      const Point3& a = surface.Points[loop.PointIds[(k + 1) % n]];
+      const Point3& b = surface.Points[loop.PointIds[k]];
+      volume += (a - apex).dot((b - apex).cross(loop.Centroid - apex));
+    }
+  }
+  return volume;
+}
+
+// The main triangles whose bounding boxes meet a branch triangle's: every
+// main triangle that can touch the branch, so that the patch's rim cannot.
+std::vector<vtkIdType> TrianglesNearBranch(
+  const std::vector<Point3>& points, const std::vector<Triangle>& main, const std::vector<Triangle>& branch)
+{
+  std::vector<Box> branchBoxes;
+  branchBoxes.reserve(branch.size());
+  CGAL::Bbox_3 branchBox;
+  for (std::size_t t = 0; t < branch.size(); ++t)
+  {
+    branchBoxes.emplace_back(TriangleBox(points, branch[t]), t);
+    branchBox += branchBoxes.back().bbox();
+  }
+  std::vector<Box> mainBoxes;
+  for (std::size_t t = 0; t < main.size(); ++t)
+  {
+    const CGAL::Bbox_3 box = TriangleBox(points, main[t]);
+    if (CGAL::do_overlap(box, branchBox))
+    {
+      mainBoxes.emplace_back(box, t);
+    }
+  }
+  std::vector<char> near(main.size(), 0);
+  CGAL::box_intersection_d(mainBoxes.begin(), mainBoxes.end(), branchBoxes.begin(), branchBoxes.end(),
+    [&](const Box& a, const Box&) { near[a.info()] = 1; });
+  std::vector<vtkIdType> result;
+  for (const Box& box : mainBoxes)
+  {
+    if (near[box.info()])
+    {
+      result.push_back(static_cast<vtkIdType>(box.info()));
+    }
+  }
+  return result;
+}
+
+// Adds to `patch` every region of the other triangles that it encloses: a
+// flood from each triangle next to the patch that stops, as the rest of
+// the surface, once it outgrows a few times the patch; what stops sooner
+// is a hole.
+void FillPatchHoles(
+  std::vector<char>& inPatch, std::vector<vtkIdType>& patch, const std::vector<Triangle>& triangles, const VertexStars& stars)
+{
+  const std::size_t limit = std::max<std::size_t>(4 * patch.size(), 1000);
+  // 0 unseen, 1 in the flood under way, 2 outside for good.
+  std::vector<char> state(triangles.size(), 0);
+  std::vector<vtkIdType> flood, seeds;
+  for (vtkIdType t : patch)
+  {
+    for (vtkIdType v : triangles[t])
+    {
+      for (vtkIdType i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+      {
+        if (!inPatch[stars.Triangles[i]])
+        {
+          seeds.push_back(stars.Triangles[i]);
+        }
+      }
+    }
+  }
+  for (vtkIdType seed : seeds)
+  {
+    if (state[seed] != 0 || inPatch[seed])
+    {
+      continue;
+    }
+    flood.assign(1, seed);
+    state[seed] = 1;
+    bool escaped = false;
+    for (std::size_t k = 0; k < flood.size() && !escaped; ++k)
+    {
+      for (vtkIdType v : triangles[flood[k]])
+      {
+        for (vtkIdType i = stars.Offsets[v]; i < stars.Offsets[v + 1] && !escaped; ++i)
+        {
+          const vtkIdType t = stars.Triangles[i];
+          if (inPatch[t] || state[t] == 1)
+          {
+            continue;
+          }
+          escaped = state[t] == 2 || flood.size() >= limit;
+          state[t] = 1;
+          flood.push_back(t);
+        }
+      }
+    }
+    for (vtkIdType t : flood)
+    {
+      state[t] = escaped ? 2 : 0;
+      if (!escaped)
+      {
+        inPatch[t] = 1;
+        patch.push_back(t);
+      }
+    }
+  }
+}
+
+// `patch` grown by `rings` rings of neighbours (triangles sharing a vertex),
+// then by the holes it leaves (a wide branch meets the wall in a ring of
+// triangles, and the disc inside it, which the branch's triangles' boxes
+// may miss, must go too), then by the whole star of every vertex where the
+// patch would touch itself only at that vertex (a pinch, which no
+// 2-manifold patch may have).
+void GrowPatch(std::vector<char>& inPatch, std::vector<vtkIdType>& patch, const std::vector<Triangle>& triangles,
+  const VertexStars& stars, int rings)
+{
+  auto addStar = [&](vtkIdType v) {
+    for (vtkIdType i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+    {
+      const vtkIdType t = stars.Triangles[i];
+      if (!inPatch[t])
+      {
+        inPatch[t] = 1;
+        patch.push_back(t);
+      }
+    }
+  };
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    const std::size_t count = patch.size();
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      for (vtkIdType v : triangles[patch[k]])
+      {
+        addStar(v);
+      }
+    }
+  }
+  FillPatchHoles(inPatch, patch, triangles, stars);
+  std::vector<vtkIdType> neighbours;
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    const std::size_t count = patch.size();
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      for (vtkIdType v : triangles[patch[k]])
+      {
+        // Rim edges at v: neighbours that one patch triangle of v reaches.
+        neighbours.clear();
+        for (vtkIdType i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+        {
+          const vtkIdType t = stars.Triangles[i];
+          if (inPatch[t])
+          {
+            for (vtkIdType w : triangles[t])
+            {
+              if (w != v)
+              {
+                neighbours.push_back(w);
+              }
+            }
+          }
+        }
+        std::sort(neighbours.begin(), neighbours.end());
+        int rimEdges = 0;
+        for (std::size_t i = 0; i < neighbours.size();)
+        {
+          std::size_t j = i;
+          while (j < neighbours.size() && neighbours[j] == neighbours[i])
+          {
+            ++j;
+          }
+          rimEdges += j - i == 1;
+          i = j;
+        }
+        if (rimEdges > 2)
+        {
+          addStar(v);
+          changed = true;
+        }
+      }
+    }
+  }
+}
+
+LocalMesh MakeLocalMesh(const std::vector<Point3>& points, const std::vector<Triangle>& triangles,
+  const std::vector<vtkIdType>& which, std::vector<vtkIdType>& localOf)
+{
+  LocalMesh local;
+  for (vtkIdType t : which)
+  {
+    Triangle tri{};
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType v = triangles[t][k];
+      if (localOf[v] < 0)
+      {
+        localOf[v] = static_cast<vtkIdType>(local.Points.size());
+        local.Points.push_back(points[v]);
+        local.PointIds.push_back(v);
+      }
+      tri[k] = localOf[v];
+    }
+    local.Triangles.push_back(tri);
+    local.TriangleIds.push_back(t);
+  }
+  for (vtkIdType v : local.PointIds)
+  {
+    localOf[v] = -1;
+  }
+  return local;
+}
+
+// The weights of `p` in the triangle (a, b, c), clamped to it.
+std::array<double, 3> Barycentric(const Point3& p, const Point3& a, const Point3& b, const Point3& c)
+{
+  const Point3 n = (b - a).cross(c - a);
+  const double area = n.squaredNorm();
+  if (!(area > 0.0))
+  {
+    return { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 };
+  }
+  std::array<double, 3> w = { (c - b).cross(p - b).dot(n) / area, (a - c).cross(p - c).dot(n) / area,
+    (b - a).cross(p - a).dot(n) / area };
+  double sum = 0.0;
+  for (double& x : w)
+  {
+    x = std::max(x, 0.0);
+    sum += x;
+  }
+  for (double& x : w)
+  {
+    x = sum > 0.0 ? x / sum : 1.0 / 3.0;
+  }
+  return w;
+}
+
+} // namespace
+
+JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurface& branch,
+  const JoinParameters& parameters, const ProgressCallback& progress)
+{
+  JoinedSurface joined;
+  if (mainSurface.Triangles.empty() || branch.Triangles.empty())
+  {
+    joined.Error = "The main surface or the branch has no triangles; connect a triangle surface to each input.";
+    return joined;
+  }
+  const vtkIdType mainPoints = static_cast<vtkIdType>(mainSurface.Points.size());
+  const vtkIdType mainTriangles = static_cast<vtkIdType>(mainSurface.Triangles.size());
+  joined.MainPointCount = mainPoints;
+  joined.MainTriangleCount = mainTriangles;
+
+  // Both inputs in one index space, each facing outwards.
+  std::vector<Triangle> mainTris = mainSurface.Triangles;
+  if (ConeVolume(mainSurface.Points, mainTris, MeanPoint(mainSurface.Points)) < 0.0)
+  {
+    Flip(mainTris);
+    joined.MainWasFlipped = true;
+  }
+  TriangleSurface outwardBranch;
+  outwardBranch.Points = branch.Points;
+  outwardBranch.Triangles = branch.Triangles;
+  if (ClosedVolume(outwardBranch) < 0.0)
+  {
+    Flip(outwardBranch.Triangles);
+    joined.BranchWasFlipped = true;
+  }
+  std::vector<Point3> points = mainSurface.Points;
+  points.insert(points.end(), branch.Points.begin(), branch.Points.end());
+  std::vector<Triangle> branchTris = outwardBranch.Triangles;
+  for (Triangle& tri : branchTris)
+  {
+    for (vtkIdType& v : tri)
+    {
+      v += mainPoints;
+    }
+  }
+  ReportProgress(progress, 0.05);
+
+  std::vector<vtkIdType> patch = TrianglesNearBranch(points, mainTris, branchTris);
+  if (patch.empty())
+  {
+    joined.Error = "The branch does not cross the main surface; place it so that its closed end lies inside the main "
+                   "vessel and its open end outside.";
+    return joined;
+  }
+  std::vector<char> inPatch(mainTris.size(), 0);
+  for (vtkIdType t : patch)
+  {
+    inPatch[t] = 1;
+  }
+  GrowPatch(inPatch, patch, mainTris, BuildVertexStars(mainSurface.Points.size(), mainTris),
+    std::max(parameters.PatchRings, 0));
+  std::sort(patch.begin(), patch.end());
+  joined.PatchTriangles = static_cast<vtkIdType>(patch.size());
+  ReportProgress(progress, 0.15);
+
+  std::vector<vtkIdType> localOf(points.size(), -1);
+  const LocalMesh patchMesh = MakeLocalMesh(points, mainTris, patch, localOf);
+  // Every branch point, in order, so that local point v is branch point v.
+  LocalMesh branchMesh;
+  branchMesh.Points = branch.Points;
+  branchMesh.Triangles = outwardBranch.Triangles;
+  for (std::size_t v = 0; v < branch.Points.size(); ++v)
+  {
+    branchMesh.PointIds.push_back(mainPoints + static_cast<vtkIdType>(v));
+  }
+  for (std::size_t t = 0; t < branchTris.size(); ++t)
+  {
+    branchMesh.TriangleIds.push_back(mainTriangles + static_cast<vtkIdType>(t));
+  }
+
+  // Degenerate contact is resolved by moving the branch's vertices off its
+  // openings by a tiny amount, larger at each try; the openings stay.
+  std::vector<char> onOpening(branchMesh.Points.size(), 0);
+  for (const BoundaryLoop& loop : ExtractBoundaryLoops(outwardBranch))
+  {
+    for (vtkIdType v : loop.PointIds)
+    {
+      onOpening[v] = 1;
+    }
+  }
+  const std::vector<Point3> branchPoints = branchMesh.Points;
+  const double branchEdge = MeanEdgeLength(outwardBranch);
+  constexpr int tries = 4;
+  LocalUnion united;
+  for (int attempt = 0; attempt < tries; ++attempt)
+  {
+    if (attempt > 0)
+    {
+      const double size = branchEdge * 1e-7 * std::pow(10.0, attempt);
+      std::mt19937 random(12345u + static_cast<unsigned>(attempt));
+      std::uniform_real_distribution<double> offset(-size, size);
+      for (std::size_t v = 0; v < branchPoints.size(); ++v)
+      {
+        if (!onOpening[v])
+        {
+          branchMesh.Points[v] = branchPoints[v] + Point3(offset(random), offset(random), offset(random));
+        }
+      }
+      joined.Perturbations = attempt;
+      joined.PerturbationSize = std::sqrt(3.0) * size;
+    }
+    united = parameters.Method == BooleanMethod::Nef ? NefUnion(patchMesh, branchMesh)
+                                                     : CorefineUnion(patchMesh, branchMesh);
+    if (!united.Degenerate)
+    {
+      break;
+    }
+  }
+  if (united.Degenerate)
+  {
+    joined.Error = "The branch only touches the main surface (tangent, coplanar or vertex-on-vertex contact) even "
+                   "after perturbation; move the branch so that it crosses the wall by a fraction of its radius.";
+    return joined;
+  }
+  if (!united.Error.empty())
+  {
+    joined.Error = united.Error;
+    return joined;
+  }
+  ReportProgress(progress, 0.6);
+
+  // The perturbed branch points are the result's, moved (the openings'
+  // are not).
+  for (std::size_t v = 0; v < branchMesh.Points.size(); ++v)
+  {
+    points[branchMesh.PointIds[v]] = branchMesh.Points[v];
+  }
+  const vtkIdType inputPoints = static_cast<vtkIdType>(points.size());
+  joined.Points = std::move(points);
+  for (std::size_t k = 0; k < united.NewPoints.size(); ++k)
+  {
+    joined.Points.push_back(united.NewPoints[k]);
+    InsertedPoint inserted;
+    const vtkIdType t = united.NewPointTriangle[k];
+    if (t >= 0)
+    {
+      const Triangle& tri = t < mainTriangles ? mainTris[t] : branchTris[t - mainTriangles];
+      const std::array<double, 3> w =
+        Barycentric(united.NewPoints[k], joined.Points[tri[0]], joined.Points[tri[1]], joined.Points[tri[2]]);
+      inserted.From.assign(tri.begin(), tri.end());
+      inserted.Weights.assign(w.begin(), w.end());
+    }
+    joined.Inserted.push_back(std::move(inserted));
+  }
+  const std::size_t kept = mainTris.size() - patch.size();
+  joined.Triangles.reserve(kept + united.Triangles.size());
+  joined.SourceTriangle.reserve(kept + united.Triangles.size());
+  for (std::size_t t = 0; t < mainTris.size(); ++t)
+  {
+    if (!inPatch[t])
+    {
+      joined.Triangles.push_back(mainTris[t]);
+      joined.SourceTriangle.push_back(static_cast<vtkIdType>(t));
+    }
+  }
+  joined.Region.assign(joined.Triangles.size(), RegionValue(Region::Untouched));
+  for (std::size_t t = 0; t < united.Triangles.size(); ++t)
+  {
+    Triangle tri = united.Triangles[t];
+    for (vtkIdType& v : tri)
+    {
+      v = v >= 0 ? v : inputPoints + (-v - 1);
+    }
+    joined.Triangles.push_back(tri);
+    joined.SourceTriangle.push_back(united.Source[t]);
+    joined.Region.push_back(united.New[t] ? RegionValue(Region::Junction) : RegionValue(Region::Untouched));
+    joined.JunctionTriangles += united.New[t] ? 1 : 0;
+  }
+  ReportProgress(progress, 1.0);
+  return joined;
+}
+
+} // namespace vi
