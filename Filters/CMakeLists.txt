@@ -11,7 +11,7 @@ set(Core_cores
   viMeshIntegrity viMessageCapture viOpenings viOrientation viSurfaceInput viSurfaceMesh viTriangleSurface)
 set(Core_headers viCgalKernel.h viConventions.h viDisjointSets.h viIndexedHeap.h viTypes.h)
 
-set(Booleans_classes)
+set(Booleans_classes vtkJoinBranch)
 set(Booleans_cores viJoinBranch viJoinInputs)
 # One translation unit per CGAL boolean (each takes a minute and 2-3 GB to
 # compile), behind the one header viLocalUnion.h.

@@ -62,7 +62,7 @@ vi_add_tests(Core CGAL
   SLOW "*CorruptedInput*Phantom*:*CorruptedInput*Scaled*"
   REAL_DATA "*Real*")
 vi_add_tests(Booleans CGAL
-  SOURCES Booleans/TestJoinBranch.cxx
+  SOURCES Booleans/JoinChecks.cxx Booleans/TestJoinBranch.cxx Booleans/TestJoinBranchFilter.cxx
   REAL_DATA "*Real*")
 vi_add_tests(Centerlines
   SOURCES Centerlines/TestVesselCenterline.cxx Centerlines/TestInletDefault.cxx

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 
@@ -19,6 +20,7 @@
 #include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
+#include <vtkPLYWriter.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkQuadricDecimation.h>
 #include <vtkNew.h>
@@ -32,6 +34,8 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -281,6 +285,45 @@ void ExpectOpeningsKept(vtkPolyData* input, vtkPolyData* output)
     EXPECT_TRUE(inputLoopSets.count(originals)) << "an opening changed";
   }
 }
+
+bool TetGenMeshes(vtkPolyData* surface, const std::string& name)
+{
+  vtkNew<vtkPolyData> closed;
+  closed->DeepCopy(surface);
+  closed->GetPointData()->Initialize();
+  closed->GetCellData()->Initialize();
+  // A flat opening (the phantoms' are cut flat) becomes one polygon facet;
+  // a real segmentation's, not quite flat, a fan around its centroid.
+  for (const vi::BoundaryLoop& loop : vi::ExtractBoundaryLoops(vi::ToTriangleSurface(surface)))
+  {
+    std::vector<vtkIdType> cap(loop.PointIds.rbegin(), loop.PointIds.rend());
+    if (loop.PlaneDeviation <= 1e-6 * loop.MeanRadius)
+    {
+      closed->GetPolys()->InsertNextCell(static_cast<vtkIdType>(cap.size()), cap.data());
+      continue;
+    }
+    const vtkIdType center = closed->GetPoints()->InsertNextPoint(loop.Centroid.data());
+    for (std::size_t k = 0; k < cap.size(); ++k)
+    {
+      const vtkIdType fan[3] = { cap[k], cap[(k + 1) % cap.size()], center };
+      closed->GetPolys()->InsertNextCell(3, fan);
+    }
+  }
+  const std::filesystem::path directory = std::filesystem::temp_directory_path() / ("vi_tetgen_" + name);
+  std::filesystem::create_directories(directory);
+  // Debian's TetGen reads ASCII PLY (its binary STL reader aborts).
+  const std::string file = (directory / "surface.ply").string();
+  vtkNew<vtkPLYWriter> writer;
+  writer->SetInputData(closed);
+  writer->SetFileName(file.c_str());
+  writer->SetFileTypeToASCII();
+  writer->Write();
+  // A time limit: TetGen's refinement runs without end on some surfaces.
+  const std::string command = "timeout 300 tetgen -pq1.414 -Q " + file + " > " + (directory / "log.txt").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return status == 0 && std::filesystem::exists(directory / "surface.1.ele");
+}
+
 
 } // namespace vitest
 

@@ -113,6 +113,11 @@ struct WallProbe
 };
 WallProbe ProbeWall(vtkStaticCellLocator* locator, vtkPolyData* surface, const double p[3], double facing = 1.0);
 
+// TetGen (tetgen -pq1.414) meshes the surface, closed at each opening (a
+// flat polygon facet, which TetGen triangulates itself, or a fan), without
+// complaint within five minutes; `name` names its scratch directory.
+bool TetGenMeshes(vtkPolyData* surface, const std::string& name);
+
 // Records the error and warning messages an algorithm emits, instead of
 // printing them: the suite's own capture.
 using MessageCapture = vi::MessageCapture;

@@ -3,6 +3,7 @@
 // the real thoracic aorta, with a synthetic branch tube at 60 and 90
 // degrees, and on the contacts that booleans fail on.
 #include "BranchTube.h"
+#include "JoinChecks.h"
 #include "viTestUtilities.h"
 
 #include "viBoundaryLoops.h"
@@ -33,162 +34,7 @@ namespace
 {
 
 using vi::Point3;
-
-struct JoinCase
-{
-  std::string Name;
-  vtkSmartPointer<vtkPolyData> Main;
-  vi::TriangleSurface Branch;
-  double BranchRadius = 0.0;
-};
-
-JoinCase PhantomCase(int triangulation, bool capped, double degrees)
-{
-  vitest::PhantomMesh mesh;
-  mesh.Triangulation = triangulation;
-  mesh.Capped = capped;
-  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::CORONARY_STENOSIS, 1.0, 0, 1.0, mesh);
-  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
-  // Past the distal landmark, leaving the bend's plane (z = 0) away from
-  // the phantom's own side branch.
-  const vitest::BranchPlace place = vitest::PlaceBranch(paths[0], 38.0, degrees, Point3::UnitZ());
-  JoinCase c;
-  c.Name = vitest::TriangulationName(triangulation) + (capped ? "Capped" : "Open") + std::to_string(int(degrees));
-  c.Main = phantom.Surface;
-  c.BranchRadius = 0.35 * place.VesselRadius;
-  c.Branch = vitest::MakeBranchTube(place.Start, place.Axis, c.BranchRadius, 3.0 * place.VesselRadius);
-  return c;
-}
-
-vtkSmartPointer<vtkPolyData> BranchPolyData(const JoinCase& c)
-{
-  return vi::ToPolyData(c.Branch);
-}
-
-struct Joined
-{
-  vi::JoinedSurface Surface;
-  vtkSmartPointer<vtkPolyData> Stacked; // the two inputs in the join's index space
-  vtkSmartPointer<vtkPolyData> Output;
-};
-
-Joined Join(const JoinCase& c, const vi::JoinParameters& parameters = {})
-{
-  Joined joined;
-  joined.Stacked = vi::StackJoinInputs(c.Main, BranchPolyData(c));
-  joined.Surface = vi::JoinBranch(vi::ToTriangleSurface(c.Main), c.Branch, parameters);
-  if (joined.Surface.Error.empty())
-  {
-    joined.Output = vi::MakeSurfacePart(
-      joined.Stacked, joined.Surface, std::vector<char>(joined.Surface.Triangles.size(), 1));
-  }
-  return joined;
-}
-
-// Which of `points` lie inside the closed surface `closed`.
-std::vector<char> Enclosed(vtkPolyData* closed, const std::vector<Point3>& points)
-{
-  vtkNew<vtkPoints> query;
-  for (const Point3& p : points)
-  {
-    query->InsertNextPoint(p.data());
-  }
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(query);
-  vtkNew<vtkSelectEnclosedPoints> select;
-  select->SetInputData(cloud);
-  select->SetSurfaceData(closed);
-  select->CheckSurfaceOff();
-  select->SetTolerance(1e-9);
-  select->Update();
-  std::vector<char> inside(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    inside[i] = static_cast<char>(select->IsInside(static_cast<vtkIdType>(i)));
-  }
-  return inside;
-}
-
-vtkSmartPointer<vtkPolyData> Closed(vtkPolyData* surface)
-{
-  const bool open = !vi::ExtractBoundaryLoops(vi::ToTriangleSurface(surface)).empty();
-  return open ? vitest::FillHoles(surface) : vitest::Copy(surface);
-}
-
-// The promises of a union: one clean manifold; both inputs' openings bit
-// for bit; every main vertex farther than two branch radii from the
-// junction there, bit for bit; every input vertex kept exactly when it
-// lies outside the other input (up to the junction's cleanup).
-void ExpectValidUnion(const JoinCase& c, const Joined& joined)
-{
-  ASSERT_TRUE(joined.Surface.Error.empty()) << joined.Surface.Error;
-  const vi::JoinedSurface& s = joined.Surface;
-  vitest::ExpectOneCleanManifold(joined.Output);
-  vitest::ExpectOpeningsKept(joined.Stacked, joined.Output);
-  EXPECT_GT(s.JunctionTriangles, 0);
-
-  auto* originalIds =
-    vtkIdTypeArray::SafeDownCast(joined.Output->GetPointData()->GetArray(vi::OriginalPointIdsArray));
-  ASSERT_NE(originalIds, nullptr);
-  const vtkIdType stackedPoints = joined.Stacked->GetNumberOfPoints();
-  std::vector<char> inOutput(stackedPoints, 0);
-  for (vtkIdType v = 0; v < joined.Output->GetNumberOfPoints(); ++v)
-  {
-    const vtkIdType original = originalIds->GetValue(v);
-    if (original >= 0)
-    {
-      inOutput[original] = 1;
-      if (original < s.MainPointCount)
-      {
-        EXPECT_TRUE(vitest::SameBits(vitest::PointOf(joined.Output, v), vitest::PointOf(joined.Stacked, original)));
-      }
-    }
-  }
-  // The junction: the intersection points the join inserted.
-  std::vector<Point3> junction(s.Points.begin() + s.InputPointCount(), s.Points.end());
-  ASSERT_FALSE(junction.empty());
-  vtkIdType far = 0;
-  for (vtkIdType v = 0; v < s.MainPointCount; ++v)
-  {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const Point3& p : junction)
-    {
-      nearest = std::min(nearest, (p - s.Points[v]).norm());
-    }
-    if (nearest > 2.0 * c.BranchRadius)
-    {
-      ++far;
-      EXPECT_TRUE(inOutput[v]) << "main vertex " << v << " far from the junction is gone";
-    }
-  }
-  EXPECT_GT(far, s.MainPointCount / 2);
-
-  // Kept exactly when outside the other input: main vertices against the
-  // closed branch, branch vertices against the closed main surface.
-  std::vector<Point3> mainPoints(s.Points.begin(), s.Points.begin() + s.MainPointCount);
-  // The branch as joined (moved a little where contact was degenerate).
-  vi::TriangleSurface branch = c.Branch;
-  branch.Points.assign(s.Points.begin() + s.MainPointCount, s.Points.begin() + stackedPoints);
-  const std::vector<Point3>& branchPoints = branch.Points;
-  const std::vector<char> mainInBranch = Enclosed(Closed(vi::ToPolyData(branch)), mainPoints);
-  const std::vector<char> branchInMain = Enclosed(Closed(c.Main), branchPoints);
-  vtkIdType dropped[2] = { 0, 0 };
-  for (vtkIdType v = 0; v < stackedPoints; ++v)
-  {
-    const bool isMain = v < s.MainPointCount;
-    const bool inside = isMain ? mainInBranch[v] : branchInMain[v - s.MainPointCount];
-    if (inside)
-    {
-      EXPECT_FALSE(inOutput[v]) << (isMain ? "main" : "branch") << " vertex " << v << " inside the other kept";
-      ++dropped[isMain ? 0 : 1];
-    }
-  }
-  // The branch's closed end is inside the main vessel.
-  EXPECT_GT(dropped[1], 0);
-  std::cout << c.Name << ": patch " << s.PatchTriangles << " triangles, junction " << s.JunctionTriangles
-            << ", perturbations " << s.Perturbations << ", dropped " << dropped[0] << " main and " << dropped[1]
-            << " branch vertices\n";
-}
+using namespace jointest;
 
 class JoinPhantom : public testing::TestWithParam<std::tuple<int, bool, double>>
 {
@@ -200,7 +46,7 @@ TEST_P(JoinPhantom, IsOneCleanUnionThatKeepsTheRest)
   const JoinCase c = PhantomCase(triangulation, capped, degrees);
   vi::JoinParameters parameters;
   parameters.CleanJunction = false;
-  ExpectValidUnion(c, Join(c, parameters));
+  ExpectValidUnion(c, Join(c, parameters), false);
 }
 
 INSTANTIATE_TEST_SUITE_P(Booleans, JoinPhantom,
@@ -225,7 +71,7 @@ void ExpectUnionOrError(const JoinCase& c, const char* expectedError = nullptr)
     return;
   }
   EXPECT_EQ(expectedError, nullptr) << c.Name << " joined where it should not";
-  ExpectValidUnion(c, joined);
+  ExpectValidUnion(c, joined, false);
 }
 
 // The phantom's main vessel, a branch square to the bend's plane (z) from
@@ -415,7 +261,7 @@ TEST(JoinBranch, RealThoracicAorta)
     c.Name = "RealThoracicAorta" + std::to_string(int(degrees));
     c.BranchRadius = 0.3 * place.VesselRadius;
     c.Branch = vitest::MakeBranchTube(place.Start, place.Axis, c.BranchRadius, 2.5 * place.VesselRadius, 32);
-    ExpectValidUnion(c, Join(c));
+    ExpectValidUnion(c, Join(c), false);
   }
 }
 

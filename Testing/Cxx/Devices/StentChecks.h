@@ -3,6 +3,7 @@
 #ifndef StentChecks_h
 #define StentChecks_h
 
+#include "viTestUtilities.h"
 #include "viTubularStent.h"
 
 #include <vtkPolyData.h>
@@ -24,10 +25,7 @@ struct StentCase
   double TransitionLength = 0.0;
 };
 
-// TetGen (tetgen -pq1.414) meshes the surface, closed at each opening (a
-// flat polygon facet, which TetGen triangulates itself, or a fan), without
-// complaint; `name` names its scratch directory.
-bool TetGenMeshes(vtkPolyData* surface, const std::string& name);
+using vitest::TetGenMeshes;
 
 // The core on the case's input.
 vi::TubularStentResult PlaceStent(const StentCase& c);
