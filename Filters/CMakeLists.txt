@@ -13,9 +13,10 @@ set(Core_headers viCgalKernel.h viConventions.h viDisjointSets.h viIndexedHeap.h
 
 set(Booleans_classes vtkJoinBranch)
 set(Booleans_cores viJoinBranch viJoinInputs)
-# One translation unit per CGAL boolean (each takes a minute and 2-3 GB to
-# compile), behind the one header viLocalUnion.h.
-set(Booleans_sources viCorefineUnion viNefUnion)
+# One translation unit per CGAL boolean and one for the cleanup (each
+# takes a minute and 2-3 GB to compile), behind the one header
+# viLocalUnion.h.
+set(Booleans_sources viCorefineUnion viJunctionCleanup viNefUnion)
 set(Booleans_headers viLocalUnion.h)
 
 set(Centerlines_classes vtkVesselCenterline)

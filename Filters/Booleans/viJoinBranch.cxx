@@ -80,9 +80,10 @@ double ClosedVolume(const TriangleSurface& surface)
 }
 
 // The main triangles whose bounding boxes meet a branch triangle's: every
-// main triangle that can touch the branch, so that the patch's rim cannot.
-std::vector<vtkIdType> TrianglesNearBranch(
-  const std::vector<Point3>& points, const std::vector<Triangle>& main, const std::vector<Triangle>& branch)
+// main triangle that can touch the branch, so that the patch's rim cannot;
+// `branchNear` marks the branch triangles they meet.
+std::vector<vtkIdType> TrianglesNearBranch(const std::vector<Point3>& points, const std::vector<Triangle>& main,
+  const std::vector<Triangle>& branch, std::vector<char>& branchNear)
 {
   std::vector<Box> branchBoxes;
   branchBoxes.reserve(branch.size());
@@ -102,8 +103,12 @@ std::vector<vtkIdType> TrianglesNearBranch(
     }
   }
   std::vector<char> near(main.size(), 0);
+  branchNear.assign(branch.size(), 0);
   CGAL::box_intersection_d(mainBoxes.begin(), mainBoxes.end(), branchBoxes.begin(), branchBoxes.end(),
-    [&](const Box& a, const Box&) { near[a.info()] = 1; });
+    [&](const Box& a, const Box& b) {
+      near[a.info()] = 1;
+      branchNear[b.info()] = 1;
+    });
   std::vector<vtkIdType> result;
   for (const Box& box : mainBoxes)
   {
@@ -351,7 +356,8 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
   }
   ReportProgress(progress, 0.05);
 
-  std::vector<vtkIdType> patch = TrianglesNearBranch(points, mainTris, branchTris);
+  std::vector<char> branchNear;
+  std::vector<vtkIdType> patch = TrianglesNearBranch(points, mainTris, branchTris, branchNear);
   if (patch.empty())
   {
     joined.Error = "The branch does not cross the main surface; place it so that its closed end lies inside the main "
@@ -384,14 +390,27 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
     branchMesh.TriangleIds.push_back(mainTriangles + static_cast<vtkIdType>(t));
   }
 
-  // Degenerate contact is resolved by moving the branch's vertices off its
-  // openings by a tiny amount, larger at each try; the openings stay.
-  std::vector<char> onOpening(branchMesh.Points.size(), 0);
+  // Degenerate contact is resolved by moving the branch's vertices that
+  // can touch the main surface (off its openings, which stay) by a small
+  // amount, larger at each try. A thousandth of an edge at first: the
+  // slivers a smaller one leaves are too thin for the cleanup's collapse,
+  // which refuses triangles 1e8 times smaller than their neighbours.
+  std::vector<char> movable(branchMesh.Points.size(), 0);
+  for (std::size_t t = 0; t < branchNear.size(); ++t)
+  {
+    if (branchNear[t])
+    {
+      for (vtkIdType v : outwardBranch.Triangles[t])
+      {
+        movable[v] = 1;
+      }
+    }
+  }
   for (const BoundaryLoop& loop : ExtractBoundaryLoops(outwardBranch))
   {
     for (vtkIdType v : loop.PointIds)
     {
-      onOpening[v] = 1;
+      movable[v] = 0;
     }
   }
   const std::vector<Point3> branchPoints = branchMesh.Points;
@@ -402,12 +421,12 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
   {
     if (attempt > 0)
     {
-      const double size = branchEdge * 1e-7 * std::pow(10.0, attempt);
+      const double size = branchEdge * std::pow(10.0, attempt - 4);
       std::mt19937 random(12345u + static_cast<unsigned>(attempt));
       std::uniform_real_distribution<double> offset(-size, size);
       for (std::size_t v = 0; v < branchPoints.size(); ++v)
       {
-        if (!onOpening[v])
+        if (movable[v])
         {
           branchMesh.Points[v] = branchPoints[v] + Point3(offset(random), offset(random), offset(random));
         }
@@ -441,6 +460,17 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
   {
     points[branchMesh.PointIds[v]] = branchMesh.Points[v];
   }
+  if (parameters.CleanJunction || parameters.SmoothJunction)
+  {
+    const std::string error =
+      CleanJunction(points, mainTriangles, united, parameters.CleanJunction, parameters.SmoothJunction);
+    if (!error.empty())
+    {
+      joined.Error = error;
+      return joined;
+    }
+  }
+  ReportProgress(progress, 0.9);
   const vtkIdType inputPoints = static_cast<vtkIdType>(points.size());
   joined.Points = std::move(points);
   for (std::size_t k = 0; k < united.NewPoints.size(); ++k)
@@ -450,9 +480,13 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
     const vtkIdType t = united.NewPointTriangle[k];
     if (t >= 0)
     {
-      const Triangle& tri = t < mainTriangles ? mainTris[t] : branchTris[t - mainTriangles];
-      const std::array<double, 3> w =
-        Barycentric(united.NewPoints[k], joined.Points[tri[0]], joined.Points[tri[1]], joined.Points[tri[2]]);
+      // A triangle as the input had it.
+      const bool onMain = t < mainTriangles;
+      const Triangle& tri = onMain ? mainTris[t] : branchTris[t - mainTriangles];
+      auto corner = [&](int i) -> const Point3& {
+        return onMain ? mainSurface.Points[tri[i]] : branch.Points[tri[i] - mainPoints];
+      };
+      const std::array<double, 3> w = Barycentric(united.NewPoints[k], corner(0), corner(1), corner(2));
       inserted.From.assign(tri.begin(), tri.end());
       inserted.Weights.assign(w.begin(), w.end());
     }

@@ -46,6 +46,20 @@ struct LocalUnion
 LocalUnion CorefineUnion(const LocalMesh& patch, const LocalMesh& branch);
 LocalUnion NefUnion(const LocalMesh& patch, const LocalMesh& branch);
 
+// Improves the junction of `united` in place: with `collapse`, edge
+// collapse, shortest first, of its edges shorter than 0.6 of their side's
+// (placed by Garland-Heckbert quadrics, a crease end or a fixed end kept),
+// then isotropic remeshing of each side to its edge length, the crease
+// held; with `smooth`, angle-based smoothing. The junction is the new triangles and
+// those sharing a vertex with one; vertices of other triangles and of the
+// boundaries stay bit for bit. `points` holds the join's points (those the
+// cleanup moves are updated); triangles with a source below
+// `mainTriangles` are the main surface's. Where the cleanup would make the
+// union intersect itself, it leaves the union as it was. Returns an error
+// sentence, or nothing.
+std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, LocalUnion& united, bool collapse,
+  bool smooth);
+
 } // namespace vi
 
 #endif

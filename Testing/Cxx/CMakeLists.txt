@@ -63,6 +63,7 @@ vi_add_tests(Core CGAL
   REAL_DATA "*Real*")
 vi_add_tests(Booleans CGAL
   SOURCES Booleans/JoinChecks.cxx Booleans/TestJoinBranch.cxx Booleans/TestJoinBranchFilter.cxx
+  SLOW "*JoinPhantom*Capped*"
   REAL_DATA "*Real*")
 vi_add_tests(Centerlines
   SOURCES Centerlines/TestVesselCenterline.cxx Centerlines/TestInletDefault.cxx

@@ -14,6 +14,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSelectEnclosedPoints.h>
+#include <vtkStaticCellLocator.h>
 
 #include <gtest/gtest.h>
 
@@ -87,6 +88,15 @@ std::vector<char> Enclosed(vtkPolyData* closed, const std::vector<Point3>& point
   return inside;
 }
 
+double Distance(vtkStaticCellLocator* locator, const Point3& p)
+{
+  double closest[3], distance2 = 0.0;
+  vtkIdType cell = -1;
+  int sub = 0;
+  locator->FindClosestPoint(p.data(), closest, cell, sub, distance2);
+  return std::sqrt(distance2);
+}
+
 vtkSmartPointer<vtkPolyData> Closed(vtkPolyData* surface)
 {
   const bool open = !vi::ExtractBoundaryLoops(vi::ToTriangleSurface(surface)).empty();
@@ -117,17 +127,34 @@ double ExpectValidUnion(const JoinCase& c, const Joined& joined, bool cleaned)
     return 0.0;
   }
   const vtkIdType stackedPoints = joined.Stacked->GetNumberOfPoints();
-  std::vector<char> inOutput(stackedPoints, 0);
+  std::vector<char> inOutput(stackedPoints, 0), moved(stackedPoints, 0);
   for (vtkIdType v = 0; v < joined.Output->GetNumberOfPoints(); ++v)
   {
     const vtkIdType original = originalIds->GetValue(v);
     if (original >= 0)
     {
       inOutput[original] = 1;
-      if (original < s.MainPointCount)
+      moved[original] = !vitest::SameBits(vitest::PointOf(joined.Output, v), vitest::PointOf(joined.Stacked, original));
+    }
+  }
+  // Only the junction's vertices move (the cleanup's, and branch vertices
+  // perturbed off a degenerate contact).
+  std::vector<char> onJunction(s.Points.size(), 0);
+  for (std::size_t t = 0; t < s.Triangles.size(); ++t)
+  {
+    if (s.Region[t] == vi::RegionValue(vi::Region::Junction))
+    {
+      for (vtkIdType v : s.Triangles[t])
       {
-        EXPECT_TRUE(vitest::SameBits(vitest::PointOf(joined.Output, v), vitest::PointOf(joined.Stacked, original)));
+        onJunction[v] = 1;
       }
+    }
+  }
+  for (vtkIdType v = 0; v < stackedPoints; ++v)
+  {
+    if (moved[v] && !(v >= s.MainPointCount && s.Perturbations > 0))
+    {
+      EXPECT_TRUE(onJunction[v]) << "vertex " << v << " moved off the junction";
     }
   }
   // The junction: the intersection points the join inserted.
@@ -144,7 +171,7 @@ double ExpectValidUnion(const JoinCase& c, const Joined& joined, bool cleaned)
     if (nearest > 2.0 * c.BranchRadius)
     {
       ++far;
-      EXPECT_TRUE(inOutput[v]) << "main vertex " << v << " far from the junction is gone";
+      EXPECT_TRUE(inOutput[v] && !moved[v]) << "main vertex " << v << " far from the junction is gone or moved";
     }
   }
   EXPECT_GT(far, s.MainPointCount / 2);
@@ -156,14 +183,23 @@ double ExpectValidUnion(const JoinCase& c, const Joined& joined, bool cleaned)
   vi::TriangleSurface branch = c.Branch;
   branch.Points.assign(s.Points.begin() + s.MainPointCount, s.Points.begin() + stackedPoints);
   const std::vector<Point3>& branchPoints = branch.Points;
-  const std::vector<char> mainInBranch = Enclosed(Closed(vi::ToPolyData(branch)), mainPoints);
-  const std::vector<char> branchInMain = Enclosed(Closed(c.Main), branchPoints);
+  const vtkSmartPointer<vtkPolyData> closedBranch = Closed(vi::ToPolyData(branch));
+  const vtkSmartPointer<vtkPolyData> closedMain = Closed(c.Main);
+  const std::vector<char> mainInBranch = Enclosed(closedBranch, mainPoints);
+  const std::vector<char> branchInMain = Enclosed(closedMain, branchPoints);
+  vtkNew<vtkStaticCellLocator> branchLocator, mainLocator;
+  branchLocator->SetDataSet(closedBranch);
+  branchLocator->BuildLocator();
+  mainLocator->SetDataSet(closedMain);
+  mainLocator->BuildLocator();
   vtkIdType dropped[2] = { 0, 0 };
   for (vtkIdType v = 0; v < stackedPoints; ++v)
   {
     const bool isMain = v < s.MainPointCount;
     const bool inside = isMain ? mainInBranch[v] : branchInMain[v - s.MainPointCount];
-    if (inside)
+    // Where the branch was perturbed off a degenerate contact, vertices
+    // that close to the other surface may be on either side of it.
+    if (inside && !(s.Perturbations > 0 && Distance(isMain ? branchLocator : mainLocator, s.Points[v]) < 0.01 * c.BranchRadius))
     {
       EXPECT_FALSE(inOutput[v]) << (isMain ? "main" : "branch") << " vertex " << v << " inside the other kept";
       ++dropped[isMain ? 0 : 1];
@@ -185,7 +221,8 @@ double ExpectValidUnion(const JoinCase& c, const Joined& joined, bool cleaned)
     {
       const Point3 u = (s.Points[tri[(k + 1) % 3]] - s.Points[tri[k]]).normalized();
       const Point3 w = (s.Points[tri[(k + 2) % 3]] - s.Points[tri[k]]).normalized();
-      worst = std::min(worst, std::acos(std::clamp(u.dot(w), -1.0, 1.0)) * 180.0 / vi::Pi);
+      const double angle = std::acos(std::clamp(u.dot(w), -1.0, 1.0)) * 180.0 / vi::Pi;
+      worst = std::min(worst, angle);
     }
   }
   if (cleaned)

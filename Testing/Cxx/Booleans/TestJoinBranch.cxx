@@ -44,9 +44,17 @@ TEST_P(JoinPhantom, IsOneCleanUnionThatKeepsTheRest)
 {
   const auto [triangulation, capped, degrees] = GetParam();
   const JoinCase c = PhantomCase(triangulation, capped, degrees);
-  vi::JoinParameters parameters;
-  parameters.CleanJunction = false;
-  ExpectValidUnion(c, Join(c, parameters), false);
+  // As the boolean leaves it (every input vertex outside the other kept),
+  // then cleaned.
+  vi::JoinParameters raw;
+  raw.CleanJunction = false;
+  ExpectValidUnion(c, Join(c, raw), false);
+  const Joined cleaned = Join(c);
+  ExpectValidUnion(c, cleaned, true);
+  if (capped)
+  {
+    EXPECT_TRUE(VolumeMeshes(cleaned, c.Name)) << "TetGen failed";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Booleans, JoinPhantom,
@@ -71,7 +79,7 @@ void ExpectUnionOrError(const JoinCase& c, const char* expectedError = nullptr)
     return;
   }
   EXPECT_EQ(expectedError, nullptr) << c.Name << " joined where it should not";
-  ExpectValidUnion(c, joined, false);
+  ExpectValidUnion(c, joined, true);
 }
 
 // The phantom's main vessel, a branch square to the bend's plane (z) from
@@ -261,8 +269,16 @@ TEST(JoinBranch, RealThoracicAorta)
     c.Name = "RealThoracicAorta" + std::to_string(int(degrees));
     c.BranchRadius = 0.3 * place.VesselRadius;
     c.Branch = vitest::MakeBranchTube(place.Start, place.Axis, c.BranchRadius, 2.5 * place.VesselRadius, 32);
-    ExpectValidUnion(c, Join(c), false);
+    ExpectValidUnion(c, Join(c), true);
   }
+}
+
+TEST(JoinBranch, SmoothedJunctionStaysAValidUnion)
+{
+  const JoinCase c = PhantomCase(0, false, 60.0);
+  vi::JoinParameters parameters;
+  parameters.SmoothJunction = true;
+  ExpectValidUnion(c, Join(c, parameters), true);
 }
 
 TEST(JoinBranch, RefusesABranchThatMissesTheMainSurface)

@@ -22,6 +22,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -154,8 +155,9 @@ TEST(JoinBranchFilter, CarriesBothInputsDataAndMarksTheJunction)
     }
     else
     {
-      // Intersection points interpolate the main wall's data.
-      EXPECT_NEAR(marker->GetComponent(v, 0), 1.0, 1e-12);
+      // New points interpolate one side's data.
+      const double value = marker->GetComponent(v, 0);
+      EXPECT_TRUE(std::abs(value - 1.0) < 1e-12 || std::abs(value - 2.0) < 1e-12) << value;
     }
   }
   ASSERT_FALSE(run.Progress.empty());

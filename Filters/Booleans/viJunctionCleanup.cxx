@@ -1,0 +1,466 @@
+// The junction cleanup of vtkJoinBranch: the slivers that an exact
+// intersection leaves where it passes close to a vertex or an edge are
+// collapsed away, shortest edge first, each collapsed vertex placed by
+// Garland-Heckbert quadrics (which keep the crease between main vessel and
+// branch); the junction is then remeshed to the surfaces' edge length with
+// the crease held (the collapse alone leaves flat caps: three vertices
+// nearly in line, no short edge), and optionally smoothed. Only the
+// junction moves: its new triangles and the ring around them; every vertex
+// of another triangle, of either surface's boundary, stays bit for bit.
+#include "viLocalUnion.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_policies.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace vi
+{
+namespace
+{
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace SMS = CGAL::Surface_mesh_simplification;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using VertexIndex = Mesh::Vertex_index;
+using FaceIndex = Mesh::Face_index;
+using Quadrics = SMS::GarlandHeckbert_plane_policies<Mesh, Kernel>;
+
+// What the collapse may do to a vertex.
+struct VertexRoles
+{
+  Mesh::Property_map<VertexIndex, vtkIdType> Corner; // the union's corner id (>= 0 input point, < 0 new)
+  Mesh::Property_map<VertexIndex, bool> Fixed;       // on a triangle outside the junction, or a boundary
+  Mesh::Property_map<VertexIndex, bool> OnCrease;    // on the intersection of the two surfaces
+};
+
+// How short an edge must be to go: 0.6 of its side's edge length (main or
+// branch; the remeshing after it would collapse below 0.8, but cannot move
+// the crease's vertices nor the fixed ones, so an edge between the two
+// must go here), and on the crease half the coarser side's, so that the
+// coarser side's triangles on the crease are not needles.
+struct CollapseLength
+{
+  Mesh::Property_map<FaceIndex, vtkIdType> Source;
+  vtkIdType MainTriangles = 0;
+  double Edge[2] = { 0.0, 0.0 }; // main, branch
+
+  int SideOf(FaceIndex f) const { return this->Source[f] < this->MainTriangles ? 0 : 1; }
+
+  template <typename Profile>
+  double operator()(const Profile& profile) const
+  {
+    const Mesh& mesh = profile.surface_mesh();
+    const FaceIndex left = mesh.face(profile.v0_v1());
+    const FaceIndex right = mesh.face(profile.v1_v0());
+    const int a = left != Mesh::null_face() ? this->SideOf(left) : this->SideOf(right);
+    const int b = right != Mesh::null_face() ? this->SideOf(right) : a;
+    return a != b ? 0.5 * std::max(this->Edge[0], this->Edge[1]) : 0.6 * this->Edge[a];
+  }
+};
+
+// Shortest edge first (in its collapse length), so that the stop at 1
+// means every edge that could go has gone; the quadrics are carried along
+// for the placement.
+struct ShortestEdgeFirst
+{
+  using Update_tag = CGAL::Tag_true;
+  const Quadrics* Policy = nullptr;
+  CollapseLength Length;
+
+  template <typename VertexPointMap, typename GeomTraits>
+  void initialize(const Mesh& mesh, const VertexPointMap points, const GeomTraits& traits) const
+  {
+    this->Policy->initialize(mesh, points, traits);
+  }
+  template <typename Profile, typename Vertex>
+  void update_after_collapse(const Profile& profile, const Vertex kept) const
+  {
+    this->Policy->update_after_collapse(profile, kept);
+  }
+  template <typename Profile>
+  boost::optional<typename Profile::FT> operator()(
+    const Profile& profile, const boost::optional<typename Profile::Point>& placement) const
+  {
+    if (!placement)
+    {
+      return boost::none;
+    }
+    const double length = this->Length(profile);
+    return CGAL::squared_distance(profile.p0(), profile.p1()) / (length * length);
+  }
+};
+
+struct StopAtCollapseLength
+{
+  template <typename Profile>
+  bool operator()(const double& cost, const Profile&, std::size_t, std::size_t) const
+  {
+    return cost > 1.0;
+  }
+};
+
+// No collapse may turn a triangle over, except around an edge so short
+// (the remains of a perturbed contact) that nothing it moves is visible:
+// there the tiny triangles' normals mean nothing, and refusing would keep
+// the sliver.
+struct KeepOrientation
+{
+  CollapseLength Length;
+
+  template <typename Profile>
+  boost::optional<typename Profile::Point> operator()(
+    const Profile& profile, boost::optional<typename Profile::Point> placement) const
+  {
+    const double tiny = 0.05 * this->Length(profile);
+    if (!placement || CGAL::squared_distance(profile.p0(), profile.p1()) < tiny * tiny)
+    {
+      return placement;
+    }
+    return SMS::Bounded_normal_change_filter<>()(profile, placement);
+  }
+};
+
+// A fixed end stays where it is, a crease end keeps the crease; otherwise
+// the quadrics' optimum.
+struct JunctionPlacement
+{
+  const Quadrics* Policy = nullptr;
+  VertexRoles Roles;
+
+  template <typename Profile>
+  boost::optional<typename Profile::Point> operator()(const Profile& profile) const
+  {
+    const bool fixed0 = this->Roles.Fixed[profile.v0()];
+    const bool fixed1 = this->Roles.Fixed[profile.v1()];
+    if (fixed0 && fixed1)
+    {
+      return boost::none;
+    }
+    if (fixed0 || fixed1)
+    {
+      return fixed0 ? profile.p0() : profile.p1();
+    }
+    const bool crease0 = this->Roles.OnCrease[profile.v0()];
+    const bool crease1 = this->Roles.OnCrease[profile.v1()];
+    if (crease0 != crease1)
+    {
+      return crease0 ? profile.p0() : profile.p1();
+    }
+    return (*this->Policy)(profile);
+  }
+};
+
+// The vertex a collapse keeps takes the identity and roles of the one it
+// replaced where that one was fixed or on the crease: it now stands where
+// that one stood.
+struct CarryRoles : SMS::Edge_collapse_visitor_base<Mesh>
+{
+  VertexRoles Roles;
+
+  template <typename Profile>
+  void OnCollapsed(const Profile& profile, const VertexIndex kept)
+  {
+    const VertexIndex gone = profile.v0() == kept ? profile.v1() : profile.v0();
+    if (this->Roles.Fixed[gone] || (this->Roles.OnCrease[gone] && !this->Roles.OnCrease[kept]))
+    {
+      this->Roles.Corner[kept] = this->Roles.Corner[gone];
+    }
+    this->Roles.Fixed[kept] = this->Roles.Fixed[kept] || this->Roles.Fixed[gone];
+    this->Roles.OnCrease[kept] = this->Roles.OnCrease[kept] || this->Roles.OnCrease[gone];
+  }
+};
+
+} // namespace
+
+std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, LocalUnion& united, bool collapse,
+  bool smooth)
+{
+  Mesh mesh;
+  VertexRoles roles;
+  // Vertices the remeshing adds have no corner yet.
+  constexpr vtkIdType noCorner = std::numeric_limits<vtkIdType>::min();
+  roles.Corner = mesh.add_property_map<VertexIndex, vtkIdType>("v:vi_corner", noCorner).first;
+  roles.Fixed = mesh.add_property_map<VertexIndex, bool>("v:vi_fixed", false).first;
+  roles.OnCrease = mesh.add_property_map<VertexIndex, bool>("v:vi_crease", false).first;
+  auto source = mesh.add_property_map<FaceIndex, vtkIdType>("f:vi_source", -1).first;
+  auto isNew = mesh.add_property_map<FaceIndex, bool>("f:vi_new", false).first;
+  auto junction = mesh.add_property_map<FaceIndex, bool>("f:vi_junction", false).first;
+  auto corners = mesh.add_property_map<FaceIndex, Triangle>("f:vi_corners").first;
+
+  auto position = [&](vtkIdType corner) -> const Point3& {
+    return corner >= 0 ? points[corner] : united.NewPoints[-corner - 1];
+  };
+  std::map<vtkIdType, VertexIndex> vertexOf;
+  for (const Triangle& tri : united.Triangles)
+  {
+    for (vtkIdType corner : tri)
+    {
+      if (vertexOf.find(corner) == vertexOf.end())
+      {
+        const Point3& p = position(corner);
+        const VertexIndex v = mesh.add_vertex(Kernel::Point_3(p.x(), p.y(), p.z()));
+        roles.Corner[v] = corner;
+        vertexOf.emplace(corner, v);
+      }
+    }
+  }
+  for (std::size_t t = 0; t < united.Triangles.size(); ++t)
+  {
+    const Triangle& tri = united.Triangles[t];
+    const FaceIndex f = mesh.add_face(vertexOf[tri[0]], vertexOf[tri[1]], vertexOf[tri[2]]);
+    if (f == Mesh::null_face())
+    {
+      return "The union is not 2-manifold at the junction; move the branch by a fraction of its radius.";
+    }
+    source[f] = united.Source[t];
+    isNew[f] = united.New[t] != 0;
+    corners[f] = tri;
+  }
+
+  // The junction: the new triangles and every triangle sharing a vertex
+  // with one. The rest of the union, and both surfaces' boundaries, stay.
+  for (FaceIndex f : mesh.faces())
+  {
+    if (isNew[f])
+    {
+      for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      {
+        for (FaceIndex g : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+        {
+          if (g != Mesh::null_face())
+          {
+            junction[g] = true;
+          }
+        }
+      }
+    }
+  }
+  for (VertexIndex v : mesh.vertices())
+  {
+    bool fixed = mesh.is_border(v, false);
+    for (FaceIndex g : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+    {
+      fixed = fixed || (g != Mesh::null_face() && !junction[g]);
+    }
+    roles.Fixed[v] = fixed;
+  }
+  auto crease = mesh.add_property_map<Mesh::Edge_index, bool>("e:vi_crease", false).first;
+  double edgeSum[2] = { 0.0, 0.0 };
+  std::size_t edgeCount[2] = { 0, 0 };
+  for (Mesh::Edge_index e : mesh.edges())
+  {
+    const auto h = mesh.halfedge(e);
+    if (mesh.is_border(e))
+    {
+      continue;
+    }
+    const bool onMain = source[mesh.face(h)] < mainTriangles;
+    if (onMain != (source[mesh.face(mesh.opposite(h))] < mainTriangles))
+    {
+      crease[e] = true;
+      roles.OnCrease[mesh.source(h)] = roles.OnCrease[mesh.target(h)] = true;
+    }
+    else if (!junction[mesh.face(h)] || !junction[mesh.face(mesh.opposite(h))])
+    {
+      // The surfaces' own edges, away from the junction: the size the
+      // junction's triangles should have.
+      edgeSum[onMain ? 0 : 1] += std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
+      ++edgeCount[onMain ? 0 : 1];
+    }
+  }
+  CollapseLength collapseLength;
+  collapseLength.Source = source;
+  collapseLength.MainTriangles = mainTriangles;
+  for (int side = 0; side < 2; ++side)
+  {
+    // A side with no edges of its own in the union takes the other's.
+    const int from = edgeCount[side] > 0 ? side : 1 - side;
+    if (edgeCount[from] == 0)
+    {
+      return {};
+    }
+    collapseLength.Edge[side] = edgeSum[from] / static_cast<double>(edgeCount[from]);
+  }
+
+  if (collapse)
+  {
+    Quadrics quadrics(mesh);
+    ShortestEdgeFirst cost;
+    cost.Policy = &quadrics;
+    cost.Length = collapseLength;
+    JunctionPlacement placement;
+    placement.Policy = &quadrics;
+    placement.Roles = roles;
+    CarryRoles visitor;
+    visitor.Roles = roles;
+    KeepOrientation filter;
+    filter.Length = collapseLength;
+    SMS::edge_collapse(mesh, StopAtCollapseLength(),
+      CGAL::parameters::get_cost(cost).get_placement(placement).filter(filter).visitor(visitor));
+  }
+  auto junctionFaces = [&]() {
+    std::vector<FaceIndex> faces;
+    for (FaceIndex f : mesh.faces())
+    {
+      if (junction[f])
+      {
+        faces.push_back(f);
+      }
+    }
+    return faces;
+  };
+  // The remeshing keeps the crease by its held edges (their ends stay, and
+  // an edge to one collapses onto it); the fixed vertices stay outright.
+  auto constrained = mesh.add_property_map<VertexIndex, bool>("v:vi_constrained", false).first;
+  for (VertexIndex v : mesh.vertices())
+  {
+    constrained[v] = roles.Fixed[v];
+  }
+  if (collapse)
+  {
+    // The crease and the junction's rim held; new faces take the side
+    // (main or branch) of the face they split.
+    auto held = mesh.add_property_map<Mesh::Edge_index, bool>("e:vi_held", false).first;
+    auto side = mesh.add_property_map<FaceIndex, int>("f:vi_side", 0).first;
+    for (Mesh::Edge_index e : mesh.edges())
+    {
+      const auto h = mesh.halfedge(e);
+      const FaceIndex f = mesh.face(h);
+      const FaceIndex g = mesh.face(mesh.opposite(h));
+      held[e] = crease[e] || f == Mesh::null_face() || g == Mesh::null_face() || !junction[f] || !junction[g];
+    }
+    for (FaceIndex f : mesh.faces())
+    {
+      side[f] = source[f] < mainTriangles ? 0 : 1;
+    }
+    // Each side to its own edge length, the crease between them held.
+    for (int which = 0; which < 2; ++which)
+    {
+      std::vector<FaceIndex> faces;
+      for (FaceIndex f : junctionFaces())
+      {
+        if (side[f] == which)
+        {
+          faces.push_back(f);
+        }
+      }
+      PMP::isotropic_remeshing(faces, collapseLength.Edge[which], mesh,
+        CGAL::parameters::number_of_iterations(3)
+          .edge_is_constrained_map(held)
+          .vertex_is_constrained_map(constrained)
+          .protect_constraints(true)
+          .face_patch_map(side));
+    }
+    // A face the remeshing made is junction; its data come from a
+    // neighbour on its side.
+    for (bool filled = false; !filled;)
+    {
+      filled = true;
+      for (FaceIndex f : mesh.faces())
+      {
+        if (source[f] >= 0)
+        {
+          continue;
+        }
+        junction[f] = true;
+        isNew[f] = true;
+        for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+        {
+          const FaceIndex g = mesh.face(mesh.opposite(h));
+          if (g != Mesh::null_face() && source[g] >= 0 && side[g] == side[f])
+          {
+            source[f] = source[g];
+            break;
+          }
+        }
+        filled = filled && source[f] >= 0;
+      }
+    }
+  }
+  if (smooth)
+  {
+    const std::vector<FaceIndex> faces = junctionFaces();
+    for (VertexIndex v : mesh.vertices())
+    {
+      constrained[v] = roles.Fixed[v] || roles.OnCrease[v];
+    }
+    PMP::angle_and_area_smoothing(faces, mesh,
+      CGAL::parameters::number_of_iterations(3)
+        .use_area_smoothing(false)
+        .use_safety_constraints(true)
+        .vertex_is_constrained_map(constrained)
+        .edge_is_constrained_map(crease));
+  }
+  if (PMP::does_self_intersect(mesh))
+  {
+    return {}; // the union as the boolean left it: valid, if not pretty
+  }
+
+  // Back to the union's corners; vertices the cleanup moved take their new
+  // places (a fixed vertex has not moved).
+  LocalUnion cleaned;
+  cleaned.NewPoints = united.NewPoints;
+  cleaned.NewPointTriangle = united.NewPointTriangle;
+  auto moved = mesh.add_property_map<VertexIndex, bool>("v:vi_moved", false).first;
+  for (VertexIndex v : mesh.vertices())
+  {
+    if (roles.Corner[v] == noCorner)
+    {
+      // Made by the remeshing: a new point in the triangle of one of its
+      // faces, the main surface's where it has one.
+      vtkIdType in = -1;
+      for (FaceIndex f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+      {
+        if (f != Mesh::null_face() && (in < 0 || (source[f] < mainTriangles && in >= mainTriangles)))
+        {
+          in = source[f];
+        }
+      }
+      const Kernel::Point_3& p = mesh.point(v);
+      cleaned.NewPoints.emplace_back(p.x(), p.y(), p.z());
+      cleaned.NewPointTriangle.push_back(in);
+      roles.Corner[v] = -static_cast<vtkIdType>(cleaned.NewPoints.size());
+      moved[v] = true;
+      continue;
+    }
+    const vtkIdType corner = roles.Corner[v];
+    const Kernel::Point_3& p = mesh.point(v);
+    Point3& target = corner >= 0 ? points[corner] : cleaned.NewPoints[-corner - 1];
+    const Point3 now(p.x(), p.y(), p.z());
+    if (!roles.Fixed[v] && now != target)
+    {
+      target = now;
+      moved[v] = true;
+    }
+  }
+  for (FaceIndex f : mesh.faces())
+  {
+    Triangle tri{};
+    int k = 0;
+    bool changed = false;
+    for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    {
+      tri[k++] = roles.Corner[v];
+      changed = changed || moved[v];
+    }
+    cleaned.Triangles.push_back(tri);
+    cleaned.Source.push_back(source[f]);
+    // Junction: what the boolean made and what the cleanup changed.
+    cleaned.New.push_back(isNew[f] || changed || tri != corners[f] ? 1 : 0);
+  }
+  united = std::move(cleaned);
+  return {};
+}
+
+} // namespace vi
