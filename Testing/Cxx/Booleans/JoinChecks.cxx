@@ -197,9 +197,11 @@ double ExpectValidUnion(const JoinCase& c, const Joined& joined, bool cleaned)
   {
     const bool isMain = v < s.MainPointCount;
     const bool inside = isMain ? mainInBranch[v] : branchInMain[v - s.MainPointCount];
-    // Where the branch was perturbed off a degenerate contact, vertices
-    // that close to the other surface may be on either side of it.
-    if (inside && !(s.Perturbations > 0 && Distance(isMain ? branchLocator : mainLocator, s.Points[v]) < 0.01 * c.BranchRadius))
+    // A vertex on the other surface (degenerate contact, which Nef unites
+    // as it is) may count as inside or not; where the branch was perturbed
+    // off such a contact, so may those that near it.
+    const double onSurface = (s.Perturbations > 0 ? 1e-2 : 1e-9) * c.BranchRadius;
+    if (inside && Distance(isMain ? branchLocator : mainLocator, s.Points[v]) >= onSurface)
     {
       EXPECT_FALSE(inOutput[v]) << (isMain ? "main" : "branch") << " vertex " << v << " inside the other kept";
       ++dropped[isMain ? 0 : 1];

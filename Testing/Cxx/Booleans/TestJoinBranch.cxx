@@ -20,7 +20,9 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkMassProperties.h>
 #include <vtkSelectEnclosedPoints.h>
+#include <vtkStaticCellLocator.h>
 
 #include <gtest/gtest.h>
 
@@ -35,6 +37,40 @@ namespace
 
 using vi::Point3;
 using namespace jointest;
+
+// The enclosed volume of a surface closed at its openings.
+double Volume(vtkPolyData* surface)
+{
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(Closed(surface));
+  mass->Update();
+  return mass->GetVolume();
+}
+
+// The largest distance from a vertex of either surface to the other.
+double VertexHausdorff(vtkPolyData* a, vtkPolyData* b)
+{
+  double largest = 0.0;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    vtkPolyData* from = pass == 0 ? a : b;
+    vtkPolyData* to = pass == 0 ? b : a;
+    vtkNew<vtkStaticCellLocator> locator;
+    locator->SetDataSet(to);
+    locator->BuildLocator();
+    for (vtkIdType v = 0; v < from->GetNumberOfPoints(); ++v)
+    {
+      double p[3], closest[3], d2 = 0.0;
+      from->GetPoint(v, p);
+      vtkIdType cell = -1;
+      int sub = 0;
+      locator->FindClosestPoint(p, closest, cell, sub, d2);
+      largest = std::max(largest, std::sqrt(d2));
+    }
+  }
+  return largest;
+}
+
 
 class JoinPhantom : public testing::TestWithParam<std::tuple<int, bool, double>>
 {
@@ -64,22 +100,32 @@ INSTANTIATE_TEST_SUITE_P(Booleans, JoinPhantom,
       std::to_string(static_cast<int>(std::get<2>(info.param)));
   });
 
-// A hostile case ends in a valid union or in one error sentence.
-void ExpectUnionOrError(const JoinCase& c, const char* expectedError = nullptr)
+// A hostile case ends in a valid union or in one error sentence, with
+// either method (its junction's angles logged, not held to 15 degrees:
+// Nef unites a coplanar contact as it is, and its junction keeps what the
+// coplanar facet's triangulation gives).
+void ExpectUnionOrError(JoinCase c, const char* expectedError = nullptr)
 {
-  const Joined joined = Join(c);
-  if (!joined.Surface.Error.empty())
+  const std::string name = c.Name;
+  for (vi::BooleanMethod method : { vi::BooleanMethod::Corefinement, vi::BooleanMethod::Nef })
   {
-    std::cout << c.Name << ": " << joined.Surface.Error << "\n";
-    EXPECT_EQ(joined.Surface.Error.find('.'), joined.Surface.Error.size() - 1) << "one sentence";
-    if (expectedError)
+    vi::JoinParameters parameters;
+    parameters.Method = method;
+    c.Name = name + (method == vi::BooleanMethod::Nef ? "Nef" : "Corefinement");
+    const Joined joined = Join(c, parameters);
+    if (!joined.Surface.Error.empty())
     {
-      EXPECT_NE(joined.Surface.Error.find(expectedError), std::string::npos) << joined.Surface.Error;
+      std::cout << c.Name << ": " << joined.Surface.Error << "\n";
+      EXPECT_EQ(joined.Surface.Error.find('.'), joined.Surface.Error.size() - 1) << "one sentence";
+      if (expectedError)
+      {
+        EXPECT_NE(joined.Surface.Error.find(expectedError), std::string::npos) << joined.Surface.Error;
+      }
+      continue;
     }
-    return;
+    EXPECT_EQ(expectedError, nullptr) << c.Name << " joined where it should not";
+    ExpectValidUnion(c, joined, false);
   }
-  EXPECT_EQ(expectedError, nullptr) << c.Name << " joined where it should not";
-  ExpectValidUnion(c, joined, true);
 }
 
 // The phantom's main vessel, a branch square to the bend's plane (z) from
@@ -269,9 +315,57 @@ TEST(JoinBranch, RealThoracicAorta)
     c.Name = "RealThoracicAorta" + std::to_string(int(degrees));
     c.BranchRadius = 0.3 * place.VesselRadius;
     c.Branch = vitest::MakeBranchTube(place.Start, place.Axis, c.BranchRadius, 2.5 * place.VesselRadius, 32);
-    ExpectValidUnion(c, Join(c), true);
+    const Joined corefined = Join(c);
+    ExpectValidUnion(c, corefined, true);
+    vi::JoinParameters nef;
+    nef.Method = vi::BooleanMethod::Nef;
+    c.Name += "Nef";
+    const Joined joined = Join(c, nef);
+    ExpectValidUnion(c, joined, true);
+    if (corefined.Output && joined.Output)
+    {
+      EXPECT_NEAR(Volume(joined.Output), Volume(corefined.Output), 1e-6 * Volume(corefined.Output));
+    }
   }
 }
+
+class NefAgainstCorefinement : public testing::TestWithParam<std::tuple<int, double>>
+{
+};
+
+TEST_P(NefAgainstCorefinement, GiveTheSameUnion)
+{
+  const auto [triangulation, degrees] = GetParam();
+  const JoinCase c = PhantomCase(triangulation, true, degrees);
+  vi::JoinParameters parameters;
+  parameters.CleanJunction = false;
+  const Joined corefined = Join(c, parameters);
+  parameters.Method = vi::BooleanMethod::Nef;
+  const Joined nef = Join(c, parameters);
+  ExpectValidUnion(c, corefined, false);
+  ExpectValidUnion(c, nef, false);
+  ASSERT_TRUE(corefined.Output && nef.Output);
+  const double volume = Volume(corefined.Output);
+  const double nefVolume = Volume(nef.Output);
+  double bounds[6];
+  c.Main->GetBounds(bounds);
+  const double size = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+    std::pow(bounds[5] - bounds[4], 2));
+  const double hausdorff = VertexHausdorff(corefined.Output, nef.Output);
+  std::cout << c.Name << ": volumes " << volume << " and " << nefVolume << " (relative difference "
+            << std::abs(volume - nefVolume) / volume << "), Hausdorff " << hausdorff / size << " of the model\n";
+  EXPECT_LT(std::abs(volume - nefVolume), 1e-6 * volume);
+  EXPECT_LT(hausdorff, 1e-6 * size);
+  // And the main surface's volume grew by the branch's part outside it.
+  EXPECT_GT(volume, Volume(c.Main));
+}
+
+INSTANTIATE_TEST_SUITE_P(Booleans, NefAgainstCorefinement,
+  testing::Combine(testing::Range(0, vitest::NumberOfPhantomTriangulations), testing::Values(60.0, 90.0)),
+  [](const testing::TestParamInfo<NefAgainstCorefinement::ParamType>& info) {
+    return vitest::TriangulationName(std::get<0>(info.param)) + "Capped" +
+      std::to_string(static_cast<int>(std::get<1>(info.param)));
+  });
 
 TEST(JoinBranch, SmoothedJunctionStaysAValidUnion)
 {
