@@ -11,6 +11,7 @@
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
@@ -296,8 +297,16 @@ Verdict ClassifyPieces(ExactLocal& local, const ExactLocal& other, std::vector<c
   return Verdict::Classified;
 }
 
+// The double nearest an intersection point's coordinate: its interval when
+// that is as narrow as a double allows (nearly always, and much cheaper),
+// else its exact value.
 double Rounded(const ExactKernel::FT& x)
 {
+  const std::pair<double, double> interval = CGAL::to_interval(x);
+  if (std::nextafter(interval.first, interval.second) >= interval.second)
+  {
+    return interval.first;
+  }
   return CGAL::to_double(CGAL::exact(x));
 }
 

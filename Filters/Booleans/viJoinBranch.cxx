@@ -88,16 +88,22 @@ std::vector<vtkIdType> TrianglesNearBranch(const std::vector<Point3>& points, co
   std::vector<Box> branchBoxes;
   branchBoxes.reserve(branch.size());
   CGAL::Bbox_3 branchBox;
+  // Boxes of runs of branch triangles too (a long oblique tube's box holds
+  // far more of the main surface than the tube meets).
+  constexpr std::size_t run = 32;
+  std::vector<CGAL::Bbox_3> runBoxes((branch.size() + run - 1) / run);
   for (std::size_t t = 0; t < branch.size(); ++t)
   {
     branchBoxes.emplace_back(TriangleBox(points, branch[t]), t);
     branchBox += branchBoxes.back().bbox();
+    runBoxes[t / run] += branchBoxes.back().bbox();
   }
   std::vector<Box> mainBoxes;
   for (std::size_t t = 0; t < main.size(); ++t)
   {
     const CGAL::Bbox_3 box = TriangleBox(points, main[t]);
-    if (CGAL::do_overlap(box, branchBox))
+    if (CGAL::do_overlap(box, branchBox) &&
+      std::any_of(runBoxes.begin(), runBoxes.end(), [&](const CGAL::Bbox_3& r) { return CGAL::do_overlap(box, r); }))
     {
       mainBoxes.emplace_back(box, t);
     }

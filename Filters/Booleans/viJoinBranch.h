@@ -4,7 +4,7 @@
 // (CGAL corefinement or Nef polyhedra), and stitched back, so that nothing
 // outside the patch moves and the cost does not grow with the main
 // surface. The junction's new triangles are then improved by edge collapse
-// (Garland-Heckbert quadrics) and optionally smoothed.
+// (Garland-Heckbert quadrics) and remeshing, and optionally smoothed.
 #ifndef viJoinBranch_h
 #define viJoinBranch_h
 
@@ -29,7 +29,8 @@ struct JoinParameters
   // Rings of main-surface triangles added around those whose bounding
   // boxes meet the branch's: room for the junction cleanup.
   int PatchRings = 2;
-  // Edge collapse on the junction's new triangles (Garland-Heckbert).
+  // Edge collapse on the junction's triangles (Garland-Heckbert), then
+  // isotropic remeshing of each side with the crease held.
   bool CleanJunction = true;
   // Area- and angle-based smoothing of the junction after the collapse.
   bool SmoothJunction = false;
@@ -59,8 +60,9 @@ struct JoinedSurface : TriangleSurface
 // branch must cross the main surface: typically a tube whose end inside
 // the main vessel is closed, its other end open outside it. Where the two
 // meet only degenerately (a vertex on the other surface, coplanar
-// triangles, tangent contact) the branch's vertices off its openings are
-// moved by a tiny pseudo-random amount and the union tried again. Every
+// triangles, tangent contact) the branch's vertices near the main surface
+// (not those of its openings) are moved by a pseudo-random thousandth of
+// its edge, more at each of three tries, and the union tried again. Every
 // main vertex outside the patch keeps its coordinates bit for bit, and so
 // does every vertex of either input's openings.
 VIRTUALINTERVENTIONFILTERS_EXPORT JoinedSurface JoinBranch(const TriangleSurface& main, const TriangleSurface& branch,

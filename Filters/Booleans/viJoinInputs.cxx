@@ -6,6 +6,8 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDataSetAttributes.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -72,17 +74,11 @@ void StackArrays(vtkDataSetAttributes* first, vtkIdType firstCount, vtkDataSetAt
     out->Fill(0.0);
     if (a)
     {
-      for (vtkIdType i = 0; i < firstCount; ++i)
-      {
-        out->SetTuple(i, i, a);
-      }
+      out->InsertTuples(0, firstCount, 0, a);
     }
     if (b)
     {
-      for (vtkIdType i = 0; i < secondCount; ++i)
-      {
-        out->SetTuple(firstCount + i, i, b);
-      }
+      out->InsertTuples(firstCount, secondCount, 0, b);
     }
     else if (cells && name == ModelFaceIDArray && a->GetNumberOfComponents() == 1)
     {
@@ -102,37 +98,40 @@ vtkSmartPointer<vtkPolyData> StackJoinInputs(vtkPolyData* main, vtkPolyData* bra
 {
   const vtkIdType mainPoints = main->GetNumberOfPoints();
   const vtkIdType branchPoints = branch->GetNumberOfPoints();
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(mainPoints + branchPoints);
+  coordinates->InsertTuples(0, mainPoints, 0, main->GetPoints()->GetData());
+  coordinates->InsertTuples(mainPoints, branchPoints, 0, branch->GetPoints()->GetData());
   auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mainPoints + branchPoints);
-  for (vtkIdType v = 0; v < mainPoints; ++v)
-  {
-    points->SetPoint(v, main->GetPoint(v));
-  }
-  for (vtkIdType v = 0; v < branchPoints; ++v)
-  {
-    points->SetPoint(mainPoints + v, branch->GetPoint(v));
-  }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  polys->AllocateEstimate(main->GetNumberOfPolys() + branch->GetNumberOfPolys(), 3);
-  vtkIdType offset = 0;
+  points->SetData(coordinates);
+  const vtkIdType cellCount = main->GetNumberOfPolys() + branch->GetNumberOfPolys();
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfTuples(cellCount + 1);
+  connectivity->SetNumberOfTuples(3 * cellCount);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* ids = connectivity->GetPointer(0);
+  vtkIdType cell = 0;
+  vtkIdType shift = 0;
   for (vtkPolyData* input : { main, branch })
   {
-    const vtkIdType shift = offset;
     input->GetPolys()->Visit([&](auto& state) {
-      vtkIdType ids[3];
-      for (vtkIdType c = 0; c < state.GetNumberOfCells(); ++c)
+      for (vtkIdType c = 0; c < state.GetNumberOfCells(); ++c, ++cell)
       {
         const auto range = state.GetCellRange(c);
+        offset[cell] = 3 * cell;
         for (int k = 0; k < 3; ++k)
         {
-          ids[k] = static_cast<vtkIdType>(range[k]) + shift;
+          ids[3 * cell + k] = static_cast<vtkIdType>(range[k]) + shift;
         }
-        polys->InsertNextCell(3, ids);
       }
     });
-    offset += input->GetNumberOfPoints();
+    shift += input->GetNumberOfPoints();
   }
+  offset[cellCount] = 3 * cellCount;
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, connectivity);
   auto stacked = vtkSmartPointer<vtkPolyData>::New();
   stacked->SetPoints(points);
   stacked->SetPolys(polys);

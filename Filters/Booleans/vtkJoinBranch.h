@@ -16,19 +16,21 @@
  * coordinates bit for bit and the cost hardly grows with the main
  * surface. Both inputs' openings are kept bit for bit. BooleanMethod
  * chooses the boolean: Corefinement (CGAL Polygon Mesh Processing, in
- * exact arithmetic; the default, about 40 times faster) or Nef (CGAL
+ * exact arithmetic; the default, 5-7 times faster) or Nef (CGAL
  * Nef_polyhedron_3 on the patch closed into a thin solid), which give the
  * same union.
  *
  * Where the two surfaces meet only degenerately (a vertex on the other
- * surface, coplanar triangles, tangent contact) the branch's vertices off
- * its openings are moved by a tiny pseudo-random amount (a millionth of
- * its edge and more, reported by GetNumberOfPerturbations) and the union
- * is tried again.
+ * surface, coplanar triangles, tangent contact) the branch's vertices near
+ * the main surface (not those of its openings) are moved by a
+ * pseudo-random thousandth of its edge, more at each of three tries
+ * (GetNumberOfPerturbations), and the union is tried again.
  *
  * The junction's new triangles (and their neighbours) are improved by
- * edge collapse with Garland-Heckbert quadrics (JunctionCleanup, on by
- * default) and optionally smoothed (JunctionSmoothing); they get
+ * edge collapse with Garland-Heckbert quadrics and remeshing of each side
+ * with the crease held (JunctionCleanup, on by default: minimum angle 16-26
+ * degrees on the tests' junctions, from as little as 0.01), and optionally
+ * smoothed (JunctionSmoothing); they get
  * `InterventionRegion` 4, while the branch's other cells keep the value
  * they had (0 without one). Point and cell data of both inputs pass
  * through (an array on one input only is 0 on the other's elements, except
@@ -79,7 +81,7 @@ public:
 
   ///@{
   /**
-   * Edge collapse of the junction's slivers (default on).
+   * Edge collapse and remeshing of the junction's slivers (default on).
    */
   vtkSetMacro(JunctionCleanup, bool);
   vtkGetMacro(JunctionCleanup, bool);

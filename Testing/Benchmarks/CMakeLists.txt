@@ -3,6 +3,10 @@
 # test; run it by hand (see README).
 find_package(benchmark REQUIRED)
 add_executable(viBenchmarks
+  Booleans/BenchJoinBranch.cxx
+  Booleans/BenchJoinBranchCgal.cxx
+  Booleans/BenchJoinBranchNef.cxx
+  Booleans/JoinBenchCases.cxx
   Core/BenchSurfaceIntegrity.cxx
   Centerlines/BenchVesselCenterline.cxx
   Cutting/BenchBisectBifurcation.cxx

@@ -32,11 +32,12 @@ def field(data, name):
 def test_import_names_every_public_class():
     for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane",
                  "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent",
-                 "vtkVirtualBifurcatedStentGraft", "vtkInterventionArrays", "vtkVesselEditAlgorithm"):
+                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkInterventionArrays",
+                 "vtkVesselEditAlgorithm"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
     for name in ("vtkSplitByPlane", "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent",
-                 "vtkVirtualBifurcatedStentGraft"):
+                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch"):
         assert isinstance(getattr(vi, name)(), vi.vtkVesselEditAlgorithm), name
 
 
@@ -325,6 +326,49 @@ def test_split_morph_and_bridge_compose_the_same_operation():
     bridge.SetInputConnection(both.GetOutputPort())
     bridge.Update()
     check_watertight_stent(bridge.GetOutput(), 2)
+
+
+def test_join_branch_unites_a_closed_cylinder_with_the_capped_phantom(messages):
+    phantom = phantom_of("CoronaryStenosis")
+    phantom.CappedOn()
+    phantom.Update()
+    # A closed cylinder (vtkCylinderSource's axis is y) turned square to
+    # the bend's plane, one end inside the vessel past its distal landmark.
+    distal = phantom.GetOutput().GetFieldData().GetArray("DistalPoint").GetTuple3(0)
+    cylinder = vtk.vtkCylinderSource()
+    cylinder.SetRadius(0.4)
+    cylinder.SetHeight(4.0)
+    cylinder.SetResolution(24)
+    turn = vtk.vtkTransform()
+    turn.Translate(distal[0], distal[1], 2.0)
+    turn.RotateX(90.0)
+    moved = vtk.vtkTransformPolyDataFilter()
+    moved.SetInputConnection(cylinder.GetOutputPort())
+    moved.SetTransform(turn)
+    # The source's caps and side have points of their own: merged, so that
+    # the cylinder is one closed surface.
+    merged = vtk.vtkCleanPolyData()
+    merged.SetInputConnection(moved.GetOutputPort())
+    triangles = vtk.vtkTriangleFilter()
+    triangles.SetInputConnection(merged.GetOutputPort())
+    join = messages.watch(vi.vtkJoinBranch())
+    join.SetInputConnection(phantom.GetOutputPort())
+    join.SetBranchConnection(triangles.GetOutputPort())
+    integrity = vi.vtkSurfaceIntegrity()
+    integrity.SetInputConnection(join.GetOutputPort())
+    integrity.Update()
+    assert messages.errors == []
+    assert integrity.IsClean()
+    assert integrity.GetNumberOfBoundaryLoops() == 0
+    assert join.GetNumberOfJunctionTriangles() > 0
+    regions = integrity.GetOutput().GetCellData().GetArray(ARRAYS.InterventionRegionArrayName())
+    assert ARRAYS.JUNCTION in {int(regions.GetTuple1(i)) for i in range(regions.GetNumberOfTuples())}
+    assert join.GetBooleanMethodAsString() == "Corefinement"
+
+    join.SetBranchConnection(None)
+    join.Update()
+    assert len(messages.errors) == 1
+    assert join.GetOutput().GetNumberOfPoints() == 0
 
 
 def test_morph_bridge_and_bisection_reject_surfaces_without_cut_contours(messages):
