@@ -4,6 +4,10 @@
 find_package(benchmark REQUIRED)
 add_executable(viBenchmarks
   viBenchPhantoms.cxx
+  Booleans/BenchJoinBranch.cxx
+  Booleans/BenchJoinBranchCgal.cxx
+  Booleans/BenchJoinBranchNef.cxx
+  Booleans/JoinBenchCases.cxx
   Core/BenchSurfaceIntegrity.cxx
   Centerlines/BenchVesselCenterline.cxx
   Cutting/BenchBisectBifurcation.cxx

@@ -61,6 +61,10 @@ vi_add_tests(Core CGAL
           Core/TestIndexedHeap.cxx Core/TestOrientation.cxx Core/TestSurfaceIntegrity.cxx Core/TestSurfaceMesh.cxx
   SLOW "*CorruptedInput*Phantom*:*CorruptedInput*Scaled*"
   REAL_DATA "*Real*")
+vi_add_tests(Booleans CGAL
+  SOURCES Booleans/JoinChecks.cxx Booleans/TestJoinBranch.cxx Booleans/TestJoinBranchFilter.cxx
+  SLOW "*JoinPhantom*Capped*"
+  REAL_DATA "*Real*")
 vi_add_tests(Centerlines
   SOURCES Centerlines/TestVesselCenterline.cxx Centerlines/TestInletDefault.cxx
   REAL_DATA "*Real*:*Abdominal*:*Vmtk*")

@@ -324,6 +324,7 @@ void ExpectOpeningsKept(vtkPolyData* input, vtkPolyData* output)
   }
 }
 
+
 } // namespace vitest
 
 static_assert(vitest::NumberOfPhantomModels == vtkVesselPhantomSource::CORONARY_TREE + 1,

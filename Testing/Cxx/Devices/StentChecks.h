@@ -3,6 +3,7 @@
 #ifndef StentChecks_h
 #define StentChecks_h
 
+#include "viTestUtilities.h"
 #include "viTubularStent.h"
 
 #include <vtkPolyData.h>
