@@ -16,6 +16,8 @@ cmake --build "$VI_SANITIZE_BUILD_DIR" -j "$VI_JOBS"
 # The first report stops the process (halt_on_error), so that a test cannot
 # pass over it; the stack traces name the line.
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# The corrupted-input sweep's hang guard, scaled to the instrumented speed.
+export VI_TIME_LIMIT_SCALE="${VI_TIME_LIMIT_SCALE:-20}"
 log_dir="$VI_SANITIZE_BUILD_DIR/sanitizer-logs"
 rm -rf "$log_dir"
 mkdir -p "$log_dir"

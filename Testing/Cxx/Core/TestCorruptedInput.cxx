@@ -61,7 +61,16 @@ using vitest::PointOf;
 
 // No filter may take longer on any of these inputs; the slowest clean run
 // (the centerline of the phantom) takes well under a second in Release.
-constexpr double TimeLimitSeconds = 60.0;
+// VI_TIME_LIMIT_SCALE multiplies it for builds that run many times slower
+// (scripts/test-sanitized.sh sets 20: ASan and UBSan on a loaded machine
+// took over 60 s for the phantom's centerline).
+double TimeLimit()
+{
+  const char* scale = std::getenv("VI_TIME_LIMIT_SCALE");
+  const double factor = scale ? std::atof(scale) : 1.0;
+  return 60.0 * (factor > 0.0 ? factor : 1.0);
+}
+const double TimeLimitSeconds = TimeLimit();
 
 // A run that does not return at all cannot be timed: this watchdog ends
 // the test process with the case's name once the limit has passed.
