@@ -7,6 +7,7 @@
 // union must have (the branch's outer end for the join; none for the
 // peers, which need the branch closed).
 #include "JoinBenchCases.h"
+#include "viBenchPhantoms.h"
 
 #include <vtkJoinBranch.h>
 
@@ -28,12 +29,7 @@ void JoinBenchmark(benchmark::State& state, int method)
   join->SetInputData(c.Main);
   join->SetBranchData(c.Branch);
   join->SetBooleanMethod(method);
-  for (auto _ : state)
-  {
-    join->Modified();
-    join->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(c.Main->GetNumberOfCells());
+  vibench::TimeUpdates(state, join, c.Main, false);
   state.counters["patch"] = static_cast<double>(join->GetNumberOfPatchTriangles());
   state.counters["junction"] = static_cast<double>(join->GetNumberOfJunctionTriangles());
   state.counters["valid"] = joinbench::IsValidUnion(join->GetOutput(), 1) ? 1.0 : 0.0;
@@ -64,37 +60,28 @@ static void BM_vtkJoinBranch_Nef(benchmark::State& state)
 }
 BENCHMARK(BM_vtkJoinBranch_Nef)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
-static void BM_vtkBooleanOperationPolyDataFilter(benchmark::State& state)
+// One of VTK's boolean filters, as a user would set it up for a union.
+template <class BooleanFilter>
+void VtkBooleanBenchmark(benchmark::State& state)
 {
   const joinbench::JoinCase& c = joinbench::GetJoinCase(static_cast<int>(state.range(0)));
-  vtkNew<vtkBooleanOperationPolyDataFilter> boolean;
+  vtkNew<BooleanFilter> boolean;
   boolean->SetOperationToUnion();
   boolean->SetInputData(0, c.Main);
   boolean->SetInputData(1, c.ClosedBranch);
-  for (auto _ : state)
-  {
-    boolean->Modified();
-    boolean->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(c.Main->GetNumberOfCells());
+  vibench::TimeUpdates(state, boolean, c.Main, false);
   state.counters["valid"] = ValidPeerUnion(boolean->GetOutput()) ? 1.0 : 0.0;
+}
+
+static void BM_vtkBooleanOperationPolyDataFilter(benchmark::State& state)
+{
+  VtkBooleanBenchmark<vtkBooleanOperationPolyDataFilter>(state);
 }
 BENCHMARK(BM_vtkBooleanOperationPolyDataFilter)->DenseRange(0, 1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 static void BM_vtkLoopBooleanPolyDataFilter(benchmark::State& state)
 {
-  const joinbench::JoinCase& c = joinbench::GetJoinCase(static_cast<int>(state.range(0)));
-  vtkNew<vtkLoopBooleanPolyDataFilter> boolean;
-  boolean->SetOperationToUnion();
-  boolean->SetInputData(0, c.Main);
-  boolean->SetInputData(1, c.ClosedBranch);
-  for (auto _ : state)
-  {
-    boolean->Modified();
-    boolean->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(c.Main->GetNumberOfCells());
-  state.counters["valid"] = ValidPeerUnion(boolean->GetOutput()) ? 1.0 : 0.0;
+  VtkBooleanBenchmark<vtkLoopBooleanPolyDataFilter>(state);
 }
 BENCHMARK(BM_vtkLoopBooleanPolyDataFilter)->DenseRange(0, 1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
@@ -103,11 +90,6 @@ static void BM_JoinInput_vtkCleanPolyData(benchmark::State& state)
   const joinbench::JoinCase& c = joinbench::GetJoinCase(static_cast<int>(state.range(0)));
   vtkNew<vtkCleanPolyData> clean;
   clean->SetInputData(c.Main);
-  for (auto _ : state)
-  {
-    clean->Modified();
-    clean->Update();
-  }
-  state.counters["triangles"] = static_cast<double>(c.Main->GetNumberOfCells());
+  vibench::TimeUpdates(state, clean, c.Main, false);
 }
 BENCHMARK(BM_JoinInput_vtkCleanPolyData)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
