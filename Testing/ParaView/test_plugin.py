@@ -19,6 +19,7 @@ BridgeTube = globals()["BridgeTube"]
 BisectBifurcation = globals()["BisectBifurcation"]
 VirtualStent = globals()["VirtualStent"]
 VirtualBifurcatedStentGraft = globals()["VirtualBifurcatedStentGraft"]
+JoinBranch = globals()["JoinBranch"]
 
 
 def field_value(data, name):
@@ -173,4 +174,31 @@ same_child = VirtualBifurcatedStentGraft(
     DistalPoint2=point_along_path_past(servermanager.Fetch(phantom, idx=1), distal1, 15.0))
 check(servermanager.Fetch(same_child).GetNumberOfCells() == 0, "both distal points on one child should give nothing")
 print("bifurcated stent graft ok:", data.GetNumberOfCells(), "triangles,", device_cells, "of the device")
+
+# A closed side-branch cylinder (1.5 across the 4 of the tube's radius) from
+# the Tube phantom's axis at ProximalPoint out through its wall: one clean
+# manifold with the tube's two openings and junction cells; moved clear of
+# the tube, refused with an empty output.
+tube = VesselPhantomSource(Model="Tube")
+tube.UpdatePipeline()
+px, py, pz = servermanager.Fetch(tube).GetFieldData().GetArray("ProximalPoint").GetTuple3(0)
+cylinder = Cylinder(Center=[px, py + 4.0, pz], Height=8.0, Radius=1.5, Resolution=24, Capping=1)
+# (vtkCylinderSource gives its caps their own points: merged by Clean.)
+join = JoinBranch(Input=tube, Branch=Clean(Input=Triangulate(Input=cylinder)))
+check(join.BooleanMethod == "Corefinement", "BooleanMethod should default to Corefinement")
+joined = servermanager.Fetch(join)
+check(joined.GetNumberOfCells() > servermanager.Fetch(tube).GetNumberOfCells(), "the join should add the branch")
+regions = joined.GetCellData().GetArray("InterventionRegion")
+check(regions is not None, "the join should carry InterventionRegion")
+junction_cells = sum(1 for i in range(regions.GetNumberOfTuples()) if regions.GetValue(i) == 4)
+check(junction_cells > 10, "the join should mark junction cells (InterventionRegion 4), has %d" % junction_cells)
+integrity = servermanager.Fetch(SurfaceIntegrity(Input=join))
+check(field_value(integrity, "NumberOfConnectedComponents") == 1, "the join should be one piece")
+check(field_value(integrity, "NumberOfNonManifoldEdges") == 0, "the join should be manifold")
+check(field_value(integrity, "NumberOfBoundaryLoops") == 2, "the join should keep the tube's 2 openings")
+check(field_value(integrity, "NumberOfSelfIntersections") == 0, "the join should not self-intersect")
+away = Cylinder(Center=[px, py + 40.0, pz], Height=8.0, Radius=1.5, Resolution=24, Capping=1)
+missed = JoinBranch(Input=tube, Branch=Clean(Input=Triangulate(Input=away)))
+check(servermanager.Fetch(missed).GetNumberOfCells() == 0, "a branch that misses should give nothing")
+print("join ok:", joined.GetNumberOfCells(), "triangles,", junction_cells, "at the junction")
 print("1 passed, 0 failed")
