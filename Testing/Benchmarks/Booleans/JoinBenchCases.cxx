@@ -1,6 +1,6 @@
 #include "JoinBenchCases.h"
 
-#include "../../Cxx/Booleans/BranchTube.h"
+#include "../../Cxx/viBranchTube.h"
 
 #include "viBoundaryLoops.h"
 #include "viMeshIntegrity.h"

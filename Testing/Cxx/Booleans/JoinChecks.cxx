@@ -1,6 +1,6 @@
 #include "JoinChecks.h"
 
-#include "BranchTube.h"
+#include "viBranchTube.h"
 #include "viTestUtilities.h"
 
 #include "viBoundaryLoops.h"

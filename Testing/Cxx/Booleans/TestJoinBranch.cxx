@@ -2,7 +2,7 @@
 // the CoronaryStenosis phantom (both triangulations, open and capped) and
 // the real thoracic aorta, with a synthetic branch tube at 60 and 90
 // degrees, and on the contacts that booleans fail on.
-#include "BranchTube.h"
+#include "viBranchTube.h"
 #include "JoinChecks.h"
 #include "viTestUtilities.h"
 

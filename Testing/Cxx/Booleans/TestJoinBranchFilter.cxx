@@ -1,7 +1,7 @@
 // vtkJoinBranch: the core's union with both inputs' data carried through,
 // the junction marked, progress reported, and one error sentence with an
 // empty output for each kind of bad input.
-#include "BranchTube.h"
+#include "viBranchTube.h"
 #include "JoinChecks.h"
 #include "viTestUtilities.h"
 

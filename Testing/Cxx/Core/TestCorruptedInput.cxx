@@ -7,15 +7,18 @@
 // within a time bound, and either report an error with every output empty,
 // or report none and give finite coordinates (and, from a filter that edits
 // a 2-manifold, a 2-manifold). A result on the unscaled model must also be
-// found on the scaled ones. The bisection and the bifurcated graft run on
-// the real aorta only: the phantom here does not divide.
+// found on the scaled ones. The bisection, the bifurcated graft and the
+// join (of a side-branch tube) run on the real aorta only: the phantom here
+// does not divide.
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
+#include "viBranchTube.h"
 #include "viTestUtilities.h"
 #include "viTriangleSurface.h"
 
 #include <vtkBisectBifurcation.h>
 #include <vtkBridgeTube.h>
+#include <vtkJoinBranch.h>
 #include <vtkMorphTransition.h>
 #include <vtkSplitByPlane.h>
 #include <vtkSurfaceIntegrity.h>
@@ -432,7 +435,8 @@ vtkSmartPointer<vtkPolyData> ScaleCenterline(vtkPolyData* centerline, double sca
 // (the morph's input); the vessel with the segment from Proximal to Distal
 // removed (the bridge's). A model with a bifurcation also has the
 // bifurcated graft's three points and the bisection's input: the outer
-// parts of the cuts there.
+// parts of the cuts there; and a side branch for the join, a tube from
+// the centerline out through the wall.
 struct Model
 {
   std::string Name;
@@ -446,6 +450,8 @@ struct Model
   bool Bifurcates = false;
   vi::Point3 GraftProximal, GraftDistal1, GraftDistal2;
   vtkSmartPointer<vtkPolyData> BifurcationCuts;
+  vitest::BranchPlace Branch;
+  double BranchRadius = 0.0;
 };
 
 Model MakeModel(const std::string& name)
@@ -482,6 +488,10 @@ Model MakeModel(const std::string& name)
     cuts->AddInputData(Split(model.Surface, model.Centerlines, model.GraftDistal2, 1));
     cuts->Update();
     model.BifurcationCuts = Copy(cuts->GetOutput());
+    // Halfway down the infrarenal aorta, at 75 degrees to it, a third of
+    // its radius across.
+    model.Branch = vitest::PlaceBranch(paths[0], 0.45 * parting, 75.0, vi::Point3::UnitX());
+    model.BranchRadius = model.Branch.VesselRadius / 3.0;
   }
   else
   {
@@ -541,14 +551,15 @@ enum class FilterKind
   Bridge,
   Stent,
   Bisect,
-  Graft
+  Graft,
+  Join
 };
 const std::vector<FilterKind> AllFilters = { FilterKind::Integrity, FilterKind::Centerline, FilterKind::Split,
-  FilterKind::Morph, FilterKind::Bridge, FilterKind::Stent, FilterKind::Bisect, FilterKind::Graft };
+  FilterKind::Morph, FilterKind::Bridge, FilterKind::Stent, FilterKind::Bisect, FilterKind::Graft, FilterKind::Join };
 
 bool NeedsABifurcation(FilterKind kind)
 {
-  return kind == FilterKind::Bisect || kind == FilterKind::Graft;
+  return kind == FilterKind::Bisect || kind == FilterKind::Graft || kind == FilterKind::Join;
 }
 
 std::string FilterName(FilterKind kind)
@@ -563,6 +574,7 @@ std::string FilterName(FilterKind kind)
     case FilterKind::Stent: return "vtkVirtualStent";
     case FilterKind::Bisect: return "vtkBisectBifurcation";
     case FilterKind::Graft: return "vtkVirtualBifurcatedStentGraft";
+    case FilterKind::Join: return "vtkJoinBranch";
   }
   return "?";
 }
@@ -576,6 +588,10 @@ vtkSmartPointer<vtkPolyData> InputOf(const Model& model, FilterKind kind, Corrup
     case FilterKind::Bridge: return Corrupt(model.RemovedSegment, model.Proximal, corruption);
     case FilterKind::Bisect: return Corrupt(model.BifurcationCuts, model.GraftProximal, corruption);
     case FilterKind::Graft: return Corrupt(model.Surface, model.GraftProximal, corruption);
+    case FilterKind::Join:
+      // Where the branch leaves through the wall.
+      return Corrupt(model.Surface,
+        model.Branch.Start + model.Branch.VesselRadius * model.Branch.Axis, corruption);
     default: return Corrupt(model.Surface, model.Proximal, corruption);
   }
 }
@@ -647,6 +663,14 @@ FilterRun RunFilter(const Model& model, FilterKind kind, Corruption corruption, 
       graft->SetDistalPoint1((scale * model.GraftDistal1).eval().data());
       graft->SetDistalPoint2((scale * model.GraftDistal2).eval().data());
       return Run(graft, what);
+    }
+    case FilterKind::Join:
+    {
+      vtkNew<vtkJoinBranch> join;
+      join->SetInputData(input);
+      join->SetBranchData(vi::ToPolyData(vitest::MakeBranchTube(scale * model.Branch.Start, model.Branch.Axis,
+        scale * model.BranchRadius, scale * 3.0 * model.Branch.VesselRadius)));
+      return Run(join, what);
     }
   }
   return {};

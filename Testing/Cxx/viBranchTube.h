@@ -1,9 +1,9 @@
-// The synthetic side branch of the join's tests and benchmark: a straight
-// tube whose inner end is closed by a flat fan (the planar triangulation a
+// The synthetic side branch of the join's tests, of the corrupted-input
+// sweep and of the benchmark: a straight tube whose inner end is closed by a flat fan (the planar triangulation a
 // side-branch stent ends in), its outer end open; and where to put it on a
 // vessel: on the centerline, leaving at a given angle to it.
-#ifndef BranchTube_h
-#define BranchTube_h
+#ifndef viBranchTube_h
+#define viBranchTube_h
 
 #include "viCenterlineGeometry.h"
 #include "viTriangleSurface.h"
