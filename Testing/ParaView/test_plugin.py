@@ -130,6 +130,23 @@ check(servermanager.Fetch(bisect).GetNumberOfCells() == 0, "a surface without cu
 print("bisection proxy ok")
 
 
+def cells_in_region(data, what, region):
+    """How many cells of `data` carry InterventionRegion `region`."""
+    regions = data.GetCellData().GetArray("InterventionRegion")
+    check(regions is not None, what + " should carry InterventionRegion")
+    return sum(1 for i in range(regions.GetNumberOfTuples()) if regions.GetValue(i) == region)
+
+
+def check_clean(proxy, what, openings):
+    """The proxy's output is one manifold piece without self-intersections
+    that has `openings` boundary loops."""
+    integrity = servermanager.Fetch(SurfaceIntegrity(Input=proxy))
+    check(field_value(integrity, "NumberOfConnectedComponents") == 1, what + " should be one piece")
+    check(field_value(integrity, "NumberOfNonManifoldEdges") == 0, what + " should be manifold")
+    check(field_value(integrity, "NumberOfBoundaryLoops") == openings, what + " should keep its %d openings" % openings)
+    check(field_value(integrity, "NumberOfSelfIntersections") == 0, what + " should not self-intersect")
+
+
 def point_along_path_past(centerline, point, length):
     """The point `length` farther along the centerline path that passes
     nearest to `point`."""
@@ -159,15 +176,9 @@ graft = VirtualBifurcatedStentGraft(Input=phantom, Centerline=OutputPort(phantom
 check(graft.BisectionPosition == 0.5, "BisectionPosition should default to 0.5")
 data = servermanager.Fetch(graft)
 check(data.GetNumberOfCells() > 1000, "the grafted phantom should not be empty")
-regions = data.GetCellData().GetArray("InterventionRegion")
-check(regions is not None, "the grafted phantom should carry InterventionRegion")
-device_cells = sum(1 for i in range(regions.GetNumberOfTuples()) if regions.GetValue(i) == 2)
+device_cells = cells_in_region(data, "the grafted phantom", 2)
 check(device_cells > 100, "the grafted phantom should have device cells (InterventionRegion 2), has %d" % device_cells)
-integrity = servermanager.Fetch(SurfaceIntegrity(Input=graft))
-check(field_value(integrity, "NumberOfConnectedComponents") == 1, "the grafted phantom should be one piece")
-check(field_value(integrity, "NumberOfNonManifoldEdges") == 0, "the grafted phantom should be manifold")
-check(field_value(integrity, "NumberOfBoundaryLoops") == 3, "the grafted phantom should keep its 3 openings")
-check(field_value(integrity, "NumberOfSelfIntersections") == 0, "the grafted phantom should not self-intersect")
+check_clean(graft, "the grafted phantom", 3)
 # Both distal points on the first iliac: refused, with an empty output.
 same_child = VirtualBifurcatedStentGraft(
     Input=phantom, Centerline=OutputPort(phantom, 1), ProximalPoint=proximal, DistalPoint1=distal1,
@@ -188,15 +199,9 @@ join = JoinBranch(Input=tube, Branch=Clean(Input=Triangulate(Input=cylinder)))
 check(join.BooleanMethod == "Corefinement", "BooleanMethod should default to Corefinement")
 joined = servermanager.Fetch(join)
 check(joined.GetNumberOfCells() > servermanager.Fetch(tube).GetNumberOfCells(), "the join should add the branch")
-regions = joined.GetCellData().GetArray("InterventionRegion")
-check(regions is not None, "the join should carry InterventionRegion")
-junction_cells = sum(1 for i in range(regions.GetNumberOfTuples()) if regions.GetValue(i) == 4)
+junction_cells = cells_in_region(joined, "the join", 4)
 check(junction_cells > 10, "the join should mark junction cells (InterventionRegion 4), has %d" % junction_cells)
-integrity = servermanager.Fetch(SurfaceIntegrity(Input=join))
-check(field_value(integrity, "NumberOfConnectedComponents") == 1, "the join should be one piece")
-check(field_value(integrity, "NumberOfNonManifoldEdges") == 0, "the join should be manifold")
-check(field_value(integrity, "NumberOfBoundaryLoops") == 2, "the join should keep the tube's 2 openings")
-check(field_value(integrity, "NumberOfSelfIntersections") == 0, "the join should not self-intersect")
+check_clean(join, "the join", 2)
 away = Cylinder(Center=[px, py + 40.0, pz], Height=8.0, Radius=1.5, Resolution=24, Capping=1)
 missed = JoinBranch(Input=tube, Branch=Clean(Input=Triangulate(Input=away)))
 check(servermanager.Fetch(missed).GetNumberOfCells() == 0, "a branch that misses should give nothing")
