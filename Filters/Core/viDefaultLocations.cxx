@@ -279,4 +279,135 @@ std::optional<CutPlace> DefaultCutPlace(
   return CutPlace{ middle.Point, middle.Tangent };
 }
 
+namespace
+{
+
+// The side branch `side` as it leaves the lumen of `main`: where along
+// each, and how wide each is there.
+struct SideBranchExit
+{
+  double OnSide = 0.0, OnMain = 0.0;
+  double MainRadius = 0.0;
+};
+
+std::optional<SideBranchExit> ExitOf(const CenterlinePath& main, const CenterlinePath& side)
+{
+  const std::optional<double> onSide = FirstAwayFrom(side, main, 1.0);
+  if (!onSide || *onSide <= 0.0)
+  {
+    return std::nullopt;
+  }
+  const std::vector<double> arcSide = ArcLengths(side.Points), arcMain = ArcLengths(main.Points);
+  const PolylineLocation onMain = ClosestPointOnPolyline(main.Points, LocateAbscissa(side.Points, arcSide, *onSide).Point);
+  return SideBranchExit{ *onSide, onMain.Abscissa, Tolerance(main, onMain, arcMain.back()) };
+}
+
+} // namespace
+
+std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
+  std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths)
+{
+  const std::optional<Point3> landmarks[3] = { FindLandmark(sources, "ProximalPoint"),
+    FindLandmark(sources, "DistalPoint"), FindLandmark(sources, "SideBranchPoint") };
+  for (std::size_t a = 0; landmarks[0] && landmarks[1] && landmarks[2] && a < paths.size(); ++a)
+  {
+    for (std::size_t b = 0; b < paths.size(); ++b)
+    {
+      if (a == b || paths[a].Points.size() < 2 || paths[b].Points.size() < 2)
+      {
+        continue;
+      }
+      const double length = ArcLengths(paths[a].Points).back();
+      const PolylineLocation p = ClosestPointOnPolyline(paths[a].Points, *landmarks[0]);
+      const PolylineLocation d = ClosestPointOnPolyline(paths[a].Points, *landmarks[1]);
+      const PolylineLocation s = ClosestPointOnPolyline(paths[b].Points, *landmarks[2]);
+      const std::optional<SideBranchExit> exit = ExitOf(paths[a], paths[b]);
+      if (exit && p.Distance <= 2.0 * Tolerance(paths[a], p, length) &&
+        d.Distance <= 2.0 * Tolerance(paths[a], d, length) && s.Abscissa > exit->OnSide &&
+        exit->OnMain > std::min(p.Abscissa, d.Abscissa) && exit->OnMain < std::max(p.Abscissa, d.Abscissa))
+      {
+        return std::array<Point3, 3>{ *landmarks[0], *landmarks[1], *landmarks[2] };
+      }
+    }
+  }
+  std::optional<std::array<Point3, 3>> best;
+  double widest = 0.0;
+  for (std::size_t a = 0; a < paths.size(); ++a)
+  {
+    if (paths[a].Points.size() < 2)
+    {
+      continue;
+    }
+    const std::vector<double> breaks = BranchAbscissas(paths, a);
+    const std::vector<double> arcA = ArcLengths(paths[a].Points);
+    for (std::size_t b = 0; b < paths.size(); ++b)
+    {
+      if (b == a || paths[b].Points.size() < 2)
+      {
+        continue;
+      }
+      const std::optional<SideBranchExit> exit = ExitOf(paths[a], paths[b]);
+      if (!exit)
+      {
+        continue;
+      }
+      const double radius = exit->MainRadius;
+      // The nearest other breaks up and down the main path, beyond the
+      // exit's own (within a radius of it).
+      double before = 0.0, after = arcA.back();
+      for (double s : breaks)
+      {
+        if (s < exit->OnMain - radius)
+        {
+          before = std::max(before, s);
+        }
+        if (s > exit->OnMain + radius)
+        {
+          after = std::min(after, s);
+        }
+      }
+      // Room for a cut clear of the ostium and a transition beyond it.
+      const double up = std::min(3.0 * radius, exit->OnMain - before - 1.5 * radius);
+      const double down = std::min(3.0 * radius, after - exit->OnMain - 1.5 * radius);
+      if (up < 1.5 * radius || down < 1.5 * radius)
+      {
+        continue;
+      }
+      const std::vector<double> arcB = ArcLengths(paths[b].Points);
+      std::optional<double> sideAt;
+      double sideRadius = 0.0;
+      for (std::size_t k = 0; k < paths[b].Points.size(); ++k)
+      {
+        if (arcB[k] <= exit->OnSide)
+        {
+          continue;
+        }
+        const PolylineLocation onMain = ClosestPointOnPolyline(paths[a].Points, paths[b].Points[k]);
+        const double r = Tolerance(paths[b], LocateAbscissa(paths[b].Points, arcB, arcB[k]), arcB.back());
+        if (onMain.Distance >= Tolerance(paths[a], onMain, arcA.back()) + 3.0 * r)
+        {
+          sideAt = arcB[k];
+          sideRadius = r;
+          break;
+        }
+      }
+      // The side branch's transition needs room before its next break.
+      const std::vector<double> sideBreaks = BranchAbscissas(paths, b);
+      const auto nextBreak = std::upper_bound(sideBreaks.begin(), sideBreaks.end(), sideAt.value_or(0.0));
+      if (!sideAt || nextBreak == sideBreaks.end() || *nextBreak - *sideAt < 3.0 * sideRadius)
+      {
+        continue;
+      }
+      if (sideRadius > widest && sideRadius < radius)
+      {
+        widest = sideRadius;
+        best = std::array<Point3, 3>{ LocateAbscissa(paths[a].Points, arcA, exit->OnMain - up).Point,
+          LocateAbscissa(paths[a].Points, arcA, exit->OnMain + down).Point,
+          LocateAbscissa(paths[b].Points, arcB, *sideAt).Point };
+      }
+    }
+  }
+  return best;
+}
+
 } // namespace vi

@@ -536,4 +536,33 @@ void AppendDevice(TriangleSurface& surface, std::vector<unsigned char>& region, 
   }
 }
 
+ClosedEnd AddClosedEnd(TriangleSurface& surface, const Point3& center, const Point3& normal, double radius,
+  std::size_t count, bool clockwise, vtkIdType dataFrom)
+{
+  ClosedEnd end;
+  const Point3 n = normal.normalized();
+  const Point3 helper = std::abs(n.x()) < 0.9 ? Point3::UnitX() : Point3::UnitY();
+  const Point3 x = (helper - n * n.dot(helper)).normalized();
+  const Point3 y = (clockwise ? -1.0 : 1.0) * n.cross(x);
+  auto add = [&](const Point3& p) {
+    surface.Points.push_back(p);
+    InsertedPoint origin;
+    origin.From = { dataFrom };
+    origin.Weights = { 1.0 };
+    surface.Inserted.push_back(origin);
+    return static_cast<vtkIdType>(surface.Points.size() - 1);
+  };
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    const double angle = 2.0 * Pi * static_cast<double>(k) / static_cast<double>(count);
+    end.Ring.push_back(add(center + radius * (std::cos(angle) * x + std::sin(angle) * y)));
+  }
+  const vtkIdType middle = add(center);
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    end.Disc.push_back({ end.Ring[k], end.Ring[(k + 1) % count], middle });
+  }
+  return end;
+}
+
 } // namespace vi

@@ -154,6 +154,21 @@ VIRTUALINTERVENTIONFILTERS_EXPORT void AppendDevice(TriangleSurface& surface, st
 VIRTUALINTERVENTIONFILTERS_EXPORT BridgedSurface BridgeCutContours(
   const TriangleSurface& surface, BridgeParameters parameters);
 
+// A tube's closed end (section 7.1's Π4, a bypass graft's immersed ends):
+// a ring of `count` vertices on the circle (center, normal, radius),
+// appended to `surface` (each inserted from the point `dataFrom`), and a
+// planar fan about its centre that uses the directed edges
+// Ring[k] -> Ring[k + 1], so that the ring is a contour for
+// BuildBridgeTube. The ring runs counterclockwise about `normal`, or
+// clockwise with `clockwise` (as an inward-facing surface's contours run).
+struct ClosedEnd
+{
+  std::vector<vtkIdType> Ring;
+  std::vector<Triangle> Disc;
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT ClosedEnd AddClosedEnd(TriangleSurface& surface, const Point3& center,
+  const Point3& normal, double radius, std::size_t count, bool clockwise, vtkIdType dataFrom);
+
 } // namespace vi
 
 #endif

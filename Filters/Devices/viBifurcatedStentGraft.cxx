@@ -40,24 +40,6 @@ double PartingAbscissa(const CenterlinePath& along, const CenterlinePath& other)
   return arc.back();
 }
 
-// A point projected onto a path, and whether it lies within two vessel
-// radii of it.
-struct OnPath
-{
-  PolylineLocation Location;
-  double Radius = 0.0;
-  bool Near = false;
-};
-
-OnPath Project(const CenterlinePath& path, const Point3& point)
-{
-  OnPath on;
-  on.Location = ClosestPointOnPolyline(path.Points, point);
-  on.Radius = InterpolateAt(path.Radii, on.Location);
-  on.Near = on.Location.Distance <= 2.0 * on.Radius;
-  return on;
-}
-
 // The two paths that lead through the bifurcation to the children: a to
 // DistalPoint1's, b to DistalPoint2's.
 struct ChildPaths
@@ -85,8 +67,8 @@ ChildPaths ChoosePaths(const std::vector<CenterlinePath>& paths, const Bifurcate
       {
         continue;
       }
-      const OnPath d1 = Project(paths[a], parameters.DistalPoint1);
-      const OnPath d2 = Project(paths[b], parameters.DistalPoint2);
+      const OnPath d1 = ProjectOntoPath(paths[a], parameters.DistalPoint1);
+      const OnPath d2 = ProjectOntoPath(paths[b], parameters.DistalPoint2);
       near1 = near1 || d1.Near;
       near2 = near2 || d2.Near;
       const double partingA = PartingAbscissa(paths[a], paths[b]);
@@ -94,7 +76,7 @@ ChildPaths ChoosePaths(const std::vector<CenterlinePath>& paths, const Bifurcate
       // Each distal point on its own child: past the parting, and not on
       // the other path as well.
       const bool apart = d1.Near && d2.Near && d1.Location.Abscissa > partingA && d2.Location.Abscissa > partingB &&
-        !Project(paths[b], parameters.DistalPoint1).Near && !Project(paths[a], parameters.DistalPoint2).Near;
+        !ProjectOntoPath(paths[b], parameters.DistalPoint1).Near && !ProjectOntoPath(paths[a], parameters.DistalPoint2).Near;
       if (apart && d1.Location.Distance + d2.Location.Distance < bestDistance)
       {
         bestDistance = d1.Location.Distance + d2.Location.Distance;
@@ -204,19 +186,7 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
     return Failure("BisectionPosition must lie between 0 and 1 (a fraction of the way from the parent's cut to the "
                    "children's); set it inside that range.");
   }
-  // Paths from the inlet: where two share their first points. (A
-  // centerline may come outlet first.)
-  std::vector<CenterlinePath> centerlines = centerlinesAsGiven;
-  if (centerlines.size() >= 2 && centerlines[0].Points.size() >= 2 && centerlines[1].Points.size() >= 2 &&
-    (centerlines[0].Points.front() - centerlines[1].Points.front()).norm() >
-      (centerlines[0].Points.back() - centerlines[1].Points.back()).norm())
-  {
-    for (CenterlinePath& path : centerlines)
-    {
-      std::reverse(path.Points.begin(), path.Points.end());
-      std::reverse(path.Radii.begin(), path.Radii.end());
-    }
-  }
+  const std::vector<CenterlinePath> centerlines = PathsFromInlet(centerlinesAsGiven);
   std::string error;
   const ChildPaths chosen = ChoosePaths(centerlines, parameters, error);
   if (chosen.A < 0)
@@ -225,11 +195,11 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
   }
   const CenterlinePath& pathA = centerlines[chosen.A];
   const CenterlinePath& pathB = centerlines[chosen.B];
-  const OnPath proximal = Project(pathA, parameters.ProximalPoint);
-  const OnPath distal1 = Project(pathA, parameters.DistalPoint1);
-  const OnPath distal2 = Project(pathB, parameters.DistalPoint2);
+  const OnPath proximal = ProjectOntoPath(pathA, parameters.ProximalPoint);
+  const OnPath distal1 = ProjectOntoPath(pathA, parameters.DistalPoint1);
+  const OnPath distal2 = ProjectOntoPath(pathB, parameters.DistalPoint2);
   // On the second child, it is near the second path only.
-  const OnPath proximalB = Project(pathB, parameters.ProximalPoint);
+  const OnPath proximalB = ProjectOntoPath(pathB, parameters.ProximalPoint);
   if (!proximal.Near && !proximalB.Near)
   {
     return Failure(FarFromEveryPath("ProximalPoint"));

@@ -32,76 +32,6 @@ TubularStentResult Failure(const std::string& error)
   return result;
 }
 
-// The path that holds both points (each within two local radii of it),
-// nearest overall; -1 with an error otherwise.
-int ChoosePath(const std::vector<CenterlinePath>& paths, const Point3& a, const Point3& b, std::string& error)
-{
-  int best = -1;
-  double bestDistance = 1e300;
-  bool aNear = false, bNear = false;
-  for (std::size_t p = 0; p < paths.size(); ++p)
-  {
-    if (paths[p].Points.size() < 2)
-    {
-      continue;
-    }
-    const PolylineLocation la = ClosestPointOnPolyline(paths[p].Points, a);
-    const PolylineLocation lb = ClosestPointOnPolyline(paths[p].Points, b);
-    const bool nearA = la.Distance <= 2.0 * InterpolateAt(paths[p].Radii, la);
-    const bool nearB = lb.Distance <= 2.0 * InterpolateAt(paths[p].Radii, lb);
-    aNear = aNear || nearA;
-    bNear = bNear || nearB;
-    if (nearA && nearB && la.Distance + lb.Distance < bestDistance)
-    {
-      bestDistance = la.Distance + lb.Distance;
-      best = static_cast<int>(p);
-    }
-  }
-  if (best < 0)
-  {
-    if (!aNear || !bNear)
-    {
-      error = std::string(!aNear ? "ProximalPoint" : "DistalPoint") +
-        " is more than two vessel radii from every centerline path; place it in the vessel to be stented.";
-    }
-    else
-    {
-      error = "ProximalPoint and DistalPoint lie on different vessel paths (no path from the inlet to an outlet "
-              "passes both); place both on one vessel.";
-    }
-  }
-  return best;
-}
-
-// Whether an edge of the closed loop `contour` crosses or touches the
-// plane (point, normal) within the reach of `section` (its farthest vertex
-// from its centroid) from the section's centroid.
-bool ContourCrossesSection(const std::vector<Point3>& points, const std::vector<vtkIdType>& contour,
-  const std::vector<vtkIdType>& section, const Point3& point, const Point3& normal)
-{
-  const Point3 center = Centroid(points, section);
-  double reach = 0.0;
-  for (vtkIdType v : section)
-  {
-    reach = std::max(reach, (points[v] - center).norm());
-  }
-  for (std::size_t k = 0; k < contour.size(); ++k)
-  {
-    const Point3 &a = points[contour[k]], &b = points[contour[(k + 1) % contour.size()]];
-    const double ha = normal.dot(a - point), hb = normal.dot(b - point);
-    if ((ha > 0.0 && hb > 0.0) || (ha < 0.0 && hb < 0.0))
-    {
-      continue;
-    }
-    const Point3 crossing = ha == hb ? a : Point3(a + (ha / (ha - hb)) * (b - a));
-    if ((crossing - center).norm() <= reach)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 // How far the contour's vertices are from the circle of their mean radius
 // about their centroid, at most: what making it round moves them.
 double OutOfRound(const std::vector<Point3>& points, const std::vector<vtkIdType>& loop)
@@ -177,6 +107,74 @@ double TurnBetween(const std::vector<Point3>& points, const std::vector<double>&
 }
 
 } // namespace
+
+int PathThroughBoth(const std::vector<CenterlinePath>& paths, const Point3& a, const Point3& b, std::string& error)
+{
+  int best = -1;
+  double bestDistance = 1e300;
+  bool aNear = false, bNear = false;
+  for (std::size_t p = 0; p < paths.size(); ++p)
+  {
+    if (paths[p].Points.size() < 2)
+    {
+      continue;
+    }
+    const PolylineLocation la = ClosestPointOnPolyline(paths[p].Points, a);
+    const PolylineLocation lb = ClosestPointOnPolyline(paths[p].Points, b);
+    const bool nearA = la.Distance <= 2.0 * InterpolateAt(paths[p].Radii, la);
+    const bool nearB = lb.Distance <= 2.0 * InterpolateAt(paths[p].Radii, lb);
+    aNear = aNear || nearA;
+    bNear = bNear || nearB;
+    if (nearA && nearB && la.Distance + lb.Distance < bestDistance)
+    {
+      bestDistance = la.Distance + lb.Distance;
+      best = static_cast<int>(p);
+    }
+  }
+  if (best < 0)
+  {
+    if (!aNear || !bNear)
+    {
+      error = std::string(!aNear ? "ProximalPoint" : "DistalPoint") +
+        " is more than two vessel radii from every centerline path; place it in the vessel to be stented.";
+    }
+    else
+    {
+      error = "ProximalPoint and DistalPoint lie on different vessel paths (no path from the inlet to an outlet "
+              "passes both); place both on one vessel.";
+    }
+  }
+  return best;
+}
+
+// Whether an edge of the closed loop `contour` crosses or touches the
+// plane (point, normal) within the reach of `section` (its farthest vertex
+// from its centroid) from the section's centroid.
+bool ContourCrossesSection(const std::vector<Point3>& points, const std::vector<vtkIdType>& contour,
+  const std::vector<vtkIdType>& section, const Point3& point, const Point3& normal)
+{
+  const Point3 center = Centroid(points, section);
+  double reach = 0.0;
+  for (vtkIdType v : section)
+  {
+    reach = std::max(reach, (points[v] - center).norm());
+  }
+  for (std::size_t k = 0; k < contour.size(); ++k)
+  {
+    const Point3 &a = points[contour[k]], &b = points[contour[(k + 1) % contour.size()]];
+    const double ha = normal.dot(a - point), hb = normal.dot(b - point);
+    if ((ha > 0.0 && hb > 0.0) || (ha < 0.0 && hb < 0.0))
+    {
+      continue;
+    }
+    const Point3 crossing = ha == hb ? a : Point3(a + (ha / (ha - hb)) * (b - a));
+    if ((crossing - center).norm() <= reach)
+    {
+      return true;
+    }
+  }
+  return false;
+}
 
 SplitSide SideOf(const PlaneSplitResult& split, unsigned char side, const std::vector<vtkIdType>& sourceOfInput)
 {
@@ -332,6 +330,62 @@ TransitionResult MorphDeviceEnd(std::vector<Point3>& points, const SplitSide& pa
   return MorphTransition(points, part.Triangles, morph);
 }
 
+std::vector<CenterlinePath> PathsFromInlet(std::vector<CenterlinePath> paths)
+{
+  if (paths.size() >= 2 && paths[0].Points.size() >= 2 && paths[1].Points.size() >= 2 &&
+    (paths[0].Points.front() - paths[1].Points.front()).norm() >
+      (paths[0].Points.back() - paths[1].Points.back()).norm())
+  {
+    for (CenterlinePath& path : paths)
+    {
+      std::reverse(path.Points.begin(), path.Points.end());
+      std::reverse(path.Radii.begin(), path.Radii.end());
+    }
+  }
+  return paths;
+}
+
+OnPath ProjectOntoPath(const CenterlinePath& path, const Point3& point)
+{
+  OnPath on;
+  on.Location = ClosestPointOnPolyline(path.Points, point);
+  on.Radius = InterpolateAt(path.Radii, on.Location);
+  on.Near = on.Location.Distance <= 2.0 * on.Radius;
+  return on;
+}
+
+void AppendPart(TriangleSurface& surface, std::vector<unsigned char>& region, const SplitSide& part,
+  const std::vector<char>& moved)
+{
+  for (std::size_t t = 0; t < part.Triangles.size(); ++t)
+  {
+    const Triangle& tri = part.Triangles[t];
+    surface.Triangles.push_back(tri);
+    surface.SourceTriangle.push_back(part.Source[t]);
+    surface.CellDataFrom.push_back(part.Source[t]);
+    region.push_back(moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? RegionValue(Region::Transition)
+                                                                     : RegionValue(Region::Untouched));
+  }
+}
+
+BridgeParameters BridgeBetweenEnds(const std::vector<Point3>& path, const std::vector<vtkIdType>& first,
+  const TransitionResult& firstEnd, const std::vector<vtkIdType>& second, const TransitionResult& secondEnd)
+{
+  BridgeParameters bridge;
+  bridge.First = first;
+  bridge.Second = second;
+  const double axisStart = ClosestPointOnPolyline(path, firstEnd.FirstCenter).Abscissa;
+  const double axisEnd = ClosestPointOnPolyline(path, secondEnd.FirstCenter).Abscissa;
+  bridge.Axis = PathBetween(path, axisStart, axisEnd);
+  bridge.FirstRadius = firstEnd.Radius;
+  bridge.SecondRadius = secondEnd.Radius;
+  bridge.FirstCenter = firstEnd.FirstCenter;
+  bridge.FirstNormal = firstEnd.FirstNormal;
+  bridge.SecondCenter = secondEnd.FirstCenter;
+  bridge.SecondNormal = secondEnd.FirstNormal;
+  return bridge;
+}
+
 TubularStentResult PlaceTubularStent(
   const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters,
   const ProgressCallback& progressReport)
@@ -343,7 +397,7 @@ TubularStentResult PlaceTubularStent(
     return Failure("ProximalPoint, DistalPoint, StentRadius and TransitionLength must be finite.");
   }
   std::string error;
-  const int pathIndex = ChoosePath(centerlines, parameters.ProximalPoint, parameters.DistalPoint, error);
+  const int pathIndex = PathThroughBoth(centerlines, parameters.ProximalPoint, parameters.DistalPoint, error);
   if (pathIndex < 0)
   {
     return Failure(error);
@@ -460,19 +514,8 @@ TubularStentResult PlaceTubularStent(
   progress(0.6);
 
   // The device along the centerline of the removed segment.
-  BridgeParameters bridge;
-  bridge.First = OrientedLike(first.Contour, upstream.Triangles);
-  bridge.Second = OrientedLike(second.Contour, downstream.Triangles);
-  // The centerline between where it meets the two circles' centres.
-  const double axisStart = ClosestPointOnPolyline(path.Points, upstreamMorph.FirstCenter).Abscissa;
-  const double axisEnd = ClosestPointOnPolyline(path.Points, downstreamMorph.FirstCenter).Abscissa;
-  bridge.Axis = PathBetween(path.Points, axisStart, axisEnd);
-  bridge.FirstRadius = upstreamMorph.Radius;
-  bridge.SecondRadius = downstreamMorph.Radius;
-  bridge.FirstCenter = upstreamMorph.FirstCenter;
-  bridge.FirstNormal = upstreamMorph.FirstNormal;
-  bridge.SecondCenter = downstreamMorph.FirstCenter;
-  bridge.SecondNormal = downstreamMorph.FirstNormal;
+  const BridgeParameters bridge = BridgeBetweenEnds(path.Points, OrientedLike(first.Contour, upstream.Triangles),
+    upstreamMorph, OrientedLike(second.Contour, downstream.Triangles), downstreamMorph);
   const BridgeResult tube = BuildBridgeTube(result, bridge);
   if (!tube.Error.empty())
   {
@@ -491,19 +534,8 @@ TubularStentResult PlaceTubularStent(
   }
   result.ProximalTransitionPoints = upstreamMorph.Moved;
   result.DistalTransitionPoints = downstreamMorph.Moved;
-  auto addPart = [&](const SplitSide& part) {
-    for (std::size_t t = 0; t < part.Triangles.size(); ++t)
-    {
-      const Triangle& tri = part.Triangles[t];
-      result.Triangles.push_back(tri);
-      result.SourceTriangle.push_back(part.Source[t]);
-      result.CellDataFrom.push_back(part.Source[t]);
-      result.Region.push_back(moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? RegionValue(Region::Transition)
-                                                                      : RegionValue(Region::Untouched));
-    }
-  };
-  addPart(upstream);
-  addPart(downstream);
+  AppendPart(result, result.Region, upstream, moved);
+  AppendPart(result, result.Region, downstream, moved);
   // A tube triangle takes the cell data of a wall triangle at the upstream
   // cut: the first of the upstream transition's (which addPart put first).
   const auto upstreamEnd = result.Region.begin() + static_cast<std::ptrdiff_t>(upstream.Triangles.size());

@@ -6,6 +6,7 @@
 #define viTubularStent_h
 
 #include "VirtualInterventionFiltersModule.h"
+#include "viBridgeTube.h"
 #include "viCenterlineGeometry.h"
 #include "viPlaneSplit.h"
 #include "viTransitionMorph.h"
@@ -121,6 +122,45 @@ struct DeviceEndParameters
 // (MorphTransition), moving `points`.
 VIRTUALINTERVENTIONFILTERS_EXPORT TransitionResult MorphDeviceEnd(std::vector<Point3>& points, const SplitSide& part,
   const std::vector<vtkIdType>& contour, const DeviceEndParameters& end);
+
+// The paths run from the inlet: a centerline may come outlet first, and
+// then its paths share their last points rather than their first.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<CenterlinePath> PathsFromInlet(std::vector<CenterlinePath> paths);
+
+// A point projected onto a path, and whether it lies within two vessel
+// radii of it (in the vessel that the path runs through).
+struct OnPath
+{
+  PolylineLocation Location;
+  double Radius = 0.0;
+  bool Near = false;
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT OnPath ProjectOntoPath(const CenterlinePath& path, const Point3& point);
+
+// The path that holds both points (each within two local radii of it),
+// nearest overall; -1 with an error sentence naming the point otherwise.
+VIRTUALINTERVENTIONFILTERS_EXPORT int PathThroughBoth(
+  const std::vector<CenterlinePath>& paths, const Point3& a, const Point3& b, std::string& error);
+
+// Whether an edge of the closed loop `contour` crosses or touches the
+// plane (point, normal) within the reach of `section` (its farthest vertex
+// from its centroid) from the section's centroid: two cuts whose sections
+// cross leave no tube between them.
+VIRTUALINTERVENTIONFILTERS_EXPORT bool ContourCrossesSection(const std::vector<Point3>& points,
+  const std::vector<vtkIdType>& contour, const std::vector<vtkIdType>& section, const Point3& point,
+  const Point3& normal);
+
+// Appends a part's triangles to `surface` with their sources, each in the
+// Transition region where one of its vertices `moved`, Untouched elsewhere.
+VIRTUALINTERVENTIONFILTERS_EXPORT void AppendPart(TriangleSurface& surface, std::vector<unsigned char>& region,
+  const SplitSide& part, const std::vector<char>& moved);
+
+// The device tube between two morphed ends (their contours oriented like
+// their parts) along `path`, the centerline between where it meets the
+// two circles' centres.
+VIRTUALINTERVENTIONFILTERS_EXPORT BridgeParameters BridgeBetweenEnds(const std::vector<Point3>& path,
+  const std::vector<vtkIdType>& first, const TransitionResult& firstEnd, const std::vector<vtkIdType>& second,
+  const TransitionResult& secondEnd);
 
 } // namespace vi
 

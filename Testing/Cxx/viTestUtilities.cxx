@@ -19,6 +19,7 @@
 #include <vtkGenericCell.h>
 #include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
+#include <vtkMassProperties.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataNormals.h>
@@ -324,6 +325,46 @@ void ExpectOpeningsKept(vtkPolyData* input, vtkPolyData* output)
   }
 }
 
+
+double EnclosedVolume(vtkPolyData* surface)
+{
+  const bool open = !vi::ExtractBoundaryLoops(vi::ToTriangleSurface(surface)).empty();
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(open ? FillHoles(surface) : Copy(surface));
+  mass->Update();
+  return mass->GetVolume();
+}
+
+double VertexHausdorff(vtkPolyData* a, vtkPolyData* b)
+{
+  double largest = 0.0;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    vtkPolyData* from = pass == 0 ? a : b;
+    vtkPolyData* to = pass == 0 ? b : a;
+    vtkNew<vtkStaticCellLocator> locator;
+    locator->SetDataSet(to);
+    locator->BuildLocator();
+    for (vtkIdType v = 0; v < from->GetNumberOfPoints(); ++v)
+    {
+      double p[3], closest[3], d2 = 0.0;
+      from->GetPoint(v, p);
+      vtkIdType cell = -1;
+      int sub = 0;
+      locator->FindClosestPoint(p, closest, cell, sub, d2);
+      largest = std::max(largest, std::sqrt(d2));
+    }
+  }
+  return largest;
+}
+
+double ModelSize(vtkPolyData* surface)
+{
+  double bounds[6];
+  surface->GetBounds(bounds);
+  return std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+    std::pow(bounds[5] - bounds[4], 2));
+}
 
 } // namespace vitest
 

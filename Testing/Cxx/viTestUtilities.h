@@ -119,6 +119,16 @@ struct WallProbe
 };
 WallProbe ProbeWall(vtkStaticCellLocator* locator, vtkPolyData* surface, const double p[3], double facing = 1.0);
 
+// The volume a surface encloses, closed at its openings (FillHoles) when
+// it has any.
+double EnclosedVolume(vtkPolyData* surface);
+
+// The largest distance from a vertex of either surface to the other.
+double VertexHausdorff(vtkPolyData* a, vtkPolyData* b);
+
+// The diagonal of the surface's bounding box: the model's size.
+double ModelSize(vtkPolyData* surface);
+
 // Records the error and warning messages an algorithm emits, instead of
 // printing them: the suite's own capture.
 using MessageCapture = vi::MessageCapture;

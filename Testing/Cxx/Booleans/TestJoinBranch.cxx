@@ -20,9 +20,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkMassProperties.h>
 #include <vtkSelectEnclosedPoints.h>
-#include <vtkStaticCellLocator.h>
 
 #include <gtest/gtest.h>
 
@@ -37,40 +35,6 @@ namespace
 
 using vi::Point3;
 using namespace jointest;
-
-// The enclosed volume of a surface closed at its openings.
-double Volume(vtkPolyData* surface)
-{
-  vtkNew<vtkMassProperties> mass;
-  mass->SetInputData(Closed(surface));
-  mass->Update();
-  return mass->GetVolume();
-}
-
-// The largest distance from a vertex of either surface to the other.
-double VertexHausdorff(vtkPolyData* a, vtkPolyData* b)
-{
-  double largest = 0.0;
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    vtkPolyData* from = pass == 0 ? a : b;
-    vtkPolyData* to = pass == 0 ? b : a;
-    vtkNew<vtkStaticCellLocator> locator;
-    locator->SetDataSet(to);
-    locator->BuildLocator();
-    for (vtkIdType v = 0; v < from->GetNumberOfPoints(); ++v)
-    {
-      double p[3], closest[3], d2 = 0.0;
-      from->GetPoint(v, p);
-      vtkIdType cell = -1;
-      int sub = 0;
-      locator->FindClosestPoint(p, closest, cell, sub, d2);
-      largest = std::max(largest, std::sqrt(d2));
-    }
-  }
-  return largest;
-}
-
 
 class JoinPhantom : public testing::TestWithParam<std::tuple<int, bool, double>>
 {
@@ -324,7 +288,8 @@ TEST(JoinBranch, RealThoracicAorta)
     ExpectValidUnion(c, joined, true);
     if (corefined.Output && joined.Output)
     {
-      EXPECT_NEAR(Volume(joined.Output), Volume(corefined.Output), 1e-6 * Volume(corefined.Output));
+      const double volume = vitest::EnclosedVolume(corefined.Output);
+      EXPECT_NEAR(vitest::EnclosedVolume(joined.Output), volume, 1e-6 * volume);
     }
   }
 }
@@ -345,19 +310,16 @@ TEST_P(NefAgainstCorefinement, GiveTheSameUnion)
   ExpectValidUnion(c, corefined, false);
   ExpectValidUnion(c, nef, false);
   ASSERT_TRUE(corefined.Output && nef.Output);
-  const double volume = Volume(corefined.Output);
-  const double nefVolume = Volume(nef.Output);
-  double bounds[6];
-  c.Main->GetBounds(bounds);
-  const double size = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
-    std::pow(bounds[5] - bounds[4], 2));
-  const double hausdorff = VertexHausdorff(corefined.Output, nef.Output);
+  const double volume = vitest::EnclosedVolume(corefined.Output);
+  const double nefVolume = vitest::EnclosedVolume(nef.Output);
+  const double size = vitest::ModelSize(c.Main);
+  const double hausdorff = vitest::VertexHausdorff(corefined.Output, nef.Output);
   std::cout << c.Name << ": volumes " << volume << " and " << nefVolume << " (relative difference "
             << std::abs(volume - nefVolume) / volume << "), Hausdorff " << hausdorff / size << " of the model\n";
   EXPECT_LT(std::abs(volume - nefVolume), 1e-6 * volume);
   EXPECT_LT(hausdorff, 1e-6 * size);
   // And the main surface's volume grew by the branch's part outside it.
-  EXPECT_GT(volume, Volume(c.Main));
+  EXPECT_GT(volume, vitest::EnclosedVolume(c.Main));
 }
 
 INSTANTIATE_TEST_SUITE_P(Booleans, NefAgainstCorefinement,

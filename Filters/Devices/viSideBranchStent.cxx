@@ -1,0 +1,603 @@
+#include "viSideBranchStent.h"
+
+#include "viBridgeTube.h"
+#include "viConventions.h"
+#include "viDefaultLocations.h"
+#include "viPlaneSplit.h"
+#include "viTubularStent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vi
+{
+namespace
+{
+
+SideBranchStentResult Failure(const std::string& error)
+{
+  SideBranchStentResult result;
+  result.Error = error;
+  return result;
+}
+
+// Where `branch` leaves the lumen of `main` (its points get farther from
+// main's axis than main's radius there): the abscissa along each. This is
+// where BranchAbscissas puts main's break for that branch.
+struct Parting
+{
+  bool Found = false;
+  double OnMain = 0.0, OnBranch = 0.0;
+};
+
+Parting WhereBranchLeaves(const CenterlinePath& main, const CenterlinePath& branch)
+{
+  const std::vector<double> arc = ArcLengths(branch.Points);
+  bool wasNear = false;
+  PolylineLocation previous;
+  for (std::size_t k = 0; k < branch.Points.size(); ++k)
+  {
+    const PolylineLocation location = ClosestPointOnPolyline(main.Points, branch.Points[k]);
+    const bool near = location.Distance <= InterpolateAt(main.Radii, location);
+    if (wasNear && !near)
+    {
+      return { true, previous.Abscissa, arc[k - 1] };
+    }
+    wasNear = near;
+    previous = location;
+  }
+  return {};
+}
+
+// The main vessel's path (through both main points) and the side branch's
+// (through SideBranchPoint, leaving the main one between them).
+struct ChosenPaths
+{
+  int Main = -1, Side = -1;
+  Parting Leaves;
+};
+
+ChosenPaths ChoosePaths(
+  const std::vector<CenterlinePath>& paths, const SideBranchStentParameters& parameters, std::string& error)
+{
+  ChosenPaths best;
+  bool sideNear = false, sideOffMain = false;
+  double bestDistance = 1e300;
+  for (std::size_t a = 0; a < paths.size(); ++a)
+  {
+    if (paths[a].Points.size() < 2)
+    {
+      continue;
+    }
+    const OnPath proximal = ProjectOntoPath(paths[a], parameters.ProximalPoint);
+    const OnPath distal = ProjectOntoPath(paths[a], parameters.DistalPoint);
+    const OnPath sideOnMain = ProjectOntoPath(paths[a], parameters.SideBranchPoint);
+    if (!proximal.Near || !distal.Near)
+    {
+      continue;
+    }
+    const double from = std::min(proximal.Location.Abscissa, distal.Location.Abscissa);
+    const double to = std::max(proximal.Location.Abscissa, distal.Location.Abscissa);
+    for (std::size_t b = 0; b < paths.size(); ++b)
+    {
+      if (b == a || paths[b].Points.size() < 2)
+      {
+        continue;
+      }
+      const OnPath side = ProjectOntoPath(paths[b], parameters.SideBranchPoint);
+      sideNear = sideNear || side.Near;
+      if (!side.Near || sideOnMain.Near)
+      {
+        continue;
+      }
+      sideOffMain = true;
+      const Parting leaves = WhereBranchLeaves(paths[a], paths[b]);
+      const double distance = proximal.Location.Distance + distal.Location.Distance + side.Location.Distance;
+      if (leaves.Found && leaves.OnMain > from && leaves.OnMain < to && side.Location.Abscissa > leaves.OnBranch &&
+        distance < bestDistance)
+      {
+        bestDistance = distance;
+        best = { static_cast<int>(a), static_cast<int>(b), leaves };
+      }
+    }
+  }
+  if (best.Main >= 0)
+  {
+    return best;
+  }
+  if (PathThroughBoth(paths, parameters.ProximalPoint, parameters.DistalPoint, error) < 0)
+  {
+    return best; // the sentence that names the point off the vessel
+  }
+  error = !sideNear ? "SideBranchPoint is more than two vessel radii from every centerline path; place it in the "
+                      "side branch."
+    : !sideOffMain
+    ? "SideBranchPoint lies in the main vessel; move it into the side branch, past where the branch leaves."
+    : "The side branch through SideBranchPoint does not leave the main vessel between ProximalPoint and DistalPoint; "
+      "move ProximalPoint upstream and DistalPoint downstream of the side branch's ostium.";
+  return best;
+}
+
+// The side device's axis: back along the side branch's centerline from
+// its cut to where it enters the main device (within its radius of the
+// main device's axis), then straight on, along the branch's direction
+// there, to where that line comes nearest to the main device's axis
+// (section 7.1: Π4), run from that end to the cut.
+struct BranchAxis
+{
+  std::vector<Point3> Points; // from Π4 to the side cut's circle
+  Point3 End = Point3::Zero(), EndNormal = Point3::UnitZ(); // Π4, its normal into the main device
+  double EndOffset = 0.0;     // Π4's distance from the main device's axis
+  double MainRadius = 0.0;    // the main device's radius there
+  double CutOffset = 0.0;     // the side cut's centre's distance from the main device's wall
+};
+
+BranchAxis SideDeviceAxis(const std::vector<Point3>& sidePath, double cutAbscissa, const Point3& cutCenter,
+  const std::vector<Point3>& mainAxis, const std::vector<double>& mainRadii)
+{
+  auto offset = [&](const Point3& p, double* radius) {
+    const PolylineLocation location = ClosestPointOnPolyline(mainAxis, p);
+    *radius = InterpolateAt(mainRadii, location);
+    return location.Distance;
+  };
+  BranchAxis axis;
+  double radius = 0.0;
+  axis.CutOffset = offset(cutCenter, &radius) - radius;
+  const std::vector<double> arc = ArcLengths(sidePath);
+  std::vector<Point3> back{ cutCenter };
+  Point3 entry = cutCenter;
+  Point3 direction = Point3::Zero();
+  // The centerline's points from the cut back towards the main vessel.
+  for (std::size_t k = sidePath.size(); k-- > 0;)
+  {
+    if (arc[k] >= cutAbscissa)
+    {
+      continue;
+    }
+    const Point3& p = sidePath[k];
+    if (offset(p, &radius) <= radius)
+    {
+      const Point3& outside = back.back();
+      double outsideRadius = 0.0;
+      const double outsideOffset = offset(outside, &outsideRadius) - outsideRadius;
+      const double insideOffset = offset(p, &radius) - radius;
+      const double t = outsideOffset / std::max(outsideOffset - insideOffset, 1e-300);
+      entry = outside + std::clamp(t, 0.0, 1.0) * (p - outside);
+      direction = (p - outside).normalized();
+      break;
+    }
+    back.push_back(p);
+  }
+  if (!(direction.norm() > 0.0))
+  {
+    return axis; // never enters: no Points
+  }
+  back.push_back(entry);
+  // On along the branch's direction to the nearest approach, sampled finely
+  // enough for the bridge's smoothing.
+  const double mainRadius = [&] {
+    double r = 0.0;
+    offset(entry, &r);
+    return r;
+  }();
+  const double step = mainRadius / 16.0;
+  Point3 end = entry;
+  double nearest = offset(entry, &radius);
+  for (int k = 1; k <= 64; ++k)
+  {
+    const Point3 p = entry + (step * k) * direction;
+    const double d = offset(p, &radius);
+    if (d >= nearest)
+    {
+      break;
+    }
+    nearest = d;
+    end = p;
+    back.push_back(p);
+  }
+  axis.End = end;
+  axis.EndNormal = direction;
+  axis.EndOffset = nearest;
+  offset(end, &axis.MainRadius);
+  axis.Points.assign(back.rbegin(), back.rend());
+  return axis;
+}
+
+// Whether the contour runs clockwise about `normal` (about its centroid).
+bool RunsClockwise(const std::vector<Point3>& points, const std::vector<vtkIdType>& contour, const Point3& normal)
+{
+  const Point3 center = Centroid(points, contour);
+  double turn = 0.0;
+  for (std::size_t k = 0; k < contour.size(); ++k)
+  {
+    turn += (points[contour[k]] - center).cross(points[contour[(k + 1) % contour.size()]] - center).dot(normal);
+  }
+  return turn < 0.0;
+}
+
+// The triangles as a surface of their own points, and each local point's
+// id in `points`.
+TriangleSurface Compacted(const std::vector<Point3>& points, const std::vector<Triangle>& triangles,
+  std::vector<vtkIdType>& globalOf)
+{
+  TriangleSurface local;
+  std::vector<vtkIdType> localOf(points.size(), -1);
+  for (Triangle tri : triangles)
+  {
+    for (vtkIdType& v : tri)
+    {
+      if (localOf[v] < 0)
+      {
+        localOf[v] = static_cast<vtkIdType>(local.Points.size());
+        local.Points.push_back(points[v]);
+        globalOf.push_back(v);
+      }
+      v = localOf[v];
+    }
+    local.Triangles.push_back(tri);
+  }
+  return local;
+}
+
+} // namespace
+
+SideBranchStentResult PlaceSideBranchStent(const TriangleSurface& surface,
+  const std::vector<CenterlinePath>& centerlinesAsGiven, const SideBranchStentParameters& parameters,
+  const ProgressCallback& progressReport)
+{
+  auto progress = [&](double value) { ReportProgress(progressReport, value); };
+  if (!parameters.ProximalPoint.allFinite() || !parameters.DistalPoint.allFinite() ||
+    !parameters.SideBranchPoint.allFinite() || !std::isfinite(parameters.StentRadius) ||
+    !std::isfinite(parameters.SideBranchRadius) || !std::isfinite(parameters.TransitionLength))
+  {
+    return Failure("ProximalPoint, DistalPoint, SideBranchPoint, StentRadius, SideBranchRadius and TransitionLength "
+                   "must be finite.");
+  }
+  const std::vector<CenterlinePath> centerlines = PathsFromInlet(centerlinesAsGiven);
+  std::string error;
+  const ChosenPaths chosen = ChoosePaths(centerlines, parameters, error);
+  if (chosen.Main < 0)
+  {
+    return Failure(error);
+  }
+  const CenterlinePath& mainPath = centerlines[chosen.Main];
+  const CenterlinePath& sidePath = centerlines[chosen.Side];
+  OnPath proximal = ProjectOntoPath(mainPath, parameters.ProximalPoint);
+  OnPath distal = ProjectOntoPath(mainPath, parameters.DistalPoint);
+  if (proximal.Location.Abscissa > distal.Location.Abscissa)
+  {
+    std::swap(proximal, distal); // the centerline's direction decides which end is upstream
+  }
+  const OnPath side = ProjectOntoPath(sidePath, parameters.SideBranchPoint);
+  // Every other branch between the main cuts would be closed by the stent.
+  const std::vector<double> breaks = BranchAbscissas(centerlines, static_cast<std::size_t>(chosen.Main));
+  for (double s : breaks)
+  {
+    if (s > proximal.Location.Abscissa && s < distal.Location.Abscissa &&
+      std::abs(s - chosen.Leaves.OnMain) > proximal.Radius)
+    {
+      return Failure("Another branch leaves the main vessel between ProximalPoint and DistalPoint besides the side "
+                     "branch; the stent would close it: move the points closer to the side branch's ostium.");
+    }
+  }
+  const std::vector<double> sideBreaks = BranchAbscissas(centerlines, static_cast<std::size_t>(chosen.Side));
+
+  // Three cuts: the main vessel's upstream part, its downstream part, then
+  // the side branch's part; what is left between them is the diseased part.
+  const PlaneSplitResult first =
+    SplitByPlane(surface, SquareCut(mainPath.Points, proximal.Location, proximal.Radius));
+  if (!first.Error.empty())
+  {
+    return Failure("At ProximalPoint: " + first.Error);
+  }
+  const SplitSide upstream = SideOf(first, 0, {});
+  const SplitSide afterFirst = SideOf(first, 1, {});
+  TriangleSurface rest;
+  rest.Points = first.Points;
+  rest.Triangles = afterFirst.Triangles;
+  const PlaneSplitResult second = SplitByPlane(rest, SquareCut(mainPath.Points, distal.Location, distal.Radius));
+  if (!second.Error.empty())
+  {
+    return Failure("At DistalPoint: " + second.Error);
+  }
+  progress(0.1);
+  const SplitSide downstream = SideOf(second, 1, afterFirst.Source);
+  const SplitSide afterSecond = SideOf(second, 0, afterFirst.Source);
+  rest.Points = second.Points;
+  rest.Triangles = afterSecond.Triangles;
+  const PlaneSplitResult third = SplitByPlane(rest, SquareCut(sidePath.Points, side.Location, side.Radius));
+  if (!third.Error.empty())
+  {
+    return Failure("At SideBranchPoint: " + third.Error);
+  }
+  progress(0.2);
+  const SplitSide branch = SideOf(third, 1, afterSecond.Source);
+  const SplitSide diseased = SideOf(third, 0, afterSecond.Source);
+  if (diseased.Triangles.empty() ||
+    CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size() + third.Contour.size())
+  {
+    return Failure("The part between ProximalPoint, DistalPoint and SideBranchPoint has another opening (another "
+                   "branch, or an end of the vessel), or a cut crosses the side branch's ostium; move the points "
+                   "nearer the ostium, each onto a stretch of its own vessel clear of it.");
+  }
+  if (ContourCrossesSection(third.Points, second.Contour, first.Contour, first.PlanePoint, first.Normal) ||
+    ContourCrossesSection(third.Points, first.Contour, second.Contour, second.PlanePoint, second.Normal))
+  {
+    return Failure("The cuts at ProximalPoint and DistalPoint cross each other; move the points further apart.");
+  }
+
+  SideBranchStentResult result;
+  static_cast<TriangleSurface&>(result).Points = third.Points;
+  result.Inserted = first.Inserted;
+  result.Inserted.insert(result.Inserted.end(), second.Inserted.begin(), second.Inserted.end());
+  result.Inserted.insert(result.Inserted.end(), third.Inserted.begin(), third.Inserted.end());
+  std::vector<Point3>& points = result.Points;
+
+  const std::array<const std::vector<vtkIdType>*, 3> contours{ &first.Contour, &second.Contour, &third.Contour };
+  const double given[3] = { parameters.StentRadius, parameters.StentRadius, parameters.SideBranchRadius };
+  const char* names[3] = { "StentRadius", "StentRadius", "SideBranchRadius" };
+  for (int c = 0; c < 3; ++c)
+  {
+    const double contourRadius = MeanRadius(points, *contours[c]);
+    if (given[c] > 0.0 && (given[c] > 2.5 * contourRadius || given[c] < 0.25 * contourRadius))
+    {
+      std::ostringstream message;
+      message << names[c] << " " << given[c] << " is far from the vessel's radius " << contourRadius
+              << " at its cut; give a radius near it, or 0 to keep it.";
+      return Failure(message.str());
+    }
+  }
+
+  // The three ends, each morphed into its own part, away from the gap.
+  const std::array<const SplitSide*, 3> parts{ &upstream, &downstream, &branch };
+  const char* where[3] = { "At ProximalPoint: ", "At DistalPoint: ", "At SideBranchPoint: " };
+  std::array<DeviceEndParameters, 3> ends;
+  ends[0].IntoPart = PathFrom(mainPath.Points, proximal.Location.Abscissa, false);
+  ends[0].Room = RoomBeyond(breaks, proximal.Location.Abscissa, false);
+  ends[1].IntoPart = PathFrom(mainPath.Points, distal.Location.Abscissa, true);
+  ends[1].Room = RoomBeyond(breaks, distal.Location.Abscissa, true);
+  ends[2].IntoPart = PathFrom(sidePath.Points, side.Location.Abscissa, true);
+  ends[2].Room = RoomBeyond(sideBreaks, side.Location.Abscissa, true);
+  std::array<TransitionResult, 3> morphs;
+  for (int c = 0; c < 3; ++c)
+  {
+    ends[c].Radius = given[c];
+    ends[c].TransitionLength = parameters.TransitionLength;
+    ends[c].PointsBeforeCut = &surface.Points;
+    morphs[c] = MorphDeviceEnd(points, *parts[c], *contours[c], ends[c]);
+    if (!morphs[c].Error.empty())
+    {
+      return Failure(where[c] + morphs[c].Error);
+    }
+  }
+  progress(0.3);
+
+  // The main device, as the tubular stent's.
+  const std::vector<vtkIdType> upstreamContour = OrientedLike(first.Contour, upstream.Triangles);
+  const std::vector<vtkIdType> downstreamContour = OrientedLike(second.Contour, downstream.Triangles);
+  const BridgeResult mainTube = BuildBridgeTube(
+    result, BridgeBetweenEnds(mainPath.Points, upstreamContour, morphs[0], downstreamContour, morphs[1]));
+  if (!mainTube.Error.empty())
+  {
+    return Failure(mainTube.Error);
+  }
+  progress(0.4);
+
+  // The side device: from a closed end inside the main device out to the
+  // side branch's circle.
+  const std::vector<vtkIdType> sideContour = OrientedLike(third.Contour, branch.Triangles);
+  const double sideRadius = morphs[2].Radius;
+  const BranchAxis sideAxis =
+    SideDeviceAxis(sidePath.Points, side.Location.Abscissa, morphs[2].FirstCenter, mainTube.Axis, mainTube.Radii);
+  if (sideAxis.Points.size() < 2)
+  {
+    return Failure("The side branch's centerline never enters the main stent; move SideBranchPoint onto the side "
+                   "branch, nearer its ostium.");
+  }
+  if (sideAxis.CutOffset < sideRadius)
+  {
+    std::ostringstream message;
+    message << "SideBranchPoint is too close to the main vessel: its cut is " << sideAxis.CutOffset
+            << " from the main stent's wall, less than the side branch's radius " << sideRadius
+            << "; move SideBranchPoint farther into the side branch.";
+    return Failure(message.str());
+  }
+  if (sideAxis.EndOffset + sideRadius > 0.9 * sideAxis.MainRadius)
+  {
+    std::ostringstream message;
+    message << "The side branch's stent (radius " << sideRadius << ") does not fit inside the main stent (radius "
+            << sideAxis.MainRadius << ") where it ends; make SideBranchRadius smaller or StentRadius larger.";
+    return Failure(message.str());
+  }
+  const bool clockwise = RunsClockwise(points, sideContour, morphs[2].FirstNormal);
+  const ClosedEnd closedEnd = AddClosedEnd(
+    result, sideAxis.End, sideAxis.EndNormal, sideRadius, sideContour.size(), clockwise, sideContour[0]);
+  BridgeParameters sideBridge;
+  sideBridge.First = closedEnd.Ring;
+  sideBridge.Second = sideContour;
+  sideBridge.Axis = sideAxis.Points;
+  sideBridge.FirstRadius = sideBridge.SecondRadius = sideRadius;
+  sideBridge.FirstCenter = sideAxis.End;
+  sideBridge.FirstNormal = sideAxis.EndNormal;
+  sideBridge.SecondCenter = morphs[2].FirstCenter;
+  sideBridge.SecondNormal = morphs[2].FirstNormal;
+  const BridgeResult sideTube = BuildBridgeTube(result, sideBridge);
+  if (!sideTube.Error.empty())
+  {
+    return Failure("The side branch's stent: " + sideTube.Error);
+  }
+  progress(0.5);
+
+  // The main surface: both main parts and the main device. The branch: the
+  // side device with its closed end (the side branch's own part joins it
+  // after the union, along the side cut's circle, which the union keeps as
+  // an opening of the branch).
+  std::vector<char> moved(points.size(), 0);
+  for (const TransitionResult& morph : morphs)
+  {
+    for (vtkIdType v : morph.Moved)
+    {
+      moved[v] = 1;
+    }
+  }
+  TriangleSurface mainSurface;
+  mainSurface.Points = points;
+  std::vector<unsigned char> mainRegion;
+  AppendPart(mainSurface, mainRegion, upstream, moved);
+  AppendPart(mainSurface, mainRegion, downstream, moved);
+  const vtkIdType wallAtCut = upstream.Source.empty() ? -1 : upstream.Source[0];
+  for (const Triangle& tri : mainTube.Triangles)
+  {
+    mainSurface.Triangles.push_back(tri);
+    mainSurface.SourceTriangle.push_back(-1);
+    mainSurface.CellDataFrom.push_back(wallAtCut);
+    mainRegion.push_back(RegionValue(Region::Device));
+  }
+  std::vector<Triangle> sideDevice = sideTube.Triangles;
+  sideDevice.insert(sideDevice.end(), closedEnd.Disc.begin(), closedEnd.Disc.end());
+  std::vector<vtkIdType> branchPointIds;
+  const TriangleSurface branchSurface = Compacted(points, sideDevice, branchPointIds);
+  const JoinedSurface joined = JoinBranch(mainSurface, branchSurface, parameters.Join,
+    [&](double value) { progress(0.5 + 0.4 * value); });
+  if (!joined.Error.empty())
+  {
+    return Failure("Joining the side branch's stent: " + joined.Error);
+  }
+  if (joined.MainWasFlipped != joined.BranchWasFlipped)
+  {
+    return Failure("The main vessel and its side branch face opposite ways after the cuts; give a surface whose "
+                   "triangles are consistently oriented.");
+  }
+
+  // Back into one index space: the join's main points are ours, its branch
+  // points ours through branchPointIds, and its inserted points follow
+  // ours.
+  const vtkIdType ourCount = static_cast<vtkIdType>(points.size());
+  const vtkIdType branchCount = static_cast<vtkIdType>(branchPointIds.size());
+  auto ours = [&](vtkIdType v) {
+    return v < joined.MainPointCount           ? v
+      : v < joined.MainPointCount + branchCount ? branchPointIds[v - joined.MainPointCount]
+                                                 : ourCount + (v - joined.MainPointCount - branchCount);
+  };
+  std::vector<char> junction(points.size(), 0);
+  auto setPoint = [&](vtkIdType v, const Point3& p) {
+    if (!(points[v] == p))
+    {
+      junction[v] = 1;
+    }
+    points[v] = p;
+  };
+  for (vtkIdType v = 0; v < joined.MainPointCount; ++v)
+  {
+    setPoint(v, joined.Points[v]);
+  }
+  for (vtkIdType k = 0; k < branchCount; ++k)
+  {
+    setPoint(branchPointIds[k], joined.Points[joined.MainPointCount + k]);
+  }
+  for (std::size_t k = 0; k < joined.Inserted.size(); ++k)
+  {
+    points.push_back(joined.Points[joined.MainPointCount + branchCount + k]);
+    InsertedPoint inserted = joined.Inserted[k];
+    for (vtkIdType& from : inserted.From)
+    {
+      from = ours(from);
+    }
+    result.Inserted.push_back(std::move(inserted));
+    junction.push_back(1);
+  }
+  const vtkIdType mainTriangles = joined.MainTriangleCount;
+  const vtkIdType sideWallAtCut = branch.Source.empty() ? wallAtCut : branch.Source[0];
+  for (std::size_t t = 0; t < joined.Triangles.size(); ++t)
+  {
+    Triangle tri = joined.Triangles[t];
+    for (vtkIdType& v : tri)
+    {
+      v = ours(v);
+    }
+    if (joined.MainWasFlipped)
+    {
+      std::swap(tri[1], tri[2]); // back to the input's orientation
+    }
+    result.Triangles.push_back(tri);
+    const vtkIdType from = joined.SourceTriangle[t];
+    const bool isJunction = joined.Region[t] == RegionValue(Region::Junction);
+    if (from >= 0 && from < mainTriangles)
+    {
+      result.SourceTriangle.push_back(mainSurface.SourceTriangle[from]);
+      result.CellDataFrom.push_back(mainSurface.CellDataFrom[from]);
+      result.Region.push_back(isJunction ? RegionValue(Region::Junction) : mainRegion[from]);
+    }
+    else
+    {
+      result.SourceTriangle.push_back(-1);
+      result.CellDataFrom.push_back(sideWallAtCut);
+      result.Region.push_back(isJunction ? RegionValue(Region::Junction) : RegionValue(Region::Device));
+    }
+  }
+  AppendPart(result, result.Region, branch, moved);
+  progress(0.95);
+
+  // Each transition on its own, then everything the edit made.
+  const unsigned char transition = RegionValue(Region::Transition);
+  for (int c = 0; c < 3; ++c)
+  {
+    std::vector<char> inPart(points.size(), 0);
+    for (const Triangle& tri : parts[c]->Triangles)
+    {
+      inPart[tri[0]] = inPart[tri[1]] = inPart[tri[2]] = 1;
+    }
+    // The parts share no vertex, so a transition triangle is in the part
+    // whose vertices it has.
+    if (CountIntersectionsAmong(result, [&](std::size_t t) {
+          const Triangle& tri = result.Triangles[t];
+          return result.Region[t] == transition && inPart[tri[0]] && inPart[tri[1]] && inPart[tri[2]];
+        }) > 0)
+    {
+      return Failure(std::string(where[c]) + "the transition folds the wall onto itself; lengthen TransitionLength, "
+                                             "or move the point onto a rounder, straighter stretch of the vessel.");
+    }
+  }
+  if (CountIntersectionsAmong(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) >
+    0)
+  {
+    return Failure("The stents cut through a transition or through each other (the vessels bend or narrow too "
+                   "sharply next to the cuts); move ProximalPoint, DistalPoint and SideBranchPoint farther from the "
+                   "side branch's ostium, onto straighter stretches.");
+  }
+
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(moved.size()); ++v)
+  {
+    if (moved[v])
+    {
+      result.TransitionPoints.push_back(v);
+    }
+  }
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(junction.size()); ++v)
+  {
+    if (junction[v])
+    {
+      result.JunctionPoints.push_back(v);
+    }
+  }
+  result.MainAxis = mainTube.Axis;
+  result.BranchAxis = sideTube.Axis;
+  result.ProximalRadius = morphs[0].Radius;
+  result.DistalRadius = morphs[1].Radius;
+  result.SideBranchRadius = sideRadius;
+  result.BranchEnd = sideAxis.End;
+  result.BranchEndNormal = sideAxis.EndNormal;
+  for (int c = 0; c < 3; ++c)
+  {
+    result.CutPoints[c] = morphs[c].FirstCenter;
+    result.CutNormals[c] = -morphs[c].FirstNormal; // FirstNormal points into the part kept
+    result.TransitionLengths[c] = morphs[c].TransitionLength;
+  }
+  result.JunctionTriangles = joined.JunctionTriangles;
+  result.Perturbations = joined.Perturbations;
+  progress(1.0);
+  return result;
+}
+
+} // namespace vi

@@ -1,0 +1,151 @@
+#include "vtkVirtualSideBranchStent.h"
+
+#include "viCenterlineInput.h"
+#include "viDefaultLocations.h"
+#include "viFilterInput.h"
+#include "viSideBranchStent.h"
+
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+#include <array>
+#include <optional>
+
+vtkStandardNewMacro(vtkVirtualSideBranchStent);
+
+namespace
+{
+
+void Store(const vi::Point3& point, double target[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    target[k] = point[k];
+  }
+}
+
+vi::Point3 Read(const double point[3])
+{
+  return vi::Point3(point[0], point[1], point[2]);
+}
+
+} // namespace
+
+class vtkVirtualSideBranchStent::vtkInternals
+{
+public:
+  vi::CenterlineCache Centerlines;
+};
+
+vtkVirtualSideBranchStent::vtkVirtualSideBranchStent()
+  : vtkVesselEditAlgorithm(1)
+  , Internals(new vtkInternals)
+{
+}
+
+vtkVirtualSideBranchStent::~vtkVirtualSideBranchStent()
+{
+  delete this->Internals;
+}
+
+const char* vtkVirtualSideBranchStent::GetBooleanMethodAsString()
+{
+  return this->BooleanMethod == NEF ? "Nef" : "Corefinement";
+}
+
+bool vtkVirtualSideBranchStent::PointsUnset() const
+{
+  return Read(this->ProximalPoint) == Read(this->DistalPoint) && Read(this->DistalPoint) == Read(this->SideBranchPoint);
+}
+
+void vtkVirtualSideBranchStent::ClearResults()
+{
+  this->NumberOfJunctionTriangles = 0;
+}
+
+bool vtkVirtualSideBranchStent::UpdateDefaults(vtkPolyData* surface, vtkPolyData* line)
+{
+  if (!this->PointsUnset())
+  {
+    return false;
+  }
+  // Before an update only the landmarks are known (the centerline's
+  // defaults need the centerline computed).
+  const std::optional<vi::Point3> landmarks[3] = { vi::FindLandmark({ surface, line }, "ProximalPoint"),
+    vi::FindLandmark({ surface, line }, "DistalPoint"), vi::FindLandmark({ surface, line }, "SideBranchPoint") };
+  if (landmarks[0] && landmarks[1] && landmarks[2])
+  {
+    Store(*landmarks[0], this->DefaultProximalPoint);
+    Store(*landmarks[1], this->DefaultDistalPoint);
+    Store(*landmarks[2], this->DefaultSideBranchPoint);
+  }
+  return true;
+}
+
+void vtkVirtualSideBranchStent::EditSurface(
+  vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
+{
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(triangles);
+  const std::vector<vi::CenterlinePath> paths = this->Internals->Centerlines.PathsOrError(
+    this, vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0)), triangles, surface, centerline);
+  if (paths.empty())
+  {
+    return;
+  }
+  vi::SideBranchStentParameters parameters;
+  parameters.ProximalPoint = Read(this->ProximalPoint);
+  parameters.DistalPoint = Read(this->DistalPoint);
+  parameters.SideBranchPoint = Read(this->SideBranchPoint);
+  if (this->PointsUnset())
+  {
+    const auto defaults = vi::DefaultSideBranchPoints({ triangles, centerline }, paths);
+    if (!defaults)
+    {
+      vtkErrorMacro("ProximalPoint, DistalPoint and SideBranchPoint are unset (equal), and the input has neither "
+                    "landmarks of those names nor a side branch with room around it on its centerline; set "
+                    "ProximalPoint and DistalPoint on the main vessel on either side of the side branch's ostium, "
+                    "and SideBranchPoint in the side branch.");
+      return;
+    }
+    parameters.ProximalPoint = (*defaults)[0];
+    parameters.DistalPoint = (*defaults)[1];
+    parameters.SideBranchPoint = (*defaults)[2];
+    Store((*defaults)[0], this->DefaultProximalPoint);
+    Store((*defaults)[1], this->DefaultDistalPoint);
+    Store((*defaults)[2], this->DefaultSideBranchPoint);
+  }
+  this->UpdateProgress(0.2);
+  parameters.StentRadius = this->StentRadius;
+  parameters.SideBranchRadius = this->SideBranchRadius;
+  parameters.TransitionLength = this->TransitionLength;
+  parameters.Join.Method = this->BooleanMethod == NEF ? vi::BooleanMethod::Nef : vi::BooleanMethod::Corefinement;
+  parameters.Join.SmoothJunction = this->JunctionSmoothing;
+  const vi::SideBranchStentResult stent = vi::PlaceSideBranchStent(
+    surface, paths, parameters, [this](double progress) { this->UpdateProgress(0.2 + 0.7 * progress); });
+  if (!stent.Error.empty())
+  {
+    vtkErrorMacro(<< stent.Error);
+    return;
+  }
+  this->NumberOfJunctionTriangles = stent.JunctionTriangles;
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(vi::MakeEditedSurface(triangles, stent, stent.Region));
+  this->UpdateProgress(1.0);
+}
+
+void vtkVirtualSideBranchStent::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto print = [&](const char* name, const double p[3]) {
+    os << indent << name << ": " << p[0] << ", " << p[1] << ", " << p[2] << "\n";
+  };
+  print("ProximalPoint", this->ProximalPoint);
+  print("DistalPoint", this->DistalPoint);
+  print("SideBranchPoint", this->SideBranchPoint);
+  os << indent << "StentRadius: " << this->StentRadius << "\n";
+  os << indent << "SideBranchRadius: " << this->SideBranchRadius << "\n";
+  os << indent << "TransitionLength: " << this->TransitionLength << "\n";
+  os << indent << "BooleanMethod: " << this->GetBooleanMethodAsString() << "\n";
+  os << indent << "JunctionSmoothing: " << this->JunctionSmoothing << "\n";
+}
