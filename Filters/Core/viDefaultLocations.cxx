@@ -366,7 +366,9 @@ std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
           after = std::min(after, s);
         }
       }
-      // Room for a cut clear of the ostium and a transition beyond it.
+      // Each cut three radii from the ostium, or, where the next branch is
+      // nearer, 1.5 radii short of where that one leaves (room for a
+      // transition), and at least 1.5 radii from the side branch's own.
       const double up = std::min(3.0 * radius, exit->OnMain - before - 1.5 * radius);
       const double down = std::min(3.0 * radius, after - exit->OnMain - 1.5 * radius);
       if (up < 1.5 * radius || down < 1.5 * radius)

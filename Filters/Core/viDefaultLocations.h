@@ -101,8 +101,9 @@ VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<CutPlace> DefaultCutPlace(
 // when there are all three and the side branch leaves the main path
 // between the first two; else on the centerline's widest side branch that
 // leaves one path with room around it: the main points three main radii
-// (less where the next branch is nearer) up and down the main path from
-// where the side branch leaves its lumen, SideBranchPoint where the side
+// up and down the main path from where the side branch leaves its lumen
+// (less where the next branch is nearer: 1.5 radii short of where that one
+// leaves, and no less than 1.5 radii), SideBranchPoint where the side
 // branch's axis lies three of its radii outside the main vessel's wall.
 // Unset without landmarks or such a branch.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(

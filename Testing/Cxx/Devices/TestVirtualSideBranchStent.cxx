@@ -447,13 +447,56 @@ TEST(VirtualSideBranchStent, RealAbdominalAortaWithAnIliacAsTheSideBranch)
   }
 }
 
+// The supra-aortic branches leave the arch about two aortic radii apart, too
+// close for the default placement's margins (it refuses this mesh with a
+// sentence); the points are placed here as a user would: the main stent
+// from the descending aorta to just short of the left carotid artery, the
+// side stent into the left subclavian artery, the branch nearest the
+// descending aorta.
 TEST(VirtualSideBranchStent, RealThoracicAortaWithASupraAorticBranch)
 {
   SideCase c;
   c.Surface = vitest::ReadTestSurface("thoracic_aorta_arch.vtp");
-  c.Centerlines = vitest::ReadTestSurface("thoracic_aorta_arch_centerlines.vtp");
   c.Name = "RealThoracicAorta";
-  ExpectEveryPromiseKept(c);
+  c.Centerlines = CenterlinesOf(c);
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(c.Centerlines);
+  // The aorta: the path that ends widest (at the aortic root).
+  std::size_t aorta = 0;
+  for (std::size_t p = 1; p < paths.size(); ++p)
+  {
+    if (paths[p].Radii.back() > paths[aorta].Radii.back())
+    {
+      aorta = p;
+    }
+  }
+  // Where each other path leaves the aorta's lumen, along both.
+  const std::vector<double> arcAorta = vi::ArcLengths(paths[aorta].Points);
+  double firstExit = 1e300, exitOnSide = 0.0;
+  std::size_t side = aorta;
+  for (std::size_t p = 0; p < paths.size(); ++p)
+  {
+    const std::vector<double> arc = vi::ArcLengths(paths[p].Points);
+    for (std::size_t k = 0; p != aorta && k < paths[p].Points.size(); ++k)
+    {
+      const vi::PolylineLocation at = vi::ClosestPointOnPolyline(paths[aorta].Points, paths[p].Points[k]);
+      if (at.Distance > vi::InterpolateAt(paths[aorta].Radii, at))
+      {
+        if (at.Abscissa < firstExit)
+        {
+          firstExit = at.Abscissa;
+          exitOnSide = arc[k];
+          side = p;
+        }
+        break;
+      }
+    }
+  }
+  ASSERT_NE(side, aorta);
+  c.Proximal = vi::LocateAbscissa(paths[aorta].Points, arcAorta, firstExit - 30.0).Point;
+  c.Distal = vi::LocateAbscissa(paths[aorta].Points, arcAorta, firstExit + 10.0).Point;
+  c.Side = vi::LocateAbscissa(paths[side].Points, vi::ArcLengths(paths[side].Points), exitOnSide + 15.0).Point;
+  const Measured measured = ExpectEveryPromiseKept(c);
+  EXPECT_GT(measured.JunctionCells, 0);
 }
 
 } // namespace
