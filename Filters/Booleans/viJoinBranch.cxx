@@ -267,6 +267,33 @@ void GrowPatch(std::vector<char>& inPatch, std::vector<vtkIdType>& patch, const 
   }
 }
 
+// Whether an edge of a patch triangle lies on the main surface's boundary
+// (one triangle only): an opening, or a seam of unmerged duplicate points,
+// where the branch meets the wall.
+bool PatchTouchesBoundary(const std::vector<vtkIdType>& patch, const std::vector<Triangle>& triangles,
+  const VertexStars& stars)
+{
+  for (vtkIdType t : patch)
+  {
+    const Triangle& tri = triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = tri[k], b = tri[(k + 1) % 3];
+      int sharing = 0;
+      for (vtkIdType s = stars.Offsets[a]; s < stars.Offsets[a + 1]; ++s)
+      {
+        const Triangle& other = triangles[stars.Triangles[s]];
+        sharing += other[0] == b || other[1] == b || other[2] == b;
+      }
+      if (sharing < 2)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 LocalMesh MakeLocalMesh(const std::vector<Point3>& points, const std::vector<Triangle>& triangles,
   const std::vector<vtkIdType>& which, std::vector<vtkIdType>& localOf)
 {
@@ -375,8 +402,8 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
   {
     inPatch[t] = 1;
   }
-  GrowPatch(inPatch, patch, mainTris, BuildVertexStars(mainSurface.Points.size(), mainTris),
-    std::max(parameters.PatchRings, 0));
+  const VertexStars mainStars = BuildVertexStars(mainSurface.Points.size(), mainTris);
+  GrowPatch(inPatch, patch, mainTris, mainStars, std::max(parameters.PatchRings, 0));
   std::sort(patch.begin(), patch.end());
   joined.PatchTriangles = static_cast<vtkIdType>(patch.size());
   ReportProgress(progress, 0.15);
@@ -455,7 +482,13 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
   }
   if (!united.Error.empty())
   {
-    joined.Error = united.Error;
+    // Where the wall is open at the junction, the union's own sentence
+    // (an intersection, an enclosed part) names a consequence, not the
+    // cause.
+    joined.Error = PatchTouchesBoundary(patch, mainTris, mainStars)
+      ? "The main surface has free edges where the branch meets it (a hole, a loose fin, or duplicate points never "
+        "merged); repair it there (fill the hole, merge the points with vtkCleanPolyData) or move the branch away."
+      : united.Error;
     return joined;
   }
   ReportProgress(progress, 0.6);

@@ -11,6 +11,7 @@
 // join (of a side-branch tube) run on the real aorta only: the phantom here
 // does not divide.
 #include "viCenterlineGeometry.h"
+#include "viDefaultLocations.h"
 #include "viMeshIntegrity.h"
 #include "viBranchTube.h"
 #include "viTestUtilities.h"
@@ -25,6 +26,7 @@
 #include <vtkVesselCenterline.h>
 #include <vtkVesselPhantomSource.h>
 #include <vtkVirtualBifurcatedStentGraft.h>
+#include <vtkVirtualSideBranchStent.h>
 #include <vtkVirtualStent.h>
 
 #include <vtkAppendPolyData.h>
@@ -449,6 +451,8 @@ struct Model
   vtkSmartPointer<vtkPolyData> RemovedSegment;
   bool Bifurcates = false;
   vi::Point3 GraftProximal, GraftDistal1, GraftDistal2;
+  // The side-branch stent at its default points: an iliac as the side branch.
+  std::array<vi::Point3, 3> SideBranchPoints;
   vtkSmartPointer<vtkPolyData> BifurcationCuts;
   vitest::BranchPlace Branch;
   double BranchRadius = 0.0;
@@ -488,6 +492,12 @@ Model MakeModel(const std::string& name)
     cuts->AddInputData(Split(model.Surface, model.Centerlines, model.GraftDistal2, 1));
     cuts->Update();
     model.BifurcationCuts = Copy(cuts->GetOutput());
+    const auto sideBranch = vi::DefaultSideBranchPoints({ model.Surface, model.Centerlines }, paths);
+    EXPECT_TRUE(sideBranch.has_value());
+    if (sideBranch)
+    {
+      model.SideBranchPoints = *sideBranch;
+    }
     // Halfway down the infrarenal aorta, at 75 degrees to it, a third of
     // its radius across.
     model.Branch = vitest::PlaceBranch(paths[0], 0.45 * parting, 75.0, vi::Point3::UnitX());
@@ -552,14 +562,17 @@ enum class FilterKind
   Stent,
   Bisect,
   Graft,
-  Join
+  Join,
+  SideBranch
 };
 const std::vector<FilterKind> AllFilters = { FilterKind::Integrity, FilterKind::Centerline, FilterKind::Split,
-  FilterKind::Morph, FilterKind::Bridge, FilterKind::Stent, FilterKind::Bisect, FilterKind::Graft, FilterKind::Join };
+  FilterKind::Morph, FilterKind::Bridge, FilterKind::Stent, FilterKind::Bisect, FilterKind::Graft, FilterKind::Join,
+  FilterKind::SideBranch };
 
 bool NeedsABifurcation(FilterKind kind)
 {
-  return kind == FilterKind::Bisect || kind == FilterKind::Graft || kind == FilterKind::Join;
+  return kind == FilterKind::Bisect || kind == FilterKind::Graft || kind == FilterKind::Join ||
+    kind == FilterKind::SideBranch;
 }
 
 std::string FilterName(FilterKind kind)
@@ -575,6 +588,7 @@ std::string FilterName(FilterKind kind)
     case FilterKind::Bisect: return "vtkBisectBifurcation";
     case FilterKind::Graft: return "vtkVirtualBifurcatedStentGraft";
     case FilterKind::Join: return "vtkJoinBranch";
+    case FilterKind::SideBranch: return "vtkVirtualSideBranchStent";
   }
   return "?";
 }
@@ -588,6 +602,7 @@ vtkSmartPointer<vtkPolyData> InputOf(const Model& model, FilterKind kind, Corrup
     case FilterKind::Bridge: return Corrupt(model.RemovedSegment, model.Proximal, corruption);
     case FilterKind::Bisect: return Corrupt(model.BifurcationCuts, model.GraftProximal, corruption);
     case FilterKind::Graft: return Corrupt(model.Surface, model.GraftProximal, corruption);
+    case FilterKind::SideBranch: return Corrupt(model.Surface, model.SideBranchPoints[2], corruption);
     case FilterKind::Join:
       // Where the branch leaves through the wall.
       return Corrupt(model.Surface,
@@ -671,6 +686,16 @@ FilterRun RunFilter(const Model& model, FilterKind kind, Corruption corruption, 
       join->SetBranchData(vi::ToPolyData(vitest::MakeBranchTube(scale * model.Branch.Start, model.Branch.Axis,
         scale * model.BranchRadius, scale * 3.0 * model.Branch.VesselRadius)));
       return Run(join, what);
+    }
+    case FilterKind::SideBranch:
+    {
+      vtkNew<vtkVirtualSideBranchStent> stent;
+      stent->SetInputData(input);
+      stent->SetCenterlineData(centerlines);
+      stent->SetProximalPoint((scale * model.SideBranchPoints[0]).eval().data());
+      stent->SetDistalPoint((scale * model.SideBranchPoints[1]).eval().data());
+      stent->SetSideBranchPoint((scale * model.SideBranchPoints[2]).eval().data());
+      return Run(stent, what);
     }
   }
   return {};
