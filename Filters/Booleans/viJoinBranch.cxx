@@ -267,12 +267,12 @@ void GrowPatch(std::vector<char>& inPatch, std::vector<vtkIdType>& patch, const 
   }
 }
 
-// Whether an edge of a patch triangle lies on the main surface's boundary
-// (one triangle only): an opening, or a seam of unmerged duplicate points,
-// where the branch meets the wall.
-bool PatchTouchesBoundary(const std::vector<vtkIdType>& patch, const std::vector<Triangle>& triangles,
-  const VertexStars& stars)
+// Whether the patch has free edges (of one main triangle: a hole, or a seam
+// of unmerged duplicate points, where the branch meets the wall) and no
+// edge of more than two (a fin, which the union reports as such).
+bool PatchIsOpen(const std::vector<vtkIdType>& patch, const std::vector<Triangle>& triangles, const VertexStars& stars)
 {
+  bool free = false;
   for (vtkIdType t : patch)
   {
     const Triangle& tri = triangles[t];
@@ -285,13 +285,14 @@ bool PatchTouchesBoundary(const std::vector<vtkIdType>& patch, const std::vector
         const Triangle& other = triangles[stars.Triangles[s]];
         sharing += other[0] == b || other[1] == b || other[2] == b;
       }
-      if (sharing < 2)
+      if (sharing > 2)
       {
-        return true;
+        return false;
       }
+      free = free || sharing < 2;
     }
   }
-  return false;
+  return free;
 }
 
 LocalMesh MakeLocalMesh(const std::vector<Point3>& points, const std::vector<Triangle>& triangles,
@@ -485,9 +486,9 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
     // Where the wall is open at the junction, the union's own sentence
     // (an intersection, an enclosed part) names a consequence, not the
     // cause.
-    joined.Error = PatchTouchesBoundary(patch, mainTris, mainStars)
-      ? "The main surface has free edges where the branch meets it (a hole, a loose fin, or duplicate points never "
-        "merged); repair it there (fill the hole, merge the points with vtkCleanPolyData) or move the branch away."
+    joined.Error = PatchIsOpen(patch, mainTris, mainStars)
+      ? "The main surface is open where the branch meets it (a hole, or duplicate points never merged); fill the "
+        "hole or merge the points (vtkCleanPolyData) first, or move the branch away from the opening."
       : united.Error;
     return joined;
   }
