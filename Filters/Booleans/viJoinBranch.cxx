@@ -556,6 +556,10 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
     joined.Region.push_back(united.New[t] ? RegionValue(Region::Junction) : RegionValue(Region::Untouched));
     joined.JunctionTriangles += united.New[t] ? 1 : 0;
   }
+  if (joined.MainWasFlipped)
+  {
+    Flip(joined.Triangles); // the union faces as the main surface did
+  }
   ReportProgress(progress, 1.0);
   return joined;
 }

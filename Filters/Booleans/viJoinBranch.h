@@ -62,7 +62,8 @@ struct JoinedSurface : TriangleSurface
 // meet only degenerately (a vertex on the other surface, coplanar
 // triangles, tangent contact) the branch's vertices near the main surface
 // (not those of its openings) are moved by a pseudo-random thousandth of
-// its edge, more at each of three tries, and the union tried again. Every
+// its edge, more at each of three tries, and the union tried again. The
+// union faces as the main surface does (inward if it faces inward). Every
 // main vertex outside the patch keeps its coordinates bit for bit, and so
 // does every vertex of either input's openings.
 VIRTUALINTERVENTIONFILTERS_EXPORT JoinedSurface JoinBranch(const TriangleSurface& main, const TriangleSurface& branch,

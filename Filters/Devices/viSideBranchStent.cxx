@@ -516,10 +516,6 @@ SideBranchStentResult PlaceSideBranchStent(const TriangleSurface& surface,
     {
       v = ours(v);
     }
-    if (joined.MainWasFlipped)
-    {
-      std::swap(tri[1], tri[2]); // back to the input's orientation
-    }
     result.Triangles.push_back(tri);
     const vtkIdType from = joined.SourceTriangle[t];
     const bool isJunction = joined.Region[t] == RegionValue(Region::Junction);

@@ -22,6 +22,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -228,6 +229,56 @@ TEST(JoinBranchFilter, RefusesANonManifoldMainSurfaceWhereTheBranchMeetsIt)
   EXPECT_EQ(run.Errors.size(), 1u);
   EXPECT_NE(run.Errors[0].find("2-manifold"), std::string::npos) << run.Errors[0];
   EXPECT_EQ(run.Output->GetNumberOfCells(), 0);
+}
+
+// A surface whose triangles face inward (as some writers leave them) is
+// joined facing outward, and the union is turned back: every main cell
+// outside the patch runs as it did in the input.
+TEST(JoinBranchFilter, KeepsAnInwardFacingMainSurfaceFacingInward)
+{
+  const JoinCase c = PhantomCase(0, true, 60.0);
+  vtkNew<vtkPolyData> main;
+  main->DeepCopy(c.Main);
+  vtkNew<vtkCellArray> reversed;
+  for (vtkIdType t = 0; t < main->GetNumberOfCells(); ++t)
+  {
+    const auto ids = vitest::CellPoints(main, t);
+    const vtkIdType turned[3] = { ids[0], ids[2], ids[1] };
+    reversed->InsertNextCell(3, turned);
+  }
+  main->SetPolys(reversed);
+  vtkSmartPointer<vtkPolyData> branch = BranchPolyData(c);
+  const FilterRun run = RunFilter(main, branch);
+  ASSERT_TRUE(run.Errors.empty()) << run.Errors[0];
+  vitest::ExpectOneCleanManifold(run.Output);
+  vtkDataArray* cellIds = run.Output->GetCellData()->GetArray(vi::OriginalCellIdsArray);
+  vtkDataArray* pointIds = run.Output->GetPointData()->GetArray(vi::OriginalPointIdsArray);
+  vtkDataArray* region = run.Output->GetCellData()->GetArray(vi::InterventionRegionArray);
+  ASSERT_TRUE(cellIds && pointIds && region);
+  vtkIdType same = 0, turnedOver = 0;
+  for (vtkIdType t = 0; t < run.Output->GetNumberOfCells(); ++t)
+  {
+    const vtkIdType original = static_cast<vtkIdType>(cellIds->GetTuple1(t));
+    if (original < 0 || original >= main->GetNumberOfCells() || region->GetTuple1(t) != 0)
+    {
+      continue;
+    }
+    const auto ids = vitest::CellPoints(run.Output, t);
+    const auto input = vitest::CellPoints(main, original);
+    std::array<vtkIdType, 3> mapped;
+    for (int k = 0; k < 3; ++k)
+    {
+      mapped[k] = static_cast<vtkIdType>(pointIds->GetTuple1(ids[k]));
+    }
+    bool rotation = false;
+    for (int r = 0; r < 3; ++r)
+    {
+      rotation = rotation || (mapped[0] == input[r] && mapped[1] == input[(r + 1) % 3] && mapped[2] == input[(r + 2) % 3]);
+    }
+    ++(rotation ? same : turnedOver);
+  }
+  EXPECT_GT(same, main->GetNumberOfCells() / 2);
+  EXPECT_EQ(turnedOver, 0);
 }
 
 TEST(JoinBranchFilter, NamesItsMethods)
