@@ -157,6 +157,20 @@ def run():
     check(regions is not None and regions.GetRange()[1] == 2, "VirtualBifurcatedStentGraft: no device cells")
     screenshot(graft, "bifurcated_abdominal", "InterventionRegion")
 
+    # VirtualSideBranchStent on the coronary stenosis phantom: the three
+    # handles at its landmarks.
+    stenosis = VesselPhantomSource(Model="CoronaryStenosis")
+    stenosis_surface = apply(stenosis)
+    side_stent = VirtualSideBranchStent(Input=stenosis)
+    for name in ("ProximalPoint", "DistalPoint", "SideBranchPoint"):
+        check(distance(getattr(side_stent, name), landmark(stenosis_surface, name)) < 1e-9,
+              "VirtualSideBranchStent: %s %s is not the phantom's landmark" % (name, list(getattr(side_stent, name))))
+    data = apply(side_stent)
+    check_surface("VirtualSideBranchStent on CoronaryStenosis", side_stent, 3)
+    regions = data.GetCellData().GetArray("InterventionRegion")
+    check(regions is not None and regions.GetRange()[1] == 4, "VirtualSideBranchStent: no junction cells")
+    screenshot(side_stent, "sidebranch_coronary", "InterventionRegion")
+
     # SplitByPlane on the coarctation: the plane at the lesion, across the
     # vessel (the normal along the centerline).
     coarctation = VesselPhantomSource(Model="Coarctation")

@@ -20,6 +20,7 @@ BisectBifurcation = globals()["BisectBifurcation"]
 VirtualStent = globals()["VirtualStent"]
 VirtualBifurcatedStentGraft = globals()["VirtualBifurcatedStentGraft"]
 JoinBranch = globals()["JoinBranch"]
+VirtualSideBranchStent = globals()["VirtualSideBranchStent"]
 
 
 def field_value(data, name):
@@ -206,4 +207,30 @@ away = Cylinder(Center=[px, py + 40.0, pz], Height=8.0, Radius=1.5, Resolution=2
 missed = JoinBranch(Input=tube, Branch=Clean(Input=Triangulate(Input=away)))
 check(servermanager.Fetch(missed).GetNumberOfCells() == 0, "a branch that misses should give nothing")
 print("join ok:", joined.GetNumberOfCells(), "triangles,", junction_cells, "at the junction")
+
+# A side-branch stent in the CoronaryStenosis phantom at its landmarks: one
+# clean manifold with the phantom's three openings, device and junction
+# cells; with SideBranchPoint on the main vessel (its lesion), refused with
+# an empty output.
+phantom = VesselPhantomSource(Model="CoronaryStenosis")
+phantom.UpdatePipeline()
+field = servermanager.Fetch(phantom).GetFieldData()
+proximal, distal, side, lesion = (list(field.GetArray(name).GetTuple3(0))
+                                  for name in ("ProximalPoint", "DistalPoint", "SideBranchPoint", "LesionPoint"))
+side_stent = VirtualSideBranchStent(Input=phantom, Centerline=OutputPort(phantom, 1), ProximalPoint=proximal,
+                                    DistalPoint=distal, SideBranchPoint=side)
+check(side_stent.BooleanMethod == "Corefinement", "BooleanMethod should default to Corefinement")
+data = servermanager.Fetch(side_stent)
+check(data.GetNumberOfCells() > 1000, "the side-branch stent should not be empty")
+device_cells = cells_in_region(data, "the side-branch stent", 2)
+junction_cells = cells_in_region(data, "the side-branch stent", 4)
+check(device_cells > 100, "the side-branch stent should have device cells (InterventionRegion 2), has %d" % device_cells)
+check(junction_cells > 10, "the side-branch stent should have junction cells (InterventionRegion 4), has %d"
+      % junction_cells)
+check_clean(side_stent, "the side-branch stent", 3)
+on_main = VirtualSideBranchStent(Input=phantom, Centerline=OutputPort(phantom, 1), ProximalPoint=proximal,
+                                 DistalPoint=distal, SideBranchPoint=lesion)
+check(servermanager.Fetch(on_main).GetNumberOfCells() == 0, "a SideBranchPoint on the main vessel should give nothing")
+print("side-branch stent ok:", data.GetNumberOfCells(), "triangles,", device_cells, "of the devices,", junction_cells,
+      "at the junction")
 print("1 passed, 0 failed")
