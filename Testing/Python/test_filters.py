@@ -32,12 +32,12 @@ def field(data, name):
 def test_import_names_every_public_class():
     for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane",
                  "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent",
-                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkInterventionArrays",
-                 "vtkVesselEditAlgorithm"):
+                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkVirtualSideBranchStent",
+                 "vtkInterventionArrays", "vtkVesselEditAlgorithm"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
     for name in ("vtkSplitByPlane", "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent",
-                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch"):
+                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkVirtualSideBranchStent"):
         assert isinstance(getattr(vi, name)(), vi.vtkVesselEditAlgorithm), name
 
 
@@ -414,6 +414,57 @@ def test_join_branch_unites_a_closed_cylinder_with_the_capped_phantom(messages):
     join.Update()
     assert len(messages.errors) == 1
     assert join.GetOutput().GetNumberOfPoints() == 0
+
+
+def side_branch_stent_of(phantom):
+    stent = vi.vtkVirtualSideBranchStent()
+    stent.SetInputConnection(phantom.GetOutputPort(0))
+    stent.SetCenterlineConnection(phantom.GetOutputPort(1))
+    return stent
+
+
+@pytest.mark.parametrize("capped", [False, True])
+def test_side_branch_stent_at_the_phantoms_landmarks(messages, capped):
+    phantom = phantom_of("CoronaryStenosis")
+    phantom.SetCapped(capped)
+    stent = messages.watch(side_branch_stent_of(phantom))
+    # No points set: the landmarks, reported as the defaults.
+    stent.Update()
+    assert messages.errors == []
+    surface = phantom.GetOutput(0)
+    for name in ("ProximalPoint", "DistalPoint", "SideBranchPoint"):
+        assert getattr(stent, "GetDefault" + name)() == pytest.approx(landmark(surface, name)), name
+    assert stent.GetBooleanMethodAsString() == "Corefinement"
+    result = stent.GetOutput()
+    integrity = vi.vtkSurfaceIntegrity()
+    integrity.SetInputData(result)
+    integrity.Update()
+    # Open, the main vessel's inlet and outlet and the side branch's outlet
+    # stay; capped, the surface stays closed.
+    assert integrity.GetNumberOfBoundaryLoops() == (0 if capped else 3)
+    assert integrity.GetNumberOfNonManifoldEdges() == 0
+    assert integrity.GetNumberOfSelfIntersections() == 0
+    assert integrity.GetNumberOfConnectedComponents() == 1
+    assert region_values(result) == {ARRAYS.UNTOUCHED, ARRAYS.TRANSITION, ARRAYS.DEVICE, ARRAYS.JUNCTION}
+    regions = result.GetCellData().GetArray(ARRAYS.InterventionRegionArrayName())
+    junction = sum(1 for i in range(regions.GetNumberOfTuples()) if regions.GetValue(i) == ARRAYS.JUNCTION)
+    assert junction == stent.GetNumberOfJunctionTriangles() > 0
+
+
+def test_side_branch_stent_refuses_a_side_branch_point_on_the_main_vessel(messages):
+    phantom = phantom_of("CoronaryStenosis")
+    phantom.Update()
+    surface = phantom.GetOutput(0)
+    stent = messages.watch(side_branch_stent_of(phantom))
+    stent.SetProximalPoint(landmark(surface, "ProximalPoint"))
+    stent.SetDistalPoint(landmark(surface, "DistalPoint"))
+    stent.SetSideBranchPoint(landmark(surface, "LesionPoint"))
+    stent.Update()
+    assert len(messages.errors) == 1
+    assert "main vessel" in messages.errors[0]
+    assert "SideBranchPoint" in messages.errors[0]
+    assert stent.GetOutput().GetNumberOfPoints() == 0
+    assert stent.GetOutput().GetNumberOfCells() == 0
 
 
 def test_morph_bridge_and_bisection_reject_surfaces_without_cut_contours(messages):
