@@ -12,3 +12,7 @@ vi_target_warnings(StentGraft)
 add_executable(BifurcatedStentGraft Cxx/BifurcatedStentGraft.cxx)
 target_link_libraries(BifurcatedStentGraft PRIVATE VirtualIntervention::Filters VTK::IOXML)
 vi_target_warnings(BifurcatedStentGraft)
+
+add_executable(SideBranchStent Cxx/SideBranchStent.cxx)
+target_link_libraries(SideBranchStent PRIVATE VirtualIntervention::Filters VTK::IOXML)
+vi_target_warnings(SideBranchStent)
