@@ -3,8 +3,9 @@ surface coloured by InterventionRegion, a caption in a corner and a window
 saved as PNG, written once for all of them."""
 import vtk
 
-# Wall, transition, device: the InterventionRegion values 0, 1, 2.
-REGION_COLOURS = ((0.85, 0.35, 0.3), (0.95, 0.65, 0.2), (0.6, 0.6, 0.65))
+# Wall, transition, device, graft, junction: the InterventionRegion values
+# 0 to 4 (a value maps to its own entry however many of them a surface has).
+REGION_COLOURS = ((0.85, 0.35, 0.3), (0.95, 0.65, 0.2), (0.6, 0.6, 0.65), (0.45, 0.7, 0.45), (0.25, 0.45, 0.85))
 
 
 def add_tube(renderer, line, radius, color, sides=10):
