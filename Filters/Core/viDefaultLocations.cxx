@@ -86,6 +86,22 @@ std::vector<double> BranchAbscissas(const std::vector<CenterlinePath>& paths, st
   return breaks;
 }
 
+std::optional<double> PartingAbscissa(
+  const CenterlinePath& path, const CenterlinePath& other, double clearanceFactor)
+{
+  const std::vector<double> arc = ArcLengths(path.Points);
+  const double otherLength = ArcLengths(other.Points).back();
+  for (std::size_t k = 0; k < path.Points.size(); ++k)
+  {
+    const PolylineLocation location = ClosestPointOnPolyline(other.Points, path.Points[k]);
+    if (location.Distance > clearanceFactor * Tolerance(other, location, otherLength))
+    {
+      return arc[k];
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Point3> ReadLandmark(vtkDataObject* data, const char* name)
 {
   vtkFieldData* field = data ? data->GetFieldData() : nullptr;
@@ -183,23 +199,6 @@ std::optional<std::pair<Point3, Point3>> DefaultDeviceEnds(
 
 namespace
 {
-// The first abscissa along `path` whose point lies farther from `other`
-// than `factor` times other's radius there; unset when none does.
-std::optional<double> FirstAwayFrom(const CenterlinePath& path, const CenterlinePath& other, double factor)
-{
-  const std::vector<double> arc = ArcLengths(path.Points);
-  const double otherLength = ArcLengths(other.Points).back();
-  for (std::size_t k = 0; k < path.Points.size(); ++k)
-  {
-    const PolylineLocation location = ClosestPointOnPolyline(other.Points, path.Points[k]);
-    if (location.Distance > factor * Tolerance(other, location, otherLength))
-    {
-      return arc[k];
-    }
-  }
-  return std::nullopt;
-}
-
 double RadiusAt(const CenterlinePath& path, const std::vector<double>& arc, double abscissa)
 {
   return Tolerance(path, LocateAbscissa(path.Points, arc, abscissa), arc.back());
@@ -228,9 +227,9 @@ std::optional<std::array<Point3, 3>> DefaultBifurcationPoints(
       {
         continue;
       }
-      const std::optional<double> parting = FirstAwayFrom(paths[a], paths[b], 1.0);
-      const std::optional<double> intoA = FirstAwayFrom(paths[a], paths[b], ChildClearance);
-      const std::optional<double> intoB = FirstAwayFrom(paths[b], paths[a], ChildClearance);
+      const std::optional<double> parting = PartingAbscissa(paths[a], paths[b], 1.0);
+      const std::optional<double> intoA = PartingAbscissa(paths[a], paths[b], ChildClearance);
+      const std::optional<double> intoB = PartingAbscissa(paths[b], paths[a], ChildClearance);
       if (!parting || !intoA || !intoB)
       {
         continue;

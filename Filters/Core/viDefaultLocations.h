@@ -46,6 +46,14 @@ struct PathStretch
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<double> BranchAbscissas(
   const std::vector<CenterlinePath>& paths, std::size_t path);
 
+// Where `path` parts from `other`: the abscissa along `path` of its first
+// point farther from `other` than `clearanceFactor` times other's radius
+// there (a hundredth of other's length where it has no radii). Factor 1 is
+// where the vessels part; larger factors, where `path` stands clear of the
+// other vessel. Unset when no point does.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<double> PartingAbscissa(
+  const CenterlinePath& path, const CenterlinePath& other, double clearanceFactor);
+
 // The longest stretch of the longest path (by arc length) between its ends
 // and the places where other paths part from it (BranchAbscissas). Unset
 // without a path of two or more points.

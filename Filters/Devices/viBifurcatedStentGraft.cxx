@@ -14,7 +14,6 @@ namespace vi
 namespace
 {
 
-
 BifurcatedStentGraftResult Failure(const std::string& error)
 {
   BifurcatedStentGraftResult result;
@@ -22,22 +21,11 @@ BifurcatedStentGraftResult Failure(const std::string& error)
   return result;
 }
 
-// The abscissa along `along` where it leaves `other` by more than its
-// radius there (a hundredth of its length without radii): where the two
-// paths part. The path's length when they never do.
+// Where `along` parts from `other` (PartingAbscissa, as the defaults place
+// the points); its length when they never do.
 double PartingAbscissa(const CenterlinePath& along, const CenterlinePath& other)
 {
-  const std::vector<double> arc = ArcLengths(along.Points);
-  for (std::size_t k = 0; k < along.Points.size(); ++k)
-  {
-    const double reach = along.Radii.size() == along.Points.size() && along.Radii[k] > 0.0 ? along.Radii[k]
-                                                                                            : 0.01 * arc.back();
-    if (ClosestPointOnPolyline(other.Points, along.Points[k]).Distance > reach)
-    {
-      return arc[k];
-    }
-  }
-  return arc.back();
+  return vi::PartingAbscissa(along, other, 1.0).value_or(ArcLengths(along.Points).back());
 }
 
 // A point projected onto a path, and whether it lies within two vessel
@@ -114,13 +102,21 @@ ChildPaths ChoosePaths(const std::vector<CenterlinePath>& paths, const Bifurcate
   return best;
 }
 
-// The breaks along `path` (BranchAbscissas) strictly between two
-// abscissas, other than the parting at `parting` (within `tolerance`).
-bool OtherBranchBetween(const std::vector<double>& breaks, double from, double to, double parting, double tolerance)
+// Whether a break along a path (BranchAbscissas) lies strictly between two
+// abscissas other than where the two children part (`own`: the breaks the
+// pair alone makes on that path, within `tolerance`, since a third path may
+// share the other child's first stretch and leave with it). The parting
+// itself, measured along the path, would not do: BranchAbscissas places a
+// branch where the branch's last near point projects, up to about a radius
+// before it.
+bool OtherBranchBetween(
+  const std::vector<double>& breaks, double from, double to, const std::vector<double>& own, double tolerance)
 {
   for (double s : breaks)
   {
-    if (s > from && s < to && std::abs(s - parting) > tolerance)
+    const bool parting =
+      std::any_of(own.begin(), own.end(), [&](double t) { return std::abs(s - t) <= tolerance; });
+    if (s > from && s < to && !parting)
     {
       return true;
     }
@@ -263,10 +259,13 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
   }
   const std::vector<double> breaksA = BranchAbscissas(centerlines, static_cast<std::size_t>(chosen.A));
   const std::vector<double> breaksB = BranchAbscissas(centerlines, static_cast<std::size_t>(chosen.B));
-  if (OtherBranchBetween(breaksA, proximal.Location.Abscissa, distal1.Location.Abscissa, chosen.PartingA,
-        proximal.Radius) ||
-    OtherBranchBetween(breaksB, proximal.Location.Abscissa, distal2.Location.Abscissa, chosen.PartingB,
-      proximal.Radius))
+  const std::vector<CenterlinePath> pair{ pathA, pathB };
+  const double partingRadius =
+    InterpolateAt(pathA.Radii, LocateAbscissa(pathA.Points, ArcLengths(pathA.Points), chosen.PartingA));
+  if (OtherBranchBetween(breaksA, proximal.Location.Abscissa, distal1.Location.Abscissa, BranchAbscissas(pair, 0),
+        partingRadius) ||
+    OtherBranchBetween(breaksB, proximal.Location.Abscissa, distal2.Location.Abscissa, BranchAbscissas(pair, 1),
+      partingRadius))
   {
     return Failure("Another branch leaves between ProximalPoint and the distal points; the graft would close it: "
                    "move ProximalPoint below it, or DistalPoint1 and DistalPoint2 above it.");
@@ -455,6 +454,19 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
   if (CountIntersectionsAmong(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) >
     0)
   {
+    // The device on its own: its limbs fold where they turn sharply into
+    // children that part wide (at some placements on the CoronaryStenosis
+    // phantom's 60-degree side branch, though under bisection's limit).
+    if (CountIntersectionsAmong(result, [&](std::size_t t) { return t >= partEnd[2]; }) > 0)
+    {
+      std::ostringstream message;
+      message << "The device folds onto itself where its limbs turn into children that run "
+              << limbAngle * 180.0 / Pi
+              << " degrees apart; move DistalPoint1 and DistalPoint2 farther down the children, or treat this "
+                 "bifurcation as the side-branch case of section 7 (vtkVirtualSideBranchStent, joining the branch "
+                 "with vtkJoinBranch).";
+      return Failure(message.str());
+    }
     return Failure("The device cuts through a transition (the vessels bend or narrow too sharply next to the cuts); "
                    "move ProximalPoint, DistalPoint1 and DistalPoint2 farther from the bifurcation, onto straighter "
                    "stretches.");

@@ -519,3 +519,28 @@ TEST(VirtualBifurcatedStentGraft, RealAbdominalAortaAboveAndBelowTheIliacBifurca
   c.Centerlines = nullptr;
   ExpectEveryPromiseKept(c);
 }
+
+TEST(VirtualBifurcatedStentGraft, DefaultsOnTheCoronaryStenosisNameTheSideBranchCase)
+{
+  // Two centerline paths, the main vessel and a side branch leaving it at
+  // 60 degrees (63-65 between the paths at the default distal points, under
+  // bisection's 75): no other branch lies between the default points, and
+  // the limb that turns into the side branch folds, so the graft refuses,
+  // naming the filter for a side branch. (Before the parting was measured
+  // one way for the defaults and the graft, this refused with "Another
+  // branch leaves between ProximalPoint and the distal points".)
+  for (int triangulation = 0; triangulation < vitest::NumberOfPhantomTriangulations; ++triangulation)
+  {
+    for (bool capped : { false, true })
+    {
+      vitest::PhantomMesh mesh;
+      mesh.Triangulation = triangulation;
+      mesh.Capped = capped;
+      GraftCase c;
+      c.Name = "CoronaryStenosis" + vitest::TriangulationName(triangulation) + (capped ? "Capped" : "Open");
+      c.Surface = vitest::MakePhantom(vtkVesselPhantomSource::CORONARY_STENOSIS, 1.0, 0, 1.0, mesh).Surface;
+      c.Capped = capped;
+      ExpectRefused(c, "side-branch case of section 7 (vtkVirtualSideBranchStent");
+    }
+  }
+}
