@@ -98,6 +98,60 @@ private:
   std::size_t Hint = 0;
 };
 
+// The wall's mean edge beside each contour: over the triangles within two
+// radii of its centre that touch no contour (those that do are cut, and a
+// plane's section leaves some of them a hair thin).
+std::array<double, 3> WallEdgesBeside(const std::vector<Point3>& points, const std::vector<Triangle>& triangles,
+  const std::array<const std::vector<vtkIdType>*, 3>& contours, const std::array<const LoopCircle*, 3>& circles,
+  const std::array<double, 3>& fallback)
+{
+  std::vector<char> on(points.size(), 0);
+  for (const std::vector<vtkIdType>* contour : contours)
+  {
+    for (vtkIdType v : *contour)
+    {
+      on[v] = 1;
+    }
+  }
+  std::array<double, 3> sum{}, count{};
+  for (const Triangle& tri : triangles)
+  {
+    if (on[tri[0]] || on[tri[1]] || on[tri[2]])
+    {
+      continue;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      if ((points[tri[0]] - circles[c]->Center).squaredNorm() < 4.0 * circles[c]->Radius * circles[c]->Radius)
+      {
+        sum[c] += (points[tri[0]] - points[tri[1]]).norm() + (points[tri[1]] - points[tri[2]]).norm() +
+          (points[tri[2]] - points[tri[0]]).norm();
+        count[c] += 3.0;
+      }
+    }
+  }
+  std::array<double, 3> edges = fallback;
+  for (int c = 0; c < 3; ++c)
+  {
+    if (count[c] > 0.0)
+    {
+      edges[c] = sum[c] / count[c];
+    }
+  }
+  return edges;
+}
+
+// The device's edge at `distance` along its axis from an end whose own
+// edge is `near`: from there to `far` linearly over about two rings, or
+// over as many as keep the change to a sixth of the edge per ring (rings
+// lie one edge apart), so that the vertex count changes ring by ring and
+// the stitching between rings of different counts keeps its angles.
+double RampedEdge(double distance, double near, double far)
+{
+  const double ramp = std::max(near + far, 6.0 * std::abs(far - near));
+  return far + (near - far) * std::max(0.0, 1.0 - distance / ramp);
+}
+
 // A limb's axis past the septum: `path` (from Pi3 on) moved at its start
 // onto `start` and turned there square to the septum's plane (`normal`).
 // The move fades out over `shiftLength`, slowly, so that the limbs part no
@@ -154,6 +208,13 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     endEdge[i] = 2.0 * ends[i].Radius * std::sin(Pi / static_cast<double>(children[i].size()));
   }
   const double mainEdge = 2.0 * main.Radius * std::sin(Pi / static_cast<double>(parent.size()));
+  // Between its ends the device takes the wall's edge where that is
+  // coarser than the contours': a device as fine as a plane's section is
+  // about three times denser than the wall (and as slow to build).
+  const std::array<double, 3> wallEdge = WallEdgesBeside(points, surface.Triangles,
+    { &parent, &children[0], &children[1] }, { &main, &ends[0], &ends[1] }, { mainEdge, endEdge[0], endEdge[1] });
+  const double mainTarget = std::max(mainEdge, wallEdge[0]);
+  const std::array<double, 2> limbTarget{ std::max(endEdge[0], wallEdge[1]), std::max(endEdge[1], wallEdge[2]) };
 
   // Directions: the parent's normal towards the children, each child's
   // along its limb (away from the parent).
@@ -274,13 +335,39 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     const double r = circleRadius(i, t), c = chordAt(t);
     return std::sqrt(std::max(0.0, r * r - c * c));
   };
+  // The body's edge: the contours' at the parent and, a ring either side,
+  // at the septum (so that the strips at Pi3, whose edges run longest and
+  // whose angles are narrowest, keep the proportions they were made for),
+  // the wall's between them.
+  const double septumTarget = mainTarget + (0.5 * (limbTarget[0] + limbTarget[1]) - mainTarget) * t3;
+  auto bodyEdgeAt = [&](double s) {
+    const double far = mainTarget + (septumTarget - mainTarget) * s / bodyLength;
+    return std::min(
+      RampedEdge(s, mainEdge, far), RampedEdge(std::max(0.0, bodyLength - s - septumEdge), septumEdge, far));
+  };
   const std::vector<double> bodyStations = RingStations(
     body.Points, body.Arc,
     [&](double s) {
       const double t = s / bodyLength;
       return std::max(offsetAt(0, t) + circleRadius(0, t), offsetAt(1, t) + circleRadius(1, t));
     },
-    [&](double s) { return mainEdge + (septumEdge - mainEdge) * s / bodyLength; }, mainRadius);
+    bodyEdgeAt, mainRadius);
+
+  // Room for the device at its finest edge (an overestimate costs address
+  // space only): the vectors then grow without copying what they hold.
+  {
+    const double bodyWidth = std::max(mainRadius, limbRadius[0] + limbRadius[1]);
+    double area = 2.0 * Pi * bodyWidth * bodyLength;
+    for (int i = 0; i < 2; ++i)
+    {
+      area += 2.0 * Pi * limbRadius[i] * (full[i].Length() - septumAbscissa);
+    }
+    const std::size_t estimate = static_cast<std::size_t>(area / (edge * edge));
+    points.reserve(points.size() + estimate);
+    surface.Inserted.reserve(surface.Inserted.size() + estimate);
+    result.NewPoints.reserve(estimate);
+    result.Triangles.reserve(2 * estimate);
+  }
 
   // The new points interpolate the nearest parent vertex and the nearest
   // vertex of each child they lead to, by how far along they are.
@@ -290,6 +377,8 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
   auto addPoint = [&](const Point3& p, double progress, int limb) {
     const vtkIdType id = static_cast<vtkIdType>(points.size());
     InsertedPoint origin;
+    origin.From.reserve(3);
+    origin.Weights.reserve(3);
     origin.From.push_back(nearestOnParent(p));
     origin.Weights.push_back(1.0 - progress);
     for (int i = 0; i < 2; ++i)
@@ -301,7 +390,7 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
       }
     }
     points.push_back(p);
-    surface.Inserted.push_back(origin);
+    surface.Inserted.push_back(std::move(origin));
     result.NewPoints.push_back(id);
     return id;
   };
@@ -357,7 +446,7 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     const BodyFrame frame = frameAt(s);
     const double progress = s / totalLength;
     const double c = chordAt(t);
-    const double ringEdge = mainEdge + (septumEdge - mainEdge) * t;
+    const double ringEdge = bodyEdgeAt(s);
     const vtkIdType a = addPoint(frame.Center + c * frame.V, progress, -1);
     const vtkIdType b = addPoint(frame.Center - c * frame.V, progress, -1);
     result.BodyAxis.push_back(frame.Center);
@@ -464,9 +553,13 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     const Path limb = MakePath(LeaveSeptum(rest, septum.Center + side * clear * septum.U, septum.Tangent,
       restLength / 1.1, std::min(4.0 * r, restLength / 2.2)));
     const double length = limb.Length();
-    const double n0 = 2.0 * Pi * r / septumEdge, n1 = static_cast<double>(children[i].size());
+    // The septum's edge for a ring past Pi3, the child contour's at its
+    // end, the wall's between.
     auto countAt = [&](double s) {
-      return std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(n0 + (n1 - n0) * s / length)));
+      const double far = septumTarget + (limbTarget[i] - septumTarget) * s / length;
+      const double edgeHere = std::min(
+        RampedEdge(std::max(0.0, s - septumEdge), septumEdge, far), RampedEdge(length - s, endEdge[i], far));
+      return std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(2.0 * Pi * r / edgeHere)));
     };
     const std::vector<double> stations = RingStations(
       limb.Points, limb.Arc, [&](double) { return r; },
