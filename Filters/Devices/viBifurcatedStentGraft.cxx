@@ -378,6 +378,12 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
   bisection.BisectionPosition = parameters.BisectionPosition;
   bisection.MainRadius = morphs[0].Radius;
   bisection.LimbRadii = { morphs[1].Radius, morphs[2].Radius };
+  // The three parts first: bisection measures the wall beside each contour
+  // on them (and spaces the contours without folding them).
+  for (const SplitSide* part : parts)
+  {
+    result.Triangles.insert(result.Triangles.end(), part->Triangles.begin(), part->Triangles.end());
+  }
   result.Device = BuildBisection(result, bisection);
   if (!result.Device.Error.empty())
   {
@@ -416,13 +422,12 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
     for (std::size_t t = 0; t < part.Triangles.size(); ++t)
     {
       const Triangle& tri = part.Triangles[t];
-      result.Triangles.push_back(tri);
       result.SourceTriangle.push_back(part.Source[t]);
       result.CellDataFrom.push_back(part.Source[t]);
       result.Region.push_back(moved[tri[0]] || moved[tri[1]] || moved[tri[2]] ? RegionValue(Region::Transition)
                                                                               : RegionValue(Region::Untouched));
     }
-    partEnd[c] = result.Triangles.size();
+    partEnd[c] = result.SourceTriangle.size();
   }
   // A device triangle takes the cell data of a wall triangle at the
   // parent's cut.
