@@ -209,8 +209,9 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
   }
   const double mainEdge = 2.0 * main.Radius * std::sin(Pi / static_cast<double>(parent.size()));
   // Between its ends the device takes the wall's edge where that is
-  // coarser than the contours': a device as fine as a plane's section is
-  // about three times denser than the wall (and as slow to build).
+  // coarser than the contours': a plane's section is finer than the wall
+  // it crosses (1.25 times on the segmented phantom, 2.5 on a lofted one),
+  // and the device often spans more wall than the parts it joins.
   const std::array<double, 3> wallEdge = WallEdgesBeside(points, surface.Triangles,
     { &parent, &children[0], &children[1] }, { &main, &ends[0], &ends[1] }, { mainEdge, endEdge[0], endEdge[1] });
   const double mainTarget = std::max(mainEdge, wallEdge[0]);
