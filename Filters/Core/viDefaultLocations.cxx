@@ -278,20 +278,9 @@ std::optional<CutPlace> DefaultCutPlace(
   return CutPlace{ middle.Point, middle.Tangent };
 }
 
-namespace
+std::optional<SideBranchExit> WhereSideBranchLeaves(const CenterlinePath& main, const CenterlinePath& side)
 {
-
-// The side branch `side` as it leaves the lumen of `main`: where along
-// each, and how wide each is there.
-struct SideBranchExit
-{
-  double OnSide = 0.0, OnMain = 0.0;
-  double MainRadius = 0.0;
-};
-
-std::optional<SideBranchExit> ExitOf(const CenterlinePath& main, const CenterlinePath& side)
-{
-  const std::optional<double> onSide = FirstAwayFrom(side, main, 1.0);
+  const std::optional<double> onSide = PartingAbscissa(side, main, 1.0);
   if (!onSide || *onSide <= 0.0)
   {
     return std::nullopt;
@@ -300,8 +289,6 @@ std::optional<SideBranchExit> ExitOf(const CenterlinePath& main, const Centerlin
   const PolylineLocation onMain = ClosestPointOnPolyline(main.Points, LocateAbscissa(side.Points, arcSide, *onSide).Point);
   return SideBranchExit{ *onSide, onMain.Abscissa, Tolerance(main, onMain, arcMain.back()) };
 }
-
-} // namespace
 
 std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
   std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths)
@@ -320,7 +307,7 @@ std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
       const PolylineLocation p = ClosestPointOnPolyline(paths[a].Points, *landmarks[0]);
       const PolylineLocation d = ClosestPointOnPolyline(paths[a].Points, *landmarks[1]);
       const PolylineLocation s = ClosestPointOnPolyline(paths[b].Points, *landmarks[2]);
-      const std::optional<SideBranchExit> exit = ExitOf(paths[a], paths[b]);
+      const std::optional<SideBranchExit> exit = WhereSideBranchLeaves(paths[a], paths[b]);
       if (exit && p.Distance <= 2.0 * Tolerance(paths[a], p, length) &&
         d.Distance <= 2.0 * Tolerance(paths[a], d, length) && s.Abscissa > exit->OnSide &&
         exit->OnMain > std::min(p.Abscissa, d.Abscissa) && exit->OnMain < std::max(p.Abscissa, d.Abscissa))
@@ -345,7 +332,7 @@ std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
       {
         continue;
       }
-      const std::optional<SideBranchExit> exit = ExitOf(paths[a], paths[b]);
+      const std::optional<SideBranchExit> exit = WhereSideBranchLeaves(paths[a], paths[b]);
       if (!exit)
       {
         continue;

@@ -104,6 +104,17 @@ struct CutPlace
 VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<CutPlace> DefaultCutPlace(
   std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths);
 
+// Where the path `side` leaves the lumen of `main` (PartingAbscissa with
+// factor 1): the abscissa along each, and main's radius there. Unset when
+// it never does, or does so at its very start.
+struct SideBranchExit
+{
+  double OnSide = 0.0, OnMain = 0.0;
+  double MainRadius = 0.0;
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<SideBranchExit> WhereSideBranchLeaves(
+  const CenterlinePath& main, const CenterlinePath& side);
+
 // The three points of a side-branch stent placed without points: the
 // landmarks ProximalPoint, DistalPoint and SideBranchPoint of `sources`
 // when there are all three and the side branch leaves the main path

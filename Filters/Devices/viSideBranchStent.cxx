@@ -22,40 +22,12 @@ SideBranchStentResult Failure(const std::string& error)
   return result;
 }
 
-// Where `branch` leaves the lumen of `main` (its points get farther from
-// main's axis than main's radius there): the abscissa along each. This is
-// where BranchAbscissas puts main's break for that branch.
-struct Parting
-{
-  bool Found = false;
-  double OnMain = 0.0, OnBranch = 0.0;
-};
-
-Parting WhereBranchLeaves(const CenterlinePath& main, const CenterlinePath& branch)
-{
-  const std::vector<double> arc = ArcLengths(branch.Points);
-  bool wasNear = false;
-  PolylineLocation previous;
-  for (std::size_t k = 0; k < branch.Points.size(); ++k)
-  {
-    const PolylineLocation location = ClosestPointOnPolyline(main.Points, branch.Points[k]);
-    const bool near = location.Distance <= InterpolateAt(main.Radii, location);
-    if (wasNear && !near)
-    {
-      return { true, previous.Abscissa, arc[k - 1] };
-    }
-    wasNear = near;
-    previous = location;
-  }
-  return {};
-}
-
 // The main vessel's path (through both main points) and the side branch's
 // (through SideBranchPoint, leaving the main one between them).
 struct ChosenPaths
 {
   int Main = -1, Side = -1;
-  Parting Leaves;
+  SideBranchExit Leaves;
 };
 
 ChosenPaths ChoosePaths(
@@ -92,13 +64,13 @@ ChosenPaths ChoosePaths(
         continue;
       }
       sideOffMain = true;
-      const Parting leaves = WhereBranchLeaves(paths[a], paths[b]);
+      const std::optional<SideBranchExit> leaves = WhereSideBranchLeaves(paths[a], paths[b]);
       const double distance = proximal.Location.Distance + distal.Location.Distance + side.Location.Distance;
-      if (leaves.Found && leaves.OnMain > from && leaves.OnMain < to && side.Location.Abscissa > leaves.OnBranch &&
+      if (leaves && leaves->OnMain > from && leaves->OnMain < to && side.Location.Abscissa > leaves->OnSide &&
         distance < bestDistance)
       {
         bestDistance = distance;
-        best = { static_cast<int>(a), static_cast<int>(b), leaves };
+        best = { static_cast<int>(a), static_cast<int>(b), *leaves };
       }
     }
   }
