@@ -413,22 +413,23 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
     result.Region.push_back(RegionValue(Region::Device));
   }
 
-  // Each transition on its own, then all of them with the device.
+  // Everything the edit made in one pass; only when that meets itself,
+  // each transition on its own and the device, to say where.
   const unsigned char transition = RegionValue(Region::Transition);
   const char* points3[3] = { "ProximalPoint", "DistalPoint1", "DistalPoint2" };
-  for (int c = 0; c < 3; ++c)
-  {
-    const std::size_t from = c == 0 ? 0 : partEnd[c - 1], to = partEnd[c];
-    if (CountIntersectionsAmong(
-          result, [&](std::size_t t) { return t >= from && t < to && result.Region[t] == transition; }) > 0)
-    {
-      return Failure(std::string("The transition at ") + points3[c] + " folds the wall onto itself; lengthen "
-        "TransitionLength, or move " + points3[c] + " onto a rounder, straighter stretch of the vessel.");
-    }
-  }
   if (CountIntersectionsAmong(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) >
     0)
   {
+    for (int c = 0; c < 3; ++c)
+    {
+      const std::size_t from = c == 0 ? 0 : partEnd[c - 1], to = partEnd[c];
+      if (CountIntersectionsAmong(
+            result, [&](std::size_t t) { return t >= from && t < to && result.Region[t] == transition; }) > 0)
+      {
+        return Failure(std::string("The transition at ") + points3[c] + " folds the wall onto itself; lengthen "
+          "TransitionLength, or move " + points3[c] + " onto a rounder, straighter stretch of the vessel.");
+      }
+    }
     // The device on its own: its limbs fold where they turn sharply into
     // children that part wide (at some placements on the CoronaryStenosis
     // phantom's 60-degree side branch, though under bisection's limit).

@@ -549,30 +549,31 @@ TubularStentResult PlaceTubularStent(
     result.CellDataFrom.push_back(wallAtCut);
     result.Region.push_back(RegionValue(Region::Device));
   }
-  // Each transition on its own, then both with the device between them.
   const std::size_t upstreamCount = upstream.Triangles.size(), partCount = upstreamCount + downstream.Triangles.size();
   const unsigned char transition = RegionValue(Region::Transition);
   auto roomWhenShortened = [&](double radius, double room) {
     return parameters.TransitionLength > 0.0 || DefaultTransitionLength(radius, room) >= 2.0 * radius ? 0.0 : room;
   };
-  if (CountIntersectionsAmong(result, [&](std::size_t t) { return t < upstreamCount && result.Region[t] == transition; }) > 0)
-  {
-    const SideMeasures side{ "upstream", "ProximalPoint", proximalContourRadius, proximalOutOfRound,
-      TurnBetween(path.Points, arc, proximal.Abscissa - upstreamMorph.TransitionLength, proximal.Abscissa),
-      roomWhenShortened(proximalContourRadius, roomUpstream) };
-    return Failure(FoldSentence(side, upstreamMorph));
-  }
-  if (CountIntersectionsAmong(result, [&](std::size_t t) {
-        return t >= upstreamCount && t < partCount && result.Region[t] == transition;
-      }) > 0)
-  {
-    const SideMeasures side{ "downstream", "DistalPoint", distalContourRadius, distalOutOfRound,
-      TurnBetween(path.Points, arc, distal.Abscissa, distal.Abscissa + downstreamMorph.TransitionLength),
-      roomWhenShortened(distalContourRadius, roomDownstream) };
-    return Failure(FoldSentence(side, downstreamMorph));
-  }
+  // Everything the edit made in one pass; only when that meets itself,
+  // each transition on its own, to say where.
   if (CountIntersectionsAmong(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) > 0)
   {
+    if (CountIntersectionsAmong(result, [&](std::size_t t) { return t < upstreamCount && result.Region[t] == transition; }) > 0)
+    {
+      const SideMeasures side{ "upstream", "ProximalPoint", proximalContourRadius, proximalOutOfRound,
+        TurnBetween(path.Points, arc, proximal.Abscissa - upstreamMorph.TransitionLength, proximal.Abscissa),
+        roomWhenShortened(proximalContourRadius, roomUpstream) };
+      return Failure(FoldSentence(side, upstreamMorph));
+    }
+    if (CountIntersectionsAmong(result, [&](std::size_t t) {
+          return t >= upstreamCount && t < partCount && result.Region[t] == transition;
+        }) > 0)
+    {
+      const SideMeasures side{ "downstream", "DistalPoint", distalContourRadius, distalOutOfRound,
+        TurnBetween(path.Points, arc, distal.Abscissa, distal.Abscissa + downstreamMorph.TransitionLength),
+        roomWhenShortened(distalContourRadius, roomDownstream) };
+      return Failure(FoldSentence(side, downstreamMorph));
+    }
     return Failure("The device cuts through a transition (the vessel bends or narrows too sharply between the "
                    "points for a straight-ended tube); move ProximalPoint and DistalPoint further apart, or onto a "
                    "straighter stretch of the vessel.");
