@@ -290,7 +290,7 @@ std::optional<SideBranchExit> WhereSideBranchLeaves(const CenterlinePath& main, 
   return SideBranchExit{ *onSide, onMain.Abscissa, Tolerance(main, onMain, arcMain.back()) };
 }
 
-std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
+std::vector<std::array<Point3, 3>> DefaultSideBranchPlacements(
   std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths)
 {
   const std::optional<Point3> landmarks[3] = { FindLandmark(sources, "ProximalPoint"),
@@ -312,12 +312,19 @@ std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
         d.Distance <= 2.0 * Tolerance(paths[a], d, length) && s.Abscissa > exit->OnSide &&
         exit->OnMain > std::min(p.Abscissa, d.Abscissa) && exit->OnMain < std::max(p.Abscissa, d.Abscissa))
       {
-        return std::array<Point3, 3>{ *landmarks[0], *landmarks[1], *landmarks[2] };
+        return { std::array<Point3, 3>{ *landmarks[0], *landmarks[1], *landmarks[2] } };
       }
     }
   }
-  std::optional<std::array<Point3, 3>> best;
-  double widest = 0.0;
+  // Every side branch at each margin, widest first within a margin, roomier
+  // margins first.
+  struct Candidate
+  {
+    int Margin = 0;
+    double SideRadius = 0.0;
+    std::array<Point3, 3> Points;
+  };
+  std::vector<Candidate> candidates;
   for (std::size_t a = 0; a < paths.size(); ++a)
   {
     if (paths[a].Points.size() < 2)
@@ -352,15 +359,6 @@ std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
           after = std::min(after, s);
         }
       }
-      // Each cut three radii from the ostium, or, where the next branch is
-      // nearer, 1.5 radii short of where that one leaves (room for a
-      // transition), and at least 1.5 radii from the side branch's own.
-      const double up = std::min(3.0 * radius, exit->OnMain - before - 1.5 * radius);
-      const double down = std::min(3.0 * radius, after - exit->OnMain - 1.5 * radius);
-      if (up < 1.5 * radius || down < 1.5 * radius)
-      {
-        continue;
-      }
       const std::vector<double> arcB = ArcLengths(paths[b].Points);
       std::optional<double> sideAt;
       double sideRadius = 0.0;
@@ -386,16 +384,43 @@ std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
       {
         continue;
       }
-      if (sideRadius > widest && sideRadius < radius)
+      if (!(sideRadius < radius))
       {
-        widest = sideRadius;
-        best = std::array<Point3, 3>{ LocateAbscissa(paths[a].Points, arcA, exit->OnMain - up).Point,
-          LocateAbscissa(paths[a].Points, arcA, exit->OnMain + down).Point,
-          LocateAbscissa(paths[b].Points, arcB, *sideAt).Point };
+        continue;
+      }
+      // Each cut three radii from the ostium, or, where the next branch is
+      // nearer, short of where that one leaves by a margin for the
+      // transition: 1.5 radii, else 1.2, else 0.9 (supra-aortic branches
+      // leave an arch about two radii apart); and at least 0.75 radii from
+      // the side branch's own ostium.
+      const double margins[3] = { 1.5, 1.2, 0.9 };
+      for (int m = 0; m < 3; ++m)
+      {
+        const double up = std::min(3.0 * radius, exit->OnMain - before - margins[m] * radius);
+        const double down = std::min(3.0 * radius, after - exit->OnMain - margins[m] * radius);
+        if (up < 0.75 * radius || down < 0.75 * radius || (m == 0 && std::min(up, down) < 1.5 * radius))
+        {
+          continue;
+        }
+        candidates.push_back({ m, sideRadius,
+          { LocateAbscissa(paths[a].Points, arcA, exit->OnMain - up).Point,
+            LocateAbscissa(paths[a].Points, arcA, exit->OnMain + down).Point,
+            LocateAbscissa(paths[b].Points, arcB, *sideAt).Point } });
+        if (up >= 3.0 * radius && down >= 3.0 * radius)
+        {
+          break; // the margin did not limit them
+        }
       }
     }
   }
-  return best;
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return x.Margin != y.Margin ? x.Margin < y.Margin : x.SideRadius > y.SideRadius;
+  });
+  std::vector<std::array<Point3, 3>> placements;
+  for (const Candidate& candidate : candidates)
+  {
+    placements.push_back(candidate.Points);
+  }
+  return placements;
 }
-
 } // namespace vi

@@ -115,17 +115,19 @@ struct SideBranchExit
 VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<SideBranchExit> WhereSideBranchLeaves(
   const CenterlinePath& main, const CenterlinePath& side);
 
-// The three points of a side-branch stent placed without points: the
-// landmarks ProximalPoint, DistalPoint and SideBranchPoint of `sources`
-// when there are all three and the side branch leaves the main path
-// between the first two; else on the centerline's widest side branch that
-// leaves one path with room around it: the main points three main radii
-// up and down the main path from where the side branch leaves its lumen
-// (less where the next branch is nearer: 1.5 radii short of where that one
-// leaves, and no less than 1.5 radii), SideBranchPoint where the side
-// branch's axis lies three of its radii outside the main vessel's wall.
-// Unset without landmarks or such a branch.
-VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<std::array<Point3, 3>> DefaultSideBranchPoints(
+// Where a side-branch stent placed without points may go, best first (the
+// filter takes the first that gives a stent): the landmarks ProximalPoint,
+// DistalPoint and SideBranchPoint of `sources` alone, when there are all
+// three and the side branch leaves the main path between the first two;
+// else each side branch narrower than the path it leaves: the main points
+// three main radii up and down the main path from where the side branch
+// leaves its lumen (less where the next branch is nearer: short of where
+// that one leaves by 1.5 radii, or in later placements 1.2 or 0.9), and
+// SideBranchPoint where the side branch's axis lies three of its radii
+// outside the main vessel's wall; roomier placements first, and the widest
+// side branch first among equals. Empty without landmarks or such a
+// branch.
+VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<std::array<Point3, 3>> DefaultSideBranchPlacements(
   std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths);
 
 } // namespace vi

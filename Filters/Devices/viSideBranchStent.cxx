@@ -507,29 +507,31 @@ SideBranchStentResult PlaceSideBranchStent(const TriangleSurface& surface,
   AppendPart(result, result.Region, branch, moved);
   progress(0.95);
 
-  // Each transition on its own, then everything the edit made.
+  // Everything the edit made, in one pass; only when that meets itself,
+  // each transition on its own, to say where.
   const unsigned char transition = RegionValue(Region::Transition);
-  for (int c = 0; c < 3; ++c)
-  {
-    std::vector<char> inPart(points.size(), 0);
-    for (const Triangle& tri : parts[c]->Triangles)
-    {
-      inPart[tri[0]] = inPart[tri[1]] = inPart[tri[2]] = 1;
-    }
-    // The parts share no vertex, so a transition triangle is in the part
-    // whose vertices it has.
-    if (CountIntersectionsAmong(result, [&](std::size_t t) {
-          const Triangle& tri = result.Triangles[t];
-          return result.Region[t] == transition && inPart[tri[0]] && inPart[tri[1]] && inPart[tri[2]];
-        }) > 0)
-    {
-      return Failure(std::string(where[c]) + "the transition folds the wall onto itself; lengthen TransitionLength, "
-                                             "or move the point onto a rounder, straighter stretch of the vessel.");
-    }
-  }
   if (CountIntersectionsAmong(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) >
     0)
   {
+    for (int c = 0; c < 3; ++c)
+    {
+      std::vector<char> inPart(points.size(), 0);
+      for (const Triangle& tri : parts[c]->Triangles)
+      {
+        inPart[tri[0]] = inPart[tri[1]] = inPart[tri[2]] = 1;
+      }
+      // The parts share no vertex, so a transition triangle is in the part
+      // whose vertices it has.
+      if (CountIntersectionsAmong(result, [&](std::size_t t) {
+            const Triangle& tri = result.Triangles[t];
+            return result.Region[t] == transition && inPart[tri[0]] && inPart[tri[1]] && inPart[tri[2]];
+          }) > 0)
+      {
+        return Failure(std::string(where[c]) + "the transition folds the wall onto itself; lengthen "
+                                               "TransitionLength, or move the point onto a rounder, straighter "
+                                               "stretch of the vessel.");
+      }
+    }
     return Failure("The stents cut through a transition or through each other (the vessels bend or narrow too "
                    "sharply next to the cuts); move ProximalPoint, DistalPoint and SideBranchPoint farther from the "
                    "side branch's ostium, onto straighter stretches.");
@@ -566,6 +568,46 @@ SideBranchStentResult PlaceSideBranchStent(const TriangleSurface& surface,
   result.Perturbations = joined.Perturbations;
   progress(1.0);
   return result;
+}
+
+SideBranchStentResult PlaceSideBranchStentAtFirstOf(const TriangleSurface& surface,
+  const std::vector<CenterlinePath>& centerlines, const std::vector<std::array<Point3, 3>>& placements,
+  SideBranchStentParameters parameters, std::size_t tries, std::size_t* used, const ProgressCallback& progress)
+{
+  std::string firstError;
+  const std::size_t count = std::min(tries, placements.size());
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    parameters.ProximalPoint = placements[k][0];
+    parameters.DistalPoint = placements[k][1];
+    parameters.SideBranchPoint = placements[k][2];
+    SideBranchStentResult result = PlaceSideBranchStent(surface, centerlines, parameters, progress);
+    if (result.Error.empty())
+    {
+      if (used)
+      {
+        *used = k;
+      }
+      return result;
+    }
+    if (k == 0)
+    {
+      firstError = result.Error;
+    }
+  }
+  if (count == 0)
+  {
+    return Failure("There is no placement to try; set ProximalPoint, DistalPoint and SideBranchPoint.");
+  }
+  if (!firstError.empty() && firstError.back() == '.')
+  {
+    firstError.pop_back();
+  }
+  std::ostringstream message;
+  message << "None of the " << count << " default placements gives a stent (the first: " << firstError
+          << "); set ProximalPoint and DistalPoint on the main vessel on either side of the side branch's ostium, "
+             "and SideBranchPoint in the side branch.";
+  return Failure(message.str());
 }
 
 } // namespace vi

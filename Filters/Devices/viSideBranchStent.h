@@ -66,6 +66,16 @@ VIRTUALINTERVENTIONFILTERS_EXPORT SideBranchStentResult PlaceSideBranchStent(con
   const std::vector<CenterlinePath>& centerlines, const SideBranchStentParameters& parameters,
   const ProgressCallback& progress = {});
 
+// The stent at the first of `placements` (each ProximalPoint, DistalPoint,
+// SideBranchPoint, as DefaultSideBranchPlacements gives them, in the order
+// to try; the points of `parameters` are not read) that gives one, trying
+// at most `tries`; `used` receives its index. When none does, the first
+// one's error, in a sentence that says so.
+VIRTUALINTERVENTIONFILTERS_EXPORT SideBranchStentResult PlaceSideBranchStentAtFirstOf(const TriangleSurface& surface,
+  const std::vector<CenterlinePath>& centerlines, const std::vector<std::array<Point3, 3>>& placements,
+  SideBranchStentParameters parameters, std::size_t tries = 6, std::size_t* used = nullptr,
+  const ProgressCallback& progress = {});
+
 } // namespace vi
 
 #endif

@@ -98,10 +98,19 @@ void vtkVirtualSideBranchStent::EditSurface(
   parameters.ProximalPoint = Read(this->ProximalPoint);
   parameters.DistalPoint = Read(this->DistalPoint);
   parameters.SideBranchPoint = Read(this->SideBranchPoint);
+  parameters.StentRadius = this->StentRadius;
+  parameters.SideBranchRadius = this->SideBranchRadius;
+  parameters.TransitionLength = this->TransitionLength;
+  parameters.Join.Method = this->BooleanMethod == NEF ? vi::BooleanMethod::Nef : vi::BooleanMethod::Corefinement;
+  parameters.Join.SmoothJunction = this->JunctionSmoothing;
+  this->UpdateProgress(0.2);
+  auto progress = [this](double value) { this->UpdateProgress(0.2 + 0.7 * value); };
+  vi::SideBranchStentResult stent;
   if (this->PointsUnset())
   {
-    const auto defaults = vi::DefaultSideBranchPoints({ triangles, centerline }, paths);
-    if (!defaults)
+    const std::vector<std::array<vi::Point3, 3>> placements =
+      vi::DefaultSideBranchPlacements({ triangles, centerline }, paths);
+    if (placements.empty())
     {
       vtkErrorMacro("ProximalPoint, DistalPoint and SideBranchPoint are unset (equal), and the input has neither "
                     "landmarks of those names nor a side branch with room around it on its centerline; set "
@@ -109,21 +118,16 @@ void vtkVirtualSideBranchStent::EditSurface(
                     "and SideBranchPoint in the side branch.");
       return;
     }
-    parameters.ProximalPoint = (*defaults)[0];
-    parameters.DistalPoint = (*defaults)[1];
-    parameters.SideBranchPoint = (*defaults)[2];
-    Store((*defaults)[0], this->DefaultProximalPoint);
-    Store((*defaults)[1], this->DefaultDistalPoint);
-    Store((*defaults)[2], this->DefaultSideBranchPoint);
+    std::size_t used = 0;
+    stent = vi::PlaceSideBranchStentAtFirstOf(surface, paths, placements, parameters, 6, &used, progress);
+    Store(placements[used][0], this->DefaultProximalPoint);
+    Store(placements[used][1], this->DefaultDistalPoint);
+    Store(placements[used][2], this->DefaultSideBranchPoint);
   }
-  this->UpdateProgress(0.2);
-  parameters.StentRadius = this->StentRadius;
-  parameters.SideBranchRadius = this->SideBranchRadius;
-  parameters.TransitionLength = this->TransitionLength;
-  parameters.Join.Method = this->BooleanMethod == NEF ? vi::BooleanMethod::Nef : vi::BooleanMethod::Corefinement;
-  parameters.Join.SmoothJunction = this->JunctionSmoothing;
-  const vi::SideBranchStentResult stent = vi::PlaceSideBranchStent(
-    surface, paths, parameters, [this](double progress) { this->UpdateProgress(0.2 + 0.7 * progress); });
+  else
+  {
+    stent = vi::PlaceSideBranchStent(surface, paths, parameters, progress);
+  }
   if (!stent.Error.empty())
   {
     vtkErrorMacro(<< stent.Error);

@@ -492,11 +492,11 @@ Model MakeModel(const std::string& name)
     cuts->AddInputData(Split(model.Surface, model.Centerlines, model.GraftDistal2, 1));
     cuts->Update();
     model.BifurcationCuts = Copy(cuts->GetOutput());
-    const auto sideBranch = vi::DefaultSideBranchPoints({ model.Surface, model.Centerlines }, paths);
-    EXPECT_TRUE(sideBranch.has_value());
-    if (sideBranch)
+    const auto sideBranch = vi::DefaultSideBranchPlacements({ model.Surface, model.Centerlines }, paths);
+    EXPECT_FALSE(sideBranch.empty());
+    if (!sideBranch.empty())
     {
-      model.SideBranchPoints = *sideBranch;
+      model.SideBranchPoints = sideBranch.front();
     }
     // Halfway down the infrarenal aorta, at 75 degrees to it, a third of
     // its radius across.

@@ -99,23 +99,17 @@ vi::SideBranchStentResult RunCore(const SideCase& c, const vi::JoinParameters& j
   parameters.ProximalPoint = c.Proximal;
   parameters.DistalPoint = c.Distal;
   parameters.SideBranchPoint = c.Side;
-  if (c.Proximal == c.Distal && c.Distal == c.Side)
-  {
-    const auto defaults = vi::DefaultSideBranchPoints({ c.Surface, centerlines }, paths);
-    if (!defaults)
-    {
-      vi::SideBranchStentResult none;
-      none.Error = "no default points";
-      return none;
-    }
-    parameters.ProximalPoint = (*defaults)[0];
-    parameters.DistalPoint = (*defaults)[1];
-    parameters.SideBranchPoint = (*defaults)[2];
-  }
   parameters.StentRadius = c.StentRadius;
   parameters.SideBranchRadius = c.SideBranchRadius;
   parameters.Join = join;
-  return vi::PlaceSideBranchStent(vi::ToTriangleSurface(c.Surface), paths, parameters);
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(c.Surface);
+  if (c.Proximal == c.Distal && c.Distal == c.Side)
+  {
+    // As the filter does.
+    return vi::PlaceSideBranchStentAtFirstOf(
+      surface, paths, vi::DefaultSideBranchPlacements({ c.Surface, centerlines }, paths), parameters);
+  }
+  return vi::PlaceSideBranchStent(surface, paths, parameters);
 }
 
 double MinimumAngle(const Point3& a, const Point3& b, const Point3& c)
@@ -447,12 +441,22 @@ TEST(VirtualSideBranchStent, RealAbdominalAortaWithAnIliacAsTheSideBranch)
   }
 }
 
-// The supra-aortic branches leave the arch about two aortic radii apart, too
-// close for the default placement's margins (it refuses this mesh with a
-// sentence); the points are placed here as a user would: the main stent
-// from the descending aorta to just short of the left carotid artery, the
-// side stent into the left subclavian artery, the branch nearest the
-// descending aorta.
+// The supra-aortic branches leave the arch about two aortic radii apart:
+// the default placements with roomy margins fail there (their cuts reach
+// the next branch's ostium), and a tighter one succeeds.
+TEST(VirtualSideBranchStent, RealThoracicAortaAtTheDefaults)
+{
+  SideCase c;
+  c.Surface = vitest::ReadTestSurface("thoracic_aorta_arch.vtp");
+  c.Name = "RealThoracicAortaDefaults";
+  c.Centerlines = CenterlinesOf(c);
+  const Measured measured = ExpectEveryPromiseKept(c);
+  EXPECT_GT(measured.JunctionCells, 0);
+}
+
+// The points placed as a user would: the main stent from the descending
+// aorta to just short of the left carotid artery, the side stent into the
+// left subclavian artery, the branch nearest the descending aorta.
 TEST(VirtualSideBranchStent, RealThoracicAortaWithASupraAorticBranch)
 {
   SideCase c;
