@@ -243,57 +243,35 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
 
   // Three cuts: the parent's part above, then each child's part below; what
   // is left between them is the diseased part.
-  const PlaneSplitResult first = SplitByPlane(surface, SquareCut(pathA.Points, proximal.Location, proximal.Radius));
-  if (!first.Error.empty())
+  std::array<EndCut, 3> cuts;
+  cuts[0] = { &pathA.Points, proximal.Location, proximal.Radius, "ProximalPoint", "MainRadius", parameters.MainRadius,
+    breaksA };
+  cuts[1] = { &pathA.Points, distal1.Location, distal1.Radius, "DistalPoint1", "LimbRadius1", parameters.LimbRadius1,
+    breaksA };
+  cuts[2] = { &pathB.Points, distal2.Location, distal2.Radius, "DistalPoint2", "LimbRadius2", parameters.LimbRadius2,
+    breaksB };
+  const ThreeWaySplit split = SplitThreeWays(surface, cuts,
+    "The part between ProximalPoint, DistalPoint1 and DistalPoint2 has another opening (a side branch, or an end of "
+    "the vessel); move the points closer to the bifurcation, onto the stretches next to it.",
+    [&](double value) { progress(0.4 * value); });
+  if (!split.Error.empty())
   {
-    return Failure("At ProximalPoint: " + first.Error);
+    return Failure(split.Error);
   }
-  const SplitSide upstream = SideOf(first, 0, {});
-  const SplitSide afterFirst = SideOf(first, 1, {});
-  TriangleSurface rest;
-  rest.Points = first.Points;
-  rest.Triangles = afterFirst.Triangles;
-  const PlaneSplitResult second = SplitByPlane(rest, SquareCut(pathA.Points, distal1.Location, distal1.Radius));
-  if (!second.Error.empty())
-  {
-    return Failure("At DistalPoint1: " + second.Error);
-  }
-  progress(0.2);
-  const SplitSide child1 = SideOf(second, 1, afterFirst.Source);
-  const SplitSide afterSecond = SideOf(second, 0, afterFirst.Source);
-  rest.Points = second.Points;
-  rest.Triangles = afterSecond.Triangles;
-  const PlaneSplitResult third = SplitByPlane(rest, SquareCut(pathB.Points, distal2.Location, distal2.Radius));
-  if (!third.Error.empty())
-  {
-    return Failure("At DistalPoint2: " + third.Error);
-  }
-  progress(0.4);
-  const SplitSide child2 = SideOf(third, 1, afterSecond.Source);
-  const SplitSide diseased = SideOf(third, 0, afterSecond.Source);
-  // The diseased part touches none of the surface's openings: its only
-  // boundary is the three cuts.
-  if (diseased.Triangles.empty() ||
-    CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size() + third.Contour.size())
-  {
-    return Failure("The part between ProximalPoint, DistalPoint1 and DistalPoint2 has another opening (a side branch, "
-                   "or an end of the vessel); move the points closer to the bifurcation, onto the stretches next to "
-                   "it.");
-  }
+  const SplitSide& upstream = split.Parts[0];
+  const SplitSide& child1 = split.Parts[1];
+  const SplitSide& child2 = split.Parts[2];
 
   BifurcatedStentGraftResult result;
-  static_cast<TriangleSurface&>(result).Points = third.Points;
-  result.Inserted = first.Inserted;
-  result.Inserted.insert(result.Inserted.end(), second.Inserted.begin(), second.Inserted.end());
-  result.Inserted.insert(result.Inserted.end(), third.Inserted.begin(), third.Inserted.end());
+  static_cast<TriangleSurface&>(result) = split.Surface;
   std::vector<Point3>& points = result.Points;
 
-  // Radii: given, or the contours'. Limbs as wide as their cuts are apart
-  // would overlap at once.
-  const std::array<const std::vector<vtkIdType>*, 3> contours{ &first.Contour, &second.Contour, &third.Contour };
-  const double limbRadius1 = parameters.LimbRadius1 > 0.0 ? parameters.LimbRadius1 : MeanRadius(points, second.Contour);
-  const double limbRadius2 = parameters.LimbRadius2 > 0.0 ? parameters.LimbRadius2 : MeanRadius(points, third.Contour);
-  const double childGap = (Centroid(points, second.Contour) - Centroid(points, third.Contour)).norm();
+  // Limbs as wide as their cuts are apart would overlap at once.
+  const double limbRadius1 =
+    parameters.LimbRadius1 > 0.0 ? parameters.LimbRadius1 : MeanRadius(points, split.Contours[1]);
+  const double limbRadius2 =
+    parameters.LimbRadius2 > 0.0 ? parameters.LimbRadius2 : MeanRadius(points, split.Contours[2]);
+  const double childGap = (Centroid(points, split.Contours[1]) - Centroid(points, split.Contours[2])).norm();
   if (limbRadius1 + limbRadius2 >= childGap)
   {
     std::ostringstream message;
@@ -302,47 +280,22 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
             << " apart; make them smaller.";
     return Failure(message.str());
   }
-  const double given[3] = { parameters.MainRadius, parameters.LimbRadius1, parameters.LimbRadius2 };
-  const char* names[3] = { "MainRadius", "LimbRadius1", "LimbRadius2" };
-  for (int c = 0; c < 3; ++c)
-  {
-    const double contourRadius = MeanRadius(points, *contours[c]);
-    if (given[c] > 0.0 && (given[c] > 2.5 * contourRadius || given[c] < 0.25 * contourRadius))
-    {
-      std::ostringstream message;
-      message << names[c] << " " << given[c] << " is far from the vessel's radius " << contourRadius
-              << " at its cut; give a radius near it, or 0 to keep it.";
-      return Failure(message.str());
-    }
-  }
-
   // The three ends, each morphed into its own part, away from the gap.
-  const std::array<const SplitSide*, 3> parts{ &upstream, &child1, &child2 };
-  const char* where[3] = { "At ProximalPoint: ", "At DistalPoint1: ", "At DistalPoint2: " };
-  std::array<DeviceEndParameters, 3> ends;
-  ends[0].IntoPart = PathFrom(pathA.Points, proximal.Location.Abscissa, false);
-  ends[0].Room = RoomBeyond(breaksA, proximal.Location.Abscissa, false);
-  ends[1].IntoPart = PathFrom(pathA.Points, distal1.Location.Abscissa, true);
-  ends[1].Room = RoomBeyond(breaksA, distal1.Location.Abscissa, true);
-  ends[2].IntoPart = PathFrom(pathB.Points, distal2.Location.Abscissa, true);
-  ends[2].Room = RoomBeyond(breaksB, distal2.Location.Abscissa, true);
-  std::array<TransitionResult, 3> morphs;
-  for (int c = 0; c < 3; ++c)
+  const ThreeEnds ends = MorphThreeEnds(points, split, cuts, parameters.TransitionLength, surface.Points);
+  if (!ends.Error.empty())
   {
-    ends[c].Radius = given[c];
-    ends[c].TransitionLength = parameters.TransitionLength;
-    ends[c].PointsBeforeCut = &surface.Points;
-    morphs[c] = MorphDeviceEnd(points, *parts[c], *contours[c], ends[c]);
-    if (!morphs[c].Error.empty())
-    {
-      return Failure(where[c] + morphs[c].Error);
-    }
+    return Failure(ends.Error);
   }
+  const std::array<TransitionResult, 3>& morphs = ends.Morphs;
+  const std::array<const SplitSide*, 3> parts{ &upstream, &child1, &child2 };
+  const std::array<const std::vector<vtkIdType>*, 3> contours{ &split.Contours[0], &split.Contours[1],
+    &split.Contours[2] };
   progress(0.6);
 
   BisectionParameters bisection;
-  bisection.Parent = OrientedLike(first.Contour, upstream.Triangles);
-  bisection.Children = { OrientedLike(second.Contour, child1.Triangles), OrientedLike(third.Contour, child2.Triangles) };
+  bisection.Parent = OrientedLike(split.Contours[0], upstream.Triangles);
+  bisection.Children = { OrientedLike(split.Contours[1], child1.Triangles),
+    OrientedLike(split.Contours[2], child2.Triangles) };
   bisection.Paths = DeviceCenterline(pathA, pathB, chosen, morphs[0].FirstCenter,
     { morphs[1].FirstCenter, morphs[2].FirstCenter }, parameters.BisectionPosition);
   bisection.BisectionPosition = parameters.BisectionPosition;

@@ -253,101 +253,54 @@ SideBranchStentResult PlaceSideBranchStent(const TriangleSurface& surface,
                      "branch; the stent would close it: move the points closer to the side branch's ostium.");
     }
   }
-  const std::vector<double> sideBreaks = BranchAbscissas(centerlines, static_cast<std::size_t>(chosen.Side));
 
   // Three cuts: the main vessel's upstream part, its downstream part, then
   // the side branch's part; what is left between them is the diseased part.
-  const PlaneSplitResult first =
-    SplitByPlane(surface, SquareCut(mainPath.Points, proximal.Location, proximal.Radius));
-  if (!first.Error.empty())
+  std::array<EndCut, 3> cuts;
+  cuts[0] = { &mainPath.Points, proximal.Location, proximal.Radius, "ProximalPoint", "StentRadius",
+    parameters.StentRadius, breaks };
+  cuts[1] = { &mainPath.Points, distal.Location, distal.Radius, "DistalPoint", "StentRadius", parameters.StentRadius,
+    breaks };
+  cuts[2] = { &sidePath.Points, side.Location, side.Radius, "SideBranchPoint", "SideBranchRadius",
+    parameters.SideBranchRadius, BranchAbscissas(centerlines, static_cast<std::size_t>(chosen.Side)) };
+  const ThreeWaySplit split = SplitThreeWays(surface, cuts,
+    "The part between ProximalPoint, DistalPoint and SideBranchPoint has another opening (another branch, or an end "
+    "of the vessel), or a cut crosses the side branch's ostium; move the points nearer the ostium, each onto a "
+    "stretch of its own vessel clear of it.",
+    [&](double value) { progress(0.2 * value); });
+  if (!split.Error.empty())
   {
-    return Failure("At ProximalPoint: " + first.Error);
+    return Failure(split.Error);
   }
-  const SplitSide upstream = SideOf(first, 0, {});
-  const SplitSide afterFirst = SideOf(first, 1, {});
-  TriangleSurface rest;
-  rest.Points = first.Points;
-  rest.Triangles = afterFirst.Triangles;
-  const PlaneSplitResult second = SplitByPlane(rest, SquareCut(mainPath.Points, distal.Location, distal.Radius));
-  if (!second.Error.empty())
-  {
-    return Failure("At DistalPoint: " + second.Error);
-  }
-  progress(0.1);
-  const SplitSide downstream = SideOf(second, 1, afterFirst.Source);
-  const SplitSide afterSecond = SideOf(second, 0, afterFirst.Source);
-  rest.Points = second.Points;
-  rest.Triangles = afterSecond.Triangles;
-  const PlaneSplitResult third = SplitByPlane(rest, SquareCut(sidePath.Points, side.Location, side.Radius));
-  if (!third.Error.empty())
-  {
-    return Failure("At SideBranchPoint: " + third.Error);
-  }
-  progress(0.2);
-  const SplitSide branch = SideOf(third, 1, afterSecond.Source);
-  const SplitSide diseased = SideOf(third, 0, afterSecond.Source);
-  if (diseased.Triangles.empty() ||
-    CountBoundaryEdges(diseased.Triangles) != first.Contour.size() + second.Contour.size() + third.Contour.size())
-  {
-    return Failure("The part between ProximalPoint, DistalPoint and SideBranchPoint has another opening (another "
-                   "branch, or an end of the vessel), or a cut crosses the side branch's ostium; move the points "
-                   "nearer the ostium, each onto a stretch of its own vessel clear of it.");
-  }
-  if (ContourCrossesSection(third.Points, second.Contour, first.Contour, first.PlanePoint, first.Normal) ||
-    ContourCrossesSection(third.Points, first.Contour, second.Contour, second.PlanePoint, second.Normal))
+  const std::vector<Point3>& splitPoints = split.Surface.Points;
+  if (ContourCrossesSection(splitPoints, split.Contours[1], split.Contours[0], split.PlanePoints[0],
+        split.PlaneNormals[0]) ||
+    ContourCrossesSection(splitPoints, split.Contours[0], split.Contours[1], split.PlanePoints[1],
+      split.PlaneNormals[1]))
   {
     return Failure("The cuts at ProximalPoint and DistalPoint cross each other; move the points further apart.");
   }
+  const SplitSide& upstream = split.Parts[0];
+  const SplitSide& downstream = split.Parts[1];
+  const SplitSide& branch = split.Parts[2];
 
   SideBranchStentResult result;
-  static_cast<TriangleSurface&>(result).Points = third.Points;
-  result.Inserted = first.Inserted;
-  result.Inserted.insert(result.Inserted.end(), second.Inserted.begin(), second.Inserted.end());
-  result.Inserted.insert(result.Inserted.end(), third.Inserted.begin(), third.Inserted.end());
+  static_cast<TriangleSurface&>(result) = split.Surface;
   std::vector<Point3>& points = result.Points;
-
-  const std::array<const std::vector<vtkIdType>*, 3> contours{ &first.Contour, &second.Contour, &third.Contour };
-  const double given[3] = { parameters.StentRadius, parameters.StentRadius, parameters.SideBranchRadius };
-  const char* names[3] = { "StentRadius", "StentRadius", "SideBranchRadius" };
-  for (int c = 0; c < 3; ++c)
-  {
-    const double contourRadius = MeanRadius(points, *contours[c]);
-    if (given[c] > 0.0 && (given[c] > 2.5 * contourRadius || given[c] < 0.25 * contourRadius))
-    {
-      std::ostringstream message;
-      message << names[c] << " " << given[c] << " is far from the vessel's radius " << contourRadius
-              << " at its cut; give a radius near it, or 0 to keep it.";
-      return Failure(message.str());
-    }
-  }
-
   // The three ends, each morphed into its own part, away from the gap.
+  const ThreeEnds ends = MorphThreeEnds(points, split, cuts, parameters.TransitionLength, surface.Points);
+  if (!ends.Error.empty())
+  {
+    return Failure(ends.Error);
+  }
+  const std::array<TransitionResult, 3>& morphs = ends.Morphs;
   const std::array<const SplitSide*, 3> parts{ &upstream, &downstream, &branch };
   const char* where[3] = { "At ProximalPoint: ", "At DistalPoint: ", "At SideBranchPoint: " };
-  std::array<DeviceEndParameters, 3> ends;
-  ends[0].IntoPart = PathFrom(mainPath.Points, proximal.Location.Abscissa, false);
-  ends[0].Room = RoomBeyond(breaks, proximal.Location.Abscissa, false);
-  ends[1].IntoPart = PathFrom(mainPath.Points, distal.Location.Abscissa, true);
-  ends[1].Room = RoomBeyond(breaks, distal.Location.Abscissa, true);
-  ends[2].IntoPart = PathFrom(sidePath.Points, side.Location.Abscissa, true);
-  ends[2].Room = RoomBeyond(sideBreaks, side.Location.Abscissa, true);
-  std::array<TransitionResult, 3> morphs;
-  for (int c = 0; c < 3; ++c)
-  {
-    ends[c].Radius = given[c];
-    ends[c].TransitionLength = parameters.TransitionLength;
-    ends[c].PointsBeforeCut = &surface.Points;
-    morphs[c] = MorphDeviceEnd(points, *parts[c], *contours[c], ends[c]);
-    if (!morphs[c].Error.empty())
-    {
-      return Failure(where[c] + morphs[c].Error);
-    }
-  }
   progress(0.3);
 
   // The main device, as the tubular stent's.
-  const std::vector<vtkIdType> upstreamContour = OrientedLike(first.Contour, upstream.Triangles);
-  const std::vector<vtkIdType> downstreamContour = OrientedLike(second.Contour, downstream.Triangles);
+  const std::vector<vtkIdType> upstreamContour = OrientedLike(split.Contours[0], upstream.Triangles);
+  const std::vector<vtkIdType> downstreamContour = OrientedLike(split.Contours[1], downstream.Triangles);
   const BridgeResult mainTube = BuildBridgeTube(
     result, BridgeBetweenEnds(mainPath.Points, upstreamContour, morphs[0], downstreamContour, morphs[1]));
   if (!mainTube.Error.empty())
@@ -358,7 +311,7 @@ SideBranchStentResult PlaceSideBranchStent(const TriangleSurface& surface,
 
   // The side device: from a closed end inside the main device out to the
   // side branch's circle.
-  const std::vector<vtkIdType> sideContour = OrientedLike(third.Contour, branch.Triangles);
+  const std::vector<vtkIdType> sideContour = OrientedLike(split.Contours[2], branch.Triangles);
   const double sideRadius = morphs[2].Radius;
   const BranchAxis sideAxis =
     SideDeviceAxis(sidePath.Points, side.Location.Abscissa, morphs[2].FirstCenter, mainTube.Axis, mainTube.Radii);

@@ -386,6 +386,88 @@ BridgeParameters BridgeBetweenEnds(const std::vector<Point3>& path, const std::v
   return bridge;
 }
 
+ThreeWaySplit SplitThreeWays(const TriangleSurface& surface, const std::array<EndCut, 3>& cuts,
+  const std::string& anotherOpening, const ProgressCallback& progress)
+{
+  ThreeWaySplit result;
+  std::array<PlaneSplitResult, 3> splits;
+  const TriangleSurface* current = &surface;
+  TriangleSurface rest;
+  std::vector<vtkIdType> restSource; // empty: the input's own triangles
+  for (int c = 0; c < 3; ++c)
+  {
+    splits[c] = SplitByPlane(*current, SquareCut(*cuts[c].Path, cuts[c].At, cuts[c].VesselRadius));
+    if (!splits[c].Error.empty())
+    {
+      result.Error = std::string("At ") + cuts[c].Point + ": " + splits[c].Error;
+      return result;
+    }
+    const unsigned char kept = c == 0 ? 0 : 1;
+    result.Parts[c] = SideOf(splits[c], kept, restSource);
+    const SplitSide remaining = SideOf(splits[c], 1 - kept, restSource);
+    rest.Points = splits[c].Points;
+    rest.Triangles = remaining.Triangles;
+    restSource = remaining.Source;
+    current = &rest;
+    result.Contours[c] = splits[c].Contour;
+    result.PlanePoints[c] = splits[c].PlanePoint;
+    result.PlaneNormals[c] = splits[c].Normal;
+    ReportProgress(progress, (c + 1) / 3.0);
+  }
+  // The removed part touches none of the surface's openings: its only
+  // boundary is the three cuts.
+  if (rest.Triangles.empty() ||
+    CountBoundaryEdges(rest.Triangles) != splits[0].Contour.size() + splits[1].Contour.size() + splits[2].Contour.size())
+  {
+    result.Error = anotherOpening;
+    return result;
+  }
+  result.Surface.Points = splits[2].Points;
+  for (const PlaneSplitResult& split : splits)
+  {
+    result.Surface.Inserted.insert(result.Surface.Inserted.end(), split.Inserted.begin(), split.Inserted.end());
+  }
+  return result;
+}
+
+ThreeEnds MorphThreeEnds(std::vector<Point3>& points, const ThreeWaySplit& split, const std::array<EndCut, 3>& cuts,
+  double transitionLength, const std::vector<Point3>& pointsBeforeCut)
+{
+  ThreeEnds result;
+  for (int c = 0; c < 3; ++c)
+  {
+    const double contourRadius = MeanRadius(points, split.Contours[c]);
+    const double given = cuts[c].DeviceRadius;
+    if (given > 0.0 && (given > 2.5 * contourRadius || given < 0.25 * contourRadius))
+    {
+      std::ostringstream message;
+      message << cuts[c].RadiusName << " " << given << " is far from the vessel's radius " << contourRadius
+              << " at " << cuts[c].Point << "; give a radius near it, or 0 to keep it.";
+      result.Error = message.str();
+      return result;
+    }
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    // Into each part, away from the gap: upstream of the first cut,
+    // downstream of the others.
+    const bool forward = c > 0;
+    DeviceEndParameters end;
+    end.IntoPart = PathFrom(*cuts[c].Path, cuts[c].At.Abscissa, forward);
+    end.Room = RoomBeyond(cuts[c].Breaks, cuts[c].At.Abscissa, forward);
+    end.Radius = cuts[c].DeviceRadius;
+    end.TransitionLength = transitionLength;
+    end.PointsBeforeCut = &pointsBeforeCut;
+    result.Morphs[c] = MorphDeviceEnd(points, split.Parts[c], split.Contours[c], end);
+    if (!result.Morphs[c].Error.empty())
+    {
+      result.Error = std::string("At ") + cuts[c].Point + ": " + result.Morphs[c].Error;
+      return result;
+    }
+  }
+  return result;
+}
+
 TubularStentResult PlaceTubularStent(
   const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines, const TubularStentParameters& parameters,
   const ProgressCallback& progressReport)

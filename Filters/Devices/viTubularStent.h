@@ -12,6 +12,7 @@
 #include "viTransitionMorph.h"
 #include "viTriangleSurface.h"
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -122,6 +123,50 @@ struct DeviceEndParameters
 // (MorphTransition), moving `points`.
 VIRTUALINTERVENTIONFILTERS_EXPORT TransitionResult MorphDeviceEnd(std::vector<Point3>& points, const SplitSide& part,
   const std::vector<vtkIdType>& contour, const DeviceEndParameters& end);
+
+// The ends of a device with three (the bifurcated stent graft's, the
+// side-branch stent's): three cuts square to the centerline, the part
+// before the first and those beyond the second and the third kept, what
+// lies between them removed, and each kept part's contour morphed into a
+// circle.
+struct EndCut
+{
+  const std::vector<Point3>* Path = nullptr; // the centerline path the cut is square to
+  PolylineLocation At;
+  double VesselRadius = 0.0;  // the centerline's radius there
+  const char* Point = "";     // the parameter that placed it, for sentences
+  const char* RadiusName = ""; // the parameter that gives the device's radius there
+  double DeviceRadius = 0.0;  // <= 0: the contour's
+  std::vector<double> Breaks; // the path's BranchAbscissas: the room for the transition
+};
+
+struct ThreeWaySplit
+{
+  std::string Error;
+  TriangleSurface Surface; // the points (and their provenance) of all three splits; no triangles
+  std::array<SplitSide, 3> Parts; // before the first cut, beyond the second, beyond the third
+  std::array<std::vector<vtkIdType>, 3> Contours; // as cut, in the order of the cuts
+  std::array<Point3, 3> PlanePoints, PlaneNormals;
+};
+
+// The three splits (the first cut keeps its side 0, the others their side
+// 1); an error when one fails, or when the removed part has another
+// opening than the three cuts (`anotherOpening` is then the sentence).
+VIRTUALINTERVENTIONFILTERS_EXPORT ThreeWaySplit SplitThreeWays(const TriangleSurface& surface,
+  const std::array<EndCut, 3>& cuts, const std::string& anotherOpening, const ProgressCallback& progress = {});
+
+// Each part's contour made circular and blended into it (MorphDeviceEnd)
+// over `transitionLength` (<= 0: the default in the room before the next
+// break), moving `points`; `pointsBeforeCut` as DeviceEndParameters. A
+// given device radius far from the contour's, or a morph's error, is an
+// error that names the cut.
+struct ThreeEnds
+{
+  std::string Error;
+  std::array<TransitionResult, 3> Morphs;
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT ThreeEnds MorphThreeEnds(std::vector<Point3>& points, const ThreeWaySplit& split,
+  const std::array<EndCut, 3>& cuts, double transitionLength, const std::vector<Point3>& pointsBeforeCut);
 
 // The paths run from the inlet: a centerline may come outlet first, and
 // then its paths share their last points rather than their first.
