@@ -14,48 +14,13 @@ import sys
 import vtk
 
 import virtualintervention as vi
-from pictures import REGION_COLOURS, add_caption, colour_by_region, save_window
+from pictures import add_ball, add_caption, add_surface, before_and_after_window, save_window
 
 POINTS = ("ProximalPoint", "DistalPoint", "SideBranchPoint")
 
 
-def add_surface(renderer, surface, opacity=1.0):
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputData(surface)
-    mapper.ScalarVisibilityOff()
-    colour_by_region(mapper, surface)
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(REGION_COLOURS[0])
-    actor.GetProperty().SetOpacity(opacity)
-    renderer.AddActor(actor)
-
-
-def add_ball(renderer, centre, radius):
-    ball = vtk.vtkSphereSource()
-    ball.SetCenter(centre)
-    ball.SetRadius(radius)
-    ball.SetThetaResolution(24)
-    ball.SetPhiResolution(24)
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputConnection(ball.GetOutputPort())
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(0.1, 0.2, 0.7)
-    renderer.AddActor(actor)
-
-
 def render(before, after, points, path):
-    window = vtk.vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetSize(1200, 600)
-    renderers = []
-    for xmin, xmax in ((0.0, 0.5), (0.5, 1.0)):
-        renderer = vtk.vtkRenderer()
-        renderer.SetViewport(xmin, 0.0, xmax, 1.0)
-        renderer.SetBackground(1.0, 1.0, 1.0)
-        window.AddRenderer(renderer)
-        renderers.append(renderer)
+    window, renderers = before_and_after_window(1200, 600)
     # Translucent, so that the points on the centerline show.
     add_surface(renderers[0], before, opacity=0.45)
     for point in points:
