@@ -564,4 +564,111 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
   return joined;
 }
 
+JoinedInPlace JoinIntoSurface(TriangleSurface& surface, std::vector<unsigned char>& region,
+  const std::vector<Triangle>& branchTriangles, unsigned char branchRegion, vtkIdType branchCellData,
+  const JoinParameters& parameters, const ProgressCallback& progress)
+{
+  JoinedInPlace outcome;
+  std::vector<Point3>& points = surface.Points;
+  // The branch on its own points; branchPointIds[k] is its point k here.
+  TriangleSurface branch;
+  std::vector<vtkIdType> branchPointIds;
+  std::vector<vtkIdType> localOf(points.size(), -1);
+  for (Triangle tri : branchTriangles)
+  {
+    for (vtkIdType& v : tri)
+    {
+      if (localOf[v] < 0)
+      {
+        localOf[v] = static_cast<vtkIdType>(branch.Points.size());
+        branch.Points.push_back(points[v]);
+        branchPointIds.push_back(v);
+      }
+      v = localOf[v];
+    }
+    branch.Triangles.push_back(tri);
+  }
+  TriangleSurface main;
+  main.Points = points;
+  main.Triangles = surface.Triangles;
+  const JoinedSurface joined = JoinBranch(main, branch, parameters, progress);
+  if (!joined.Error.empty())
+  {
+    outcome.Error = joined.Error;
+    return outcome;
+  }
+  if (joined.MainWasFlipped != joined.BranchWasFlipped)
+  {
+    outcome.Error = "The main surface and the branch face opposite ways; give a surface whose triangles are "
+                    "consistently oriented.";
+    return outcome;
+  }
+
+  // The join's main points are ours, its branch points ours through
+  // branchPointIds, and its inserted points follow ours.
+  const vtkIdType ourCount = static_cast<vtkIdType>(points.size());
+  const vtkIdType branchCount = static_cast<vtkIdType>(branchPointIds.size());
+  auto ours = [&](vtkIdType v) {
+    return v < joined.MainPointCount           ? v
+      : v < joined.MainPointCount + branchCount ? branchPointIds[v - joined.MainPointCount]
+                                                 : ourCount + (v - joined.MainPointCount - branchCount);
+  };
+  std::vector<char> junction(points.size(), 0);
+  auto setPoint = [&](vtkIdType v, const Point3& p) {
+    junction[v] = junction[v] || !(points[v] == p);
+    points[v] = p;
+  };
+  for (vtkIdType v = 0; v < joined.MainPointCount; ++v)
+  {
+    setPoint(v, joined.Points[v]);
+  }
+  for (vtkIdType k = 0; k < branchCount; ++k)
+  {
+    setPoint(branchPointIds[k], joined.Points[joined.MainPointCount + k]);
+  }
+  for (std::size_t k = 0; k < joined.Inserted.size(); ++k)
+  {
+    points.push_back(joined.Points[joined.MainPointCount + branchCount + static_cast<vtkIdType>(k)]);
+    InsertedPoint inserted = joined.Inserted[k];
+    for (vtkIdType& from : inserted.From)
+    {
+      from = ours(from);
+    }
+    surface.Inserted.push_back(std::move(inserted));
+    junction.push_back(1);
+  }
+  std::vector<Triangle> triangles;
+  std::vector<vtkIdType> sources, cellData;
+  std::vector<unsigned char> regions;
+  for (std::size_t t = 0; t < joined.Triangles.size(); ++t)
+  {
+    Triangle tri = joined.Triangles[t];
+    for (vtkIdType& v : tri)
+    {
+      v = ours(v);
+    }
+    triangles.push_back(tri);
+    const vtkIdType from = joined.SourceTriangle[t];
+    const bool isJunction = joined.Region[t] == RegionValue(Region::Junction);
+    const bool fromMain = from >= 0 && from < joined.MainTriangleCount;
+    sources.push_back(fromMain ? surface.SourceOf(static_cast<std::size_t>(from)) : -1);
+    cellData.push_back(fromMain ? surface.CellDataSourceOf(static_cast<std::size_t>(from)) : branchCellData);
+    regions.push_back(isJunction ? RegionValue(Region::Junction) : fromMain ? region[from] : branchRegion);
+  }
+  surface.Triangles = std::move(triangles);
+  surface.SourceTriangle = std::move(sources);
+  surface.CellDataFrom = std::move(cellData);
+  region = std::move(regions);
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(junction.size()); ++v)
+  {
+    if (junction[v])
+    {
+      outcome.JunctionPoints.push_back(v);
+    }
+  }
+  outcome.JunctionTriangles = joined.JunctionTriangles;
+  outcome.Perturbations = joined.Perturbations;
+  return outcome;
+}
+
 } // namespace vi

@@ -69,6 +69,26 @@ struct JoinedSurface : TriangleSurface
 VIRTUALINTERVENTIONFILTERS_EXPORT JoinedSurface JoinBranch(const TriangleSurface& main, const TriangleSurface& branch,
   const JoinParameters& parameters = {}, const ProgressCallback& progress = {});
 
+// JoinBranch for an edit that keeps one index space (as the devices do):
+// `surface` holds every point, and its triangles (with SourceTriangle and
+// CellDataFrom set) are the main surface, `region` their
+// InterventionRegion; `branch` is a list of triangles over the same points.
+// On success the surface's triangles, their sources and `region` are the
+// union's (the branch's triangles without a source, taking the cell data
+// of `branchCellData`, in `branchRegion`; the junction's in Junction), the
+// points the join moved are moved, and the points it inserted are appended
+// with their provenance. On failure `surface` is not to be used.
+struct JoinedInPlace
+{
+  std::string Error;
+  std::vector<vtkIdType> JunctionPoints; // every point the join moved or inserted
+  vtkIdType JunctionTriangles = 0;
+  int Perturbations = 0;
+};
+VIRTUALINTERVENTIONFILTERS_EXPORT JoinedInPlace JoinIntoSurface(TriangleSurface& surface,
+  std::vector<unsigned char>& region, const std::vector<Triangle>& branch, unsigned char branchRegion,
+  vtkIdType branchCellData, const JoinParameters& parameters = {}, const ProgressCallback& progress = {});
+
 } // namespace vi
 
 #endif

@@ -188,30 +188,6 @@ bool RunsClockwise(const std::vector<Point3>& points, const std::vector<vtkIdTyp
   return turn < 0.0;
 }
 
-// The triangles as a surface of their own points, and each local point's
-// id in `points`.
-TriangleSurface Compacted(const std::vector<Point3>& points, const std::vector<Triangle>& triangles,
-  std::vector<vtkIdType>& globalOf)
-{
-  TriangleSurface local;
-  std::vector<vtkIdType> localOf(points.size(), -1);
-  for (Triangle tri : triangles)
-  {
-    for (vtkIdType& v : tri)
-    {
-      if (localOf[v] < 0)
-      {
-        localOf[v] = static_cast<vtkIdType>(local.Points.size());
-        local.Points.push_back(points[v]);
-        globalOf.push_back(v);
-      }
-      v = localOf[v];
-    }
-    local.Triangles.push_back(tri);
-  }
-  return local;
-}
-
 } // namespace
 
 SideBranchStentResult PlaceSideBranchStent(const TriangleSurface& surface,
@@ -366,96 +342,24 @@ SideBranchStentResult PlaceSideBranchStent(const TriangleSurface& surface,
       moved[v] = 1;
     }
   }
-  TriangleSurface mainSurface;
-  mainSurface.Points = points;
-  std::vector<unsigned char> mainRegion;
-  AppendPart(mainSurface, mainRegion, upstream, moved);
-  AppendPart(mainSurface, mainRegion, downstream, moved);
+  AppendPart(result, result.Region, upstream, moved);
+  AppendPart(result, result.Region, downstream, moved);
   const vtkIdType wallAtCut = upstream.Source.empty() ? -1 : upstream.Source[0];
   for (const Triangle& tri : mainTube.Triangles)
   {
-    mainSurface.Triangles.push_back(tri);
-    mainSurface.SourceTriangle.push_back(-1);
-    mainSurface.CellDataFrom.push_back(wallAtCut);
-    mainRegion.push_back(RegionValue(Region::Device));
+    result.Triangles.push_back(tri);
+    result.SourceTriangle.push_back(-1);
+    result.CellDataFrom.push_back(wallAtCut);
+    result.Region.push_back(RegionValue(Region::Device));
   }
   std::vector<Triangle> sideDevice = sideTube.Triangles;
   sideDevice.insert(sideDevice.end(), closedEnd.Disc.begin(), closedEnd.Disc.end());
-  std::vector<vtkIdType> branchPointIds;
-  const TriangleSurface branchSurface = Compacted(points, sideDevice, branchPointIds);
-  const JoinedSurface joined = JoinBranch(mainSurface, branchSurface, parameters.Join,
+  const JoinedInPlace joined = JoinIntoSurface(result, result.Region, sideDevice, RegionValue(Region::Device),
+    branch.Source.empty() ? wallAtCut : branch.Source[0], parameters.Join,
     [&](double value) { progress(0.5 + 0.4 * value); });
   if (!joined.Error.empty())
   {
     return Failure("Joining the side branch's stent: " + joined.Error);
-  }
-  if (joined.MainWasFlipped != joined.BranchWasFlipped)
-  {
-    return Failure("The main vessel and its side branch face opposite ways after the cuts; give a surface whose "
-                   "triangles are consistently oriented.");
-  }
-
-  // Back into one index space: the join's main points are ours, its branch
-  // points ours through branchPointIds, and its inserted points follow
-  // ours.
-  const vtkIdType ourCount = static_cast<vtkIdType>(points.size());
-  const vtkIdType branchCount = static_cast<vtkIdType>(branchPointIds.size());
-  auto ours = [&](vtkIdType v) {
-    return v < joined.MainPointCount           ? v
-      : v < joined.MainPointCount + branchCount ? branchPointIds[v - joined.MainPointCount]
-                                                 : ourCount + (v - joined.MainPointCount - branchCount);
-  };
-  std::vector<char> junction(points.size(), 0);
-  auto setPoint = [&](vtkIdType v, const Point3& p) {
-    if (!(points[v] == p))
-    {
-      junction[v] = 1;
-    }
-    points[v] = p;
-  };
-  for (vtkIdType v = 0; v < joined.MainPointCount; ++v)
-  {
-    setPoint(v, joined.Points[v]);
-  }
-  for (vtkIdType k = 0; k < branchCount; ++k)
-  {
-    setPoint(branchPointIds[k], joined.Points[joined.MainPointCount + k]);
-  }
-  for (std::size_t k = 0; k < joined.Inserted.size(); ++k)
-  {
-    points.push_back(joined.Points[joined.MainPointCount + branchCount + k]);
-    InsertedPoint inserted = joined.Inserted[k];
-    for (vtkIdType& from : inserted.From)
-    {
-      from = ours(from);
-    }
-    result.Inserted.push_back(std::move(inserted));
-    junction.push_back(1);
-  }
-  const vtkIdType mainTriangles = joined.MainTriangleCount;
-  const vtkIdType sideWallAtCut = branch.Source.empty() ? wallAtCut : branch.Source[0];
-  for (std::size_t t = 0; t < joined.Triangles.size(); ++t)
-  {
-    Triangle tri = joined.Triangles[t];
-    for (vtkIdType& v : tri)
-    {
-      v = ours(v);
-    }
-    result.Triangles.push_back(tri);
-    const vtkIdType from = joined.SourceTriangle[t];
-    const bool isJunction = joined.Region[t] == RegionValue(Region::Junction);
-    if (from >= 0 && from < mainTriangles)
-    {
-      result.SourceTriangle.push_back(mainSurface.SourceTriangle[from]);
-      result.CellDataFrom.push_back(mainSurface.CellDataFrom[from]);
-      result.Region.push_back(isJunction ? RegionValue(Region::Junction) : mainRegion[from]);
-    }
-    else
-    {
-      result.SourceTriangle.push_back(-1);
-      result.CellDataFrom.push_back(sideWallAtCut);
-      result.Region.push_back(isJunction ? RegionValue(Region::Junction) : RegionValue(Region::Device));
-    }
   }
   AppendPart(result, result.Region, branch, moved);
   progress(0.95);
@@ -497,13 +401,7 @@ SideBranchStentResult PlaceSideBranchStent(const TriangleSurface& surface,
       result.TransitionPoints.push_back(v);
     }
   }
-  for (vtkIdType v = 0; v < static_cast<vtkIdType>(junction.size()); ++v)
-  {
-    if (junction[v])
-    {
-      result.JunctionPoints.push_back(v);
-    }
-  }
+  result.JunctionPoints = joined.JunctionPoints;
   result.MainAxis = mainTube.Axis;
   result.BranchAxis = sideTube.Axis;
   result.ProximalRadius = morphs[0].Radius;
