@@ -29,8 +29,8 @@ set(Cutting_classes vtkBisectBifurcation vtkBridgeTube vtkMorphTransition vtkSpl
 set(Cutting_cores viBisectBifurcation viBridgeTube viExactPlane viPlaneSplit viRingStitch viSectionArea viSectionCutter viSectionTrace viSurfacePatch viTransitionMorph)
 set(Cutting_headers)
 
-set(Devices_classes vtkVirtualBifurcatedStentGraft vtkVirtualSideBranchStent vtkVirtualStent)
-set(Devices_cores viBifurcatedStentGraft viSideBranchStent viTubularStent)
+set(Devices_classes vtkVirtualBifurcatedStentGraft vtkVirtualBypassGraft vtkVirtualSideBranchStent vtkVirtualStent)
+set(Devices_cores viBifurcatedStentGraft viBypassGraft viSideBranchStent viTubularStent)
 set(Devices_headers)
 
 set(Sources_classes vtkVesselPhantomSource)

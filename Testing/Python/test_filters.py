@@ -32,12 +32,12 @@ def field(data, name):
 def test_import_names_every_public_class():
     for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane",
                  "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent",
-                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkVirtualSideBranchStent",
+                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkVirtualSideBranchStent", "vtkVirtualBypassGraft",
                  "vtkInterventionArrays", "vtkVesselEditAlgorithm"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
     for name in ("vtkSplitByPlane", "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent",
-                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkVirtualSideBranchStent"):
+                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkVirtualSideBranchStent", "vtkVirtualBypassGraft"):
         assert isinstance(getattr(vi, name)(), vi.vtkVesselEditAlgorithm), name
 
 
