@@ -597,12 +597,8 @@ JoinedInPlace JoinIntoSurface(TriangleSurface& surface, std::vector<unsigned cha
     outcome.Error = joined.Error;
     return outcome;
   }
-  if (joined.MainWasFlipped != joined.BranchWasFlipped)
-  {
-    outcome.Error = "The main surface and the branch face opposite ways; give a surface whose triangles are "
-                    "consistently oriented.";
-    return outcome;
-  }
+  // (Each was turned outward for the union on its own, and the union
+  // faces as the main surface did: the branch may have faced either way.)
 
   // The join's main points are ours, its branch points ours through
   // branchPointIds, and its inserted points follow ours.

@@ -77,7 +77,8 @@ VIRTUALINTERVENTIONFILTERS_EXPORT JoinedSurface JoinBranch(const TriangleSurface
 // union's (the branch's triangles without a source, taking the cell data
 // of `branchCellData`, in `branchRegion`; the junction's in Junction), the
 // points the join moved are moved, and the points it inserted are appended
-// with their provenance. On failure `surface` is not to be used.
+// with their provenance; the union faces as the main surface did, whichever
+// way the branch faced. On failure `surface` is not to be used.
 struct JoinedInPlace
 {
   std::string Error;
