@@ -181,6 +181,27 @@ struct CarryRoles : SMS::Edge_collapse_visitor_base<Mesh>
   }
 };
 
+// Main and branch meet at a crease, except where the two lie in one
+// plane (a coplanar contact, which Nef unites as it is, or one that the
+// perturbation left a hair apart): there which input a triangle was drawn
+// from is an accident of the boolean's triangulation, and holding that
+// seam would freeze the coplanar facet's fan of needles. Two degrees is
+// far flatter than any crease a branch makes with the wall, and far
+// steeper than the tilt a perturbation of a thousandth of an edge gives.
+const double FlatSeamCosine = std::cos(2.0 * 3.14159265358979323846 / 180.0);
+
+bool IsFlat(const Mesh& mesh, Mesh::Halfedge_index h)
+{
+  auto normal = [&mesh](Mesh::Halfedge_index g) {
+    return CGAL::normal(mesh.point(mesh.source(g)), mesh.point(mesh.target(g)),
+      mesh.point(mesh.target(mesh.next(g))));
+  };
+  const Kernel::Vector_3 a = normal(h);
+  const Kernel::Vector_3 b = normal(mesh.opposite(h));
+  const double lengths = std::sqrt(a.squared_length() * b.squared_length());
+  return lengths > 0.0 && a * b > FlatSeamCosine * lengths;
+}
+
 } // namespace
 
 std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, LocalUnion& united, bool collapse,
@@ -255,7 +276,13 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
     }
     roles.Fixed[v] = fixed;
   }
-  auto crease = mesh.add_property_map<Mesh::Edge_index, bool>("e:vi_crease", false).first;
+  // The crease, where main and branch triangles meet out of one plane;
+  // the collapse, which keeps no edge ids, leaves it to be found again.
+  auto isCrease = [&](Mesh::Edge_index e) {
+    const auto h = mesh.halfedge(e);
+    return !mesh.is_border(e) &&
+      (source[mesh.face(h)] < mainTriangles) != (source[mesh.face(mesh.opposite(h))] < mainTriangles) && !IsFlat(mesh, h);
+  };
   double edgeSum[2] = { 0.0, 0.0 };
   std::size_t edgeCount[2] = { 0, 0 };
   for (Mesh::Edge_index e : mesh.edges())
@@ -268,8 +295,10 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
     const bool onMain = source[mesh.face(h)] < mainTriangles;
     if (onMain != (source[mesh.face(mesh.opposite(h))] < mainTriangles))
     {
-      crease[e] = true;
-      roles.OnCrease[mesh.source(h)] = roles.OnCrease[mesh.target(h)] = true;
+      if (isCrease(e))
+      {
+        roles.OnCrease[mesh.source(h)] = roles.OnCrease[mesh.target(h)] = true;
+      }
     }
     else if (!junction[mesh.face(h)] || !junction[mesh.face(mesh.opposite(h))])
     {
@@ -329,41 +358,61 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
   }
   if (collapse)
   {
-    // The crease and the junction's rim held; new faces take the side
-    // (main or branch) of the face they split.
+    // The crease and the junction's rim held. Each patch they bound (one
+    // side's, or both sides' where they meet in a plane) is remeshed to
+    // its side's edge length, the finer one's where it holds both; a new
+    // face takes the patch of the face it split.
     auto held = mesh.add_property_map<Mesh::Edge_index, bool>("e:vi_held", false).first;
-    auto side = mesh.add_property_map<FaceIndex, int>("f:vi_side", 0).first;
     for (Mesh::Edge_index e : mesh.edges())
     {
       const auto h = mesh.halfedge(e);
       const FaceIndex f = mesh.face(h);
       const FaceIndex g = mesh.face(mesh.opposite(h));
-      held[e] = crease[e] || f == Mesh::null_face() || g == Mesh::null_face() || !junction[f] || !junction[g];
+      held[e] = f == Mesh::null_face() || g == Mesh::null_face() || !junction[f] || !junction[g] || isCrease(e);
     }
-    for (FaceIndex f : mesh.faces())
+    auto patch = mesh.add_property_map<FaceIndex, int>("f:vi_patch", -1).first;
+    std::vector<std::vector<FaceIndex>> patches;
+    std::vector<double> patchEdge;
+    for (FaceIndex seed : junctionFaces())
     {
-      side[f] = source[f] < mainTriangles ? 0 : 1;
-    }
-    // Each side to its own edge length, the crease between them held.
-    for (int which = 0; which < 2; ++which)
-    {
-      std::vector<FaceIndex> faces;
-      for (FaceIndex f : junctionFaces())
+      if (patch[seed] >= 0)
       {
-        if (side[f] == which)
+        continue;
+      }
+      const int id = static_cast<int>(patches.size());
+      patches.emplace_back(1, seed);
+      patchEdge.push_back(std::numeric_limits<double>::infinity());
+      patch[seed] = id;
+      for (std::size_t k = 0; k < patches[id].size(); ++k)
+      {
+        const FaceIndex f = patches[id][k];
+        patchEdge[id] = std::min(patchEdge[id], collapseLength.Edge[collapseLength.SideOf(f)]);
+        for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
         {
-          faces.push_back(f);
+          const FaceIndex g = mesh.face(mesh.opposite(h));
+          if (!held[mesh.edge(h)] && patch[g] < 0)
+          {
+            patch[g] = id;
+            patches[id].push_back(g);
+          }
         }
       }
-      PMP::isotropic_remeshing(faces, collapseLength.Edge[which], mesh,
-        CGAL::parameters::number_of_iterations(3)
+    }
+    // Four rounds of two relaxation steps each: three of one left fans of
+    // 13-15 degrees around crease vertices, which the remeshing may not
+    // move (a cap coplanar with the wall, perturbed).
+    for (std::size_t id = 0; id < patches.size(); ++id)
+    {
+      PMP::isotropic_remeshing(patches[id], patchEdge[id], mesh,
+        CGAL::parameters::number_of_iterations(4)
+          .number_of_relaxation_steps(2)
           .edge_is_constrained_map(held)
           .vertex_is_constrained_map(constrained)
           .protect_constraints(true)
-          .face_patch_map(side));
+          .face_patch_map(patch));
     }
     // A face the remeshing made is junction; its data come from a
-    // neighbour on its side.
+    // neighbour in its patch.
     for (bool filled = false; !filled;)
     {
       filled = true;
@@ -378,7 +427,7 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
         for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
         {
           const FaceIndex g = mesh.face(mesh.opposite(h));
-          if (g != Mesh::null_face() && source[g] >= 0 && side[g] == side[f])
+          if (g != Mesh::null_face() && source[g] >= 0 && patch[g] == patch[f])
           {
             source[f] = source[g];
             break;
@@ -391,9 +440,18 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
   if (smooth)
   {
     const std::vector<FaceIndex> faces = junctionFaces();
+    auto crease = mesh.add_property_map<Mesh::Edge_index, bool>("e:vi_crease", false).first;
     for (VertexIndex v : mesh.vertices())
     {
-      constrained[v] = roles.Fixed[v] || roles.OnCrease[v];
+      constrained[v] = roles.Fixed[v];
+    }
+    for (Mesh::Edge_index e : mesh.edges())
+    {
+      crease[e] = isCrease(e);
+      if (crease[e])
+      {
+        constrained[mesh.vertex(e, 0)] = constrained[mesh.vertex(e, 1)] = true;
+      }
     }
     PMP::angle_and_area_smoothing(faces, mesh,
       CGAL::parameters::number_of_iterations(3)

@@ -50,7 +50,8 @@ LocalUnion NefUnion(const LocalMesh& patch, const LocalMesh& branch);
 // collapse, shortest first, of its edges shorter than 0.6 of their side's
 // (placed by Garland-Heckbert quadrics, a crease end or a fixed end kept),
 // then isotropic remeshing of each side to its edge length, the crease
-// held; with `smooth`, angle-based smoothing. The junction is the new triangles and
+// held (a seam where main and branch lie in one plane, as at a coplanar
+// contact, is no crease); with `smooth`, angle-based smoothing. The junction is the new triangles and
 // those sharing a vertex with one; vertices of other triangles and of the
 // boundaries stay bit for bit. `points` holds the join's points (those the
 // cleanup moves are updated); triangles with a source below

@@ -64,10 +64,8 @@ INSTANTIATE_TEST_SUITE_P(Booleans, JoinPhantom,
       std::to_string(static_cast<int>(std::get<2>(info.param)));
   });
 
-// A hostile case ends in a valid union or in one error sentence, with
-// either method (its junction's angles logged, not held to 15 degrees:
-// Nef unites a coplanar contact as it is, and its junction keeps what the
-// coplanar facet's triangulation gives).
+// A hostile case ends in a valid union, its junction cleaned to a minimum
+// angle of 15 degrees, or in one error sentence, with either method.
 void ExpectUnionOrError(JoinCase c, const char* expectedError = nullptr)
 {
   const std::string name = c.Name;
@@ -88,7 +86,7 @@ void ExpectUnionOrError(JoinCase c, const char* expectedError = nullptr)
       continue;
     }
     EXPECT_EQ(expectedError, nullptr) << c.Name << " joined where it should not";
-    ExpectValidUnion(c, joined, false);
+    ExpectValidUnion(c, joined, true);
   }
 }
 
