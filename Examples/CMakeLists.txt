@@ -1,5 +1,5 @@
 # Runnable C++ pipelines; the Python ones (Examples/Python) need no build.
-find_package(VTK 9.1 REQUIRED COMPONENTS IOXML)
+find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore FiltersSources IOXML)
 
 add_executable(PhantomCheck Cxx/PhantomCheck.cxx)
 target_link_libraries(PhantomCheck PRIVATE VirtualIntervention::Filters VTK::IOXML)
@@ -16,3 +16,7 @@ vi_target_warnings(BifurcatedStentGraft)
 add_executable(SideBranchStent Cxx/SideBranchStent.cxx)
 target_link_libraries(SideBranchStent PRIVATE VirtualIntervention::Filters VTK::IOXML)
 vi_target_warnings(SideBranchStent)
+
+add_executable(JoinBranch Cxx/JoinBranch.cxx)
+target_link_libraries(JoinBranch PRIVATE VirtualIntervention::Filters VTK::FiltersCore VTK::FiltersSources VTK::IOXML)
+vi_target_warnings(JoinBranch)
