@@ -270,6 +270,7 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     {
       std::reverse(given[i].begin(), given[i].end());
     }
+    result.Paths[i] = given[i];
     // Smoothed over about the main radius (twice the bridge's reach): where
     // a centerline turns into a limb within a radius, the limb's rings
     // would fan out on the septum's side.
@@ -554,6 +555,7 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     const Path limb = MakePath(LeaveSeptum(rest, septum.Center + side * clear * septum.U, septum.Tangent,
       restLength / 1.1, std::min(4.0 * r, restLength / 2.2)));
     const double length = limb.Length();
+    result.LimbFreeStretch[i] = { 0.0, length - std::min(4.0 * std::max(main.Radius, ends[i].Radius), full[i].Length() / 2.2) };
     // The septum's edge for a ring past Pi3, the child contour's at its
     // end, the wall's between.
     auto countAt = [&](double s) {
@@ -597,6 +599,7 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
         }
       }
       result.LimbAxes[i].push_back(centre);
+      result.LimbAbscissas[i].push_back(stations[k]);
       result.LimbRingRadii[i].push_back(r);
       if (k == segments)
       {

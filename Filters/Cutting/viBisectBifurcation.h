@@ -72,6 +72,15 @@ struct BisectionResult
   std::array<std::vector<double>, 2> LimbRingRadii;
   // Ids of each limb's full rings after Pi3 (excluding the child contour).
   std::array<std::vector<std::vector<vtkIdType>>, 2> LimbRings;
+  // The device centerline as taken (the given paths, or the default Y),
+  // each from the parent's contour to its child's.
+  std::array<std::vector<Point3>, 2> Paths;
+  // Each LimbAxes point's distance from Pi3 along its limb's axis, and the
+  // stretch of that axis, from Pi3, where the limb runs free along the
+  // device centerline: past where it leaves the other limb's side, before
+  // where it bends onto the child's circle.
+  std::array<std::vector<double>, 2> LimbAbscissas;
+  std::array<std::array<double, 2>, 2> LimbFreeStretch{};
 };
 
 // Adds the device's vertices to `surface` (Points and Inserted; the new

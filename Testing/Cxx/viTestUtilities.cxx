@@ -34,6 +34,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -364,6 +365,77 @@ double ModelSize(vtkPolyData* surface)
   surface->GetBounds(bounds);
   return std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
     std::pow(bounds[5] - bounds[4], 2));
+}
+
+namespace
+{
+// The direction of the least-squares line p(s) = a + b s through points
+// at abscissae s.
+vi::Point3 FittedDirection(const std::vector<vi::Point3>& points, const std::vector<double>& abscissas)
+{
+  double meanS = 0.0;
+  vi::Point3 meanP = vi::Point3::Zero();
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    meanS += abscissas[k];
+    meanP += points[k];
+  }
+  meanS /= static_cast<double>(points.size());
+  meanP /= static_cast<double>(points.size());
+  vi::Point3 slope = vi::Point3::Zero();
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    slope += (abscissas[k] - meanS) * (points[k] - meanP);
+  }
+  return slope.normalized();
+}
+
+double AngleBetween(const vi::Point3& a, const vi::Point3& b)
+{
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / vi::Pi;
+}
+} // namespace
+
+LimbAngles MeasureLimbAngles(const vi::BisectionResult& device)
+{
+  LimbAngles angles;
+  std::array<vi::Point3, 2> limb, path;
+  for (int i = 0; i < 2; ++i)
+  {
+    const auto [from, to] = device.LimbFreeStretch[i];
+    const double low = from + 0.25 * (to - from), high = from + 0.75 * (to - from);
+    std::vector<vi::Point3> centres;
+    std::vector<double> abscissas;
+    for (std::size_t k = 0; k < device.LimbAxes[i].size(); ++k)
+    {
+      if (device.LimbAbscissas[i][k] >= low && device.LimbAbscissas[i][k] <= high)
+      {
+        centres.push_back(device.LimbAxes[i][k]);
+        abscissas.push_back(device.LimbAbscissas[i][k]);
+      }
+    }
+    angles.Rings[i] = centres.size();
+    if (centres.size() < 2)
+    {
+      return LimbAngles{};
+    }
+    limb[i] = FittedDirection(centres, abscissas);
+    const std::vector<vi::Point3>& y = device.Paths[i];
+    const std::vector<double> arc = vi::ArcLengths(y);
+    const double a = vi::ClosestPointOnPolyline(y, centres.front()).Abscissa;
+    const double b = vi::ClosestPointOnPolyline(y, centres.back()).Abscissa;
+    std::vector<vi::Point3> samples;
+    std::vector<double> along;
+    for (int k = 0; k <= 32; ++k)
+    {
+      along.push_back(a + (b - a) * k / 32.0);
+      samples.push_back(vi::LocateAbscissa(y, arc, along.back()).Point);
+    }
+    path[i] = FittedDirection(samples, along);
+  }
+  angles.Device = AngleBetween(limb[0], limb[1]);
+  angles.Centerline = AngleBetween(path[0], path[1]);
+  return angles;
 }
 
 } // namespace vitest

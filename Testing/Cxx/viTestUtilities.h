@@ -2,6 +2,7 @@
 #ifndef viTestUtilities_h
 #define viTestUtilities_h
 
+#include "viBisectBifurcation.h"
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
 #include "viMessageCapture.h"
@@ -128,6 +129,20 @@ double VertexHausdorff(vtkPolyData* a, vtkPolyData* b);
 
 // The diagonal of the surface's bounding box: the model's size.
 double ModelSize(vtkPolyData* surface);
+
+// The angle (degrees) between the two limbs of a bisected device, each
+// limb's axis (its ring centres) fitted by a line over the middle half of
+// the stretch where it runs free (BisectionResult::LimbFreeStretch), and
+// the angle between the device centerline's limbs (BisectionResult::Paths)
+// fitted over the same stretch (from where the first ring centre fitted
+// projects onto them to where the last does). Zero both when a stretch
+// holds fewer than two rings.
+struct LimbAngles
+{
+  double Device = 0.0, Centerline = 0.0;
+  std::array<std::size_t, 2> Rings{}; // fitted on each limb
+};
+LimbAngles MeasureLimbAngles(const vi::BisectionResult& device);
 
 // Records the error and warning messages an algorithm emits, instead of
 // printing them: the suite's own capture.

@@ -16,6 +16,7 @@
 // empty output for bad input.
 #include "viBisectBifurcation.h"
 #include "viBoundaryLoops.h"
+#include "viBridgeTube.h"
 #include "viFilterInput.h"
 #include "viCenterlineGeometry.h"
 #include "viMeshIntegrity.h"
@@ -402,6 +403,10 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
     }
     EXPECT_NEAR(meanAbscissa, position * meanLength, 2.0 * coarsest);
   }
+  const vitest::LimbAngles limbs = vitest::MeasureLimbAngles(device);
+  std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
+            << ": limbs part at " << limbs.Device << " degrees, the device centerline's at " << limbs.Centerline
+            << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1] << ")\n";
   std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position << ": "
             << deviceCells << " device triangles, " << device.BodyHalves.size() << " body rings, "
             << device.LimbRings[0].size() << "+" << device.LimbRings[1].size() << " limb rings, septum "
@@ -468,6 +473,54 @@ TEST(BisectBifurcation, RealAbdominalAortaCutWhereTheGraftIsCut)
     // crotch, leaves the limbs too short to turn in.
     CheckBisection(cut, nullptr, 0.5);
     CheckBisection(cut, cut.Centerline, 0.5);
+  }
+}
+
+TEST(BisectBifurcation, LimbsKeepTheAngleOfAGivenY)
+{
+  // A Y from the parent's centre to a branch point on the way to the
+  // children's midpoint, placed so that its straight limbs to the
+  // children's centres part at 20, 40 and 60 degrees; the septum at the
+  // branch point.
+  const Bifurcation cut = CutBifurcation(vtkVesselPhantomSource::SEGMENTATION);
+  const std::vector<std::vector<vtkIdType>> contours = CutContours(cut.Surface);
+  ASSERT_EQ(contours.size(), 3u);
+  std::vector<vi::Point3> points;
+  for (vtkIdType v = 0; v < cut.Surface->GetNumberOfPoints(); ++v)
+  {
+    points.push_back(PointOf(cut.Surface, v));
+  }
+  std::vector<vi::LoopCircle> circles;
+  for (const std::vector<vtkIdType>& contour : contours)
+  {
+    circles.push_back(vi::MeasureCircle(points, contour));
+  }
+  std::sort(circles.begin(), circles.end(), [](const vi::LoopCircle& a, const vi::LoopCircle& b) {
+    return a.Radius > b.Radius;
+  });
+  const vi::Point3 top = circles[0].Center;
+  const vi::Point3 middle = 0.5 * (circles[1].Center + circles[2].Center);
+  const double halfGap = 0.5 * (circles[1].Center - circles[2].Center).norm();
+  for (double degrees : { 20.0, 40.0, 60.0 })
+  {
+    const double above = halfGap / std::tan(0.5 * degrees * vi::Pi / 180.0);
+    const vi::Point3 branch = middle + above * (top - middle).normalized();
+    std::vector<vi::CenterlinePath> y(2);
+    for (int i = 0; i < 2; ++i)
+    {
+      for (const auto& [from, to] : { std::pair(top, branch), std::pair(branch, circles[1 + i].Center) })
+      {
+        for (int k = y[i].Points.empty() ? 0 : 1; k <= 40; ++k)
+        {
+          y[i].Points.push_back(from + (to - from) * (k / 40.0));
+        }
+      }
+      y[i].Radii.assign(y[i].Points.size(), 0.0);
+    }
+    const double trunk = (branch - top).norm();
+    const double limb = 0.5 * ((circles[1].Center - branch).norm() + (circles[2].Center - branch).norm());
+    SCOPED_TRACE(std::to_string(degrees) + " degrees");
+    CheckBisection(cut, vi::MakeCenterlinePolyData(y), trunk / (trunk + limb));
   }
 }
 

@@ -302,6 +302,9 @@ void ExpectEveryPromiseKept(const GraftCase& c)
   {
     EXPECT_GT(sacBefore, 100u) << "the phantom's aneurysm, between the cuts, bulges beyond 1.3 device radii";
   }
+  const vitest::LimbAngles limbs = vitest::MeasureLimbAngles(graft.Device);
+  std::cout << c.Name << ": limbs part at " << limbs.Device << " degrees, the device centerline's at "
+            << limbs.Centerline << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1] << ")\n";
   std::cout << c.Name << ": " << output->GetNumberOfCells() << " triangles, " << deviceCells
             << " device, worst angle " << worstAngle << " deg, radii " << graft.MainRadius << " / "
             << graft.LimbRadii[0] << " / " << graft.LimbRadii[1] << ", input vertices in the sac " << sacBefore
