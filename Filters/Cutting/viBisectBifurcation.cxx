@@ -153,10 +153,10 @@ double RampedEdge(double distance, double near, double far)
 }
 
 // A limb's axis past the septum: `path` (from Pi3 on) moved at its start
-// onto `start` and turned there square to the septum's plane (`normal`).
-// The move fades out over `shiftLength`, slowly, so that the limbs part no
-// faster than their own axes let them; the turn over `turnLength`, from the
-// path's own tangent at its start, as AlignedEnds does it at the contours.
+// onto `start` and turned there square to the septum's plane (`normal`):
+// the move fading out over `shiftLength`, the turn over `turnLength`, from
+// the path's own tangent at its start, as AlignedEnds does it at the
+// contours.
 std::vector<Point3> LeaveSeptum(
   std::vector<Point3> path, const Point3& start, const Point3& normal, double shiftLength, double turnLength)
 {
@@ -171,6 +171,29 @@ std::vector<Point3> LeaveSeptum(
     path[k] += shift * offset + turn * (normal - tangent);
   }
   path.front() = start;
+  return path;
+}
+
+// A limb's path held at least `clear` off the plane between the limbs
+// (through `origin`, `outward` its normal towards this limb): where the
+// path's own distance h from it exceeds clear + width it is left as it is,
+// below clear - width it is moved out to clear, and between the two the
+// distance blends from one to the other with a continuous curvature
+// (clear + width F((h - clear) / width), F' a smoothstep from 0 to 1).
+// Near the septum both limbs of a Y run closer than their radii allow;
+// moving them out only there, rather than bending each whole limb from
+// its place at the septum to its child, keeps them parallel to the Y's
+// limbs from where those stand apart.
+std::vector<Point3> HeldClear(
+  std::vector<Point3> path, const Point3& origin, const Point3& outward, double clear, double width)
+{
+  for (Point3& p : path)
+  {
+    const double h = outward.dot(p - origin);
+    const double t = std::clamp(0.5 * ((h - clear) / width + 1.0), 0.0, 1.0);
+    const double held = t < 1.0 ? clear + width * t * t * t * (2.0 - t) : h;
+    p += (held - h) * outward;
+  }
   return path;
 }
 
@@ -263,7 +286,7 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     }
   }
   const double edge = std::min({ mainEdge, endEdge[0], endEdge[1] });
-  std::array<Path, 2> full;
+  std::array<Path, 2> full, limbPath;
   for (int i = 0; i < 2; ++i)
   {
     if ((given[i].back() - main.Center).norm() < (given[i].front() - main.Center).norm())
@@ -274,8 +297,14 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     // Smoothed over about the main radius (twice the bridge's reach): where
     // a centerline turns into a limb within a radius, the limb's rings
     // would fan out on the septum's side.
-    full[i] = MakePath(AlignedEnds(SmoothedAxis(given[i], edge, 2.0 * mainRadius), main.Center, mainNormal, ends[i].Center,
-      limbDirection[i], std::max(main.Radius, ends[i].Radius)));
+    const std::vector<Point3> smoothed = SmoothedAxis(given[i], edge, 2.0 * mainRadius);
+    full[i] = MakePath(AlignedEnds(smoothed, main.Center, mainNormal, ends[i].Center, limbDirection[i],
+      std::max(main.Radius, ends[i].Radius)));
+    // The limb bends onto its child's circle over a length of its own
+    // radius (four), not the body's: over four main radii the bend would
+    // take most of a limb, and its direction with it.
+    limbPath[i] = MakePath(AlignedEnds(smoothed, main.Center, mainNormal, ends[i].Center, limbDirection[i],
+      ends[i].Radius));
   }
 
   // The body's axis: midway between the two paths at equal distances
@@ -440,7 +469,7 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     }
   }
   const double totalLength = bodyLength + 0.5 * (full[0].Length() + full[1].Length()) - septumAbscissa;
-  BodyFrame septum{};
+  BodyFrame septum = frameAt(bodyLength);
   std::array<double, 2> septumOffset{};
   for (std::size_t j = 1; j < bodyRings; ++j)
   {
@@ -549,13 +578,47 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
       first.Ids = closed;
       first.Angles = Unwrapped(angles);
     }
+    // The limb's axis: its path past Pi3, held clear of the other limb,
+    // then moved at Pi3 (by what is left: the paths' offset from the
+    // septum's centre across U) and turned square to the septum there. The
+    // hold leaves the child's centre where it is, so it needs the child to
+    // stand a limb radius beyond the clearance; where it does not (limbs
+    // nearly as wide as their children are apart, a child that leaves
+    // across the septum's plane), the whole limb bends from its place at
+    // the septum to its child instead, and parts at a smaller angle than
+    // its path.
     const double clear = r + LimbClearance * septumEdge;
-    std::vector<Point3> rest = PathBetween(full[i].Points, septumAbscissa, full[i].Length());
-    const double restLength = ArcLengths(rest).back();
-    const Path limb = MakePath(LeaveSeptum(rest, septum.Center + side * clear * septum.U, septum.Tangent,
-      restLength / 1.1, std::min(4.0 * r, restLength / 2.2)));
+    const Point3 outward = side * septum.U;
+    const Point3 start = septum.Center + clear * outward;
+    const double childClear = outward.dot(ends[i].Center - septum.Center) - clear;
+    const bool hold = childClear >= r;
+    const double holdWidth = 0.5 * r;
+    const Path& source = hold ? limbPath[i] : full[i];
+    const double fromSeptum = ClosestPointOnPolyline(source.Points, full[i].At(septumAbscissa)).Abscissa;
+    std::vector<Point3> rest = PathBetween(source.Points, fromSeptum, source.Length());
+    if (hold)
+    {
+      rest = HeldClear(rest, septum.Center, outward, clear, holdWidth);
+    }
+    const std::vector<double> restArc = ArcLengths(rest);
+    const double restLength = restArc.back();
+    const double turnLength = std::min(4.0 * r, restLength / 2.2);
+    const Path limb =
+      MakePath(LeaveSeptum(rest, start, septum.Tangent, hold ? turnLength : restLength / 1.1, turnLength));
     const double length = limb.Length();
-    result.LimbFreeStretch[i] = { 0.0, length - std::min(4.0 * std::max(main.Radius, ends[i].Radius), full[i].Length() / 2.2) };
+    // Free from where the path stands clear of the plane between the limbs
+    // (and the turn at Pi3 has faded) to where the bend onto the child's
+    // circle begins; without the hold, nowhere.
+    double held = hold ? 0.0 : length;
+    for (std::size_t k = 0; hold && k < rest.size(); ++k)
+    {
+      if (outward.dot(rest[k] - septum.Center) < clear + holdWidth)
+      {
+        held = restArc[k];
+      }
+    }
+    result.LimbFreeStretch[i] = { std::max(held, turnLength),
+      std::max(held, length - std::min(4.0 * ends[i].Radius, source.Length() / 2.2)) };
     // The septum's edge for a ring past Pi3, the child contour's at its
     // end, the wall's between.
     auto countAt = [&](double s) {

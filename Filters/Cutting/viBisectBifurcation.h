@@ -78,7 +78,9 @@ struct BisectionResult
   // Each LimbAxes point's distance from Pi3 along its limb's axis, and the
   // stretch of that axis, from Pi3, where the limb runs free along the
   // device centerline: past where it leaves the other limb's side, before
-  // where it bends onto the child's circle.
+  // where it bends onto the child's circle (empty where the limbs are too
+  // short for one, or the child stands too close to the other limb for the
+  // limb to follow its path).
   std::array<std::vector<double>, 2> LimbAbscissas;
   std::array<std::array<double, 2>, 2> LimbFreeStretch{};
 };

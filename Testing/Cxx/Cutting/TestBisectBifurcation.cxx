@@ -181,8 +181,11 @@ double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& 
 
 // Everything the filter promises, for one cut bifurcation.
 // A capped result is also volume-meshed where `volumeMesh` says so (TetGen
-// takes tens of seconds here).
-void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double position, bool volumeMesh = false)
+// takes tens of seconds here). `limbsRunFree`: the limbs are long enough
+// to run free of the septum and of the bend onto their children over a
+// few rings, where the limbs' angle is measured.
+void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double position, bool volumeMesh = false,
+  bool limbsRunFree = false)
 {
   SCOPED_TRACE(cut.Name + (centerline ? ", given centerline" : ", default Y") + ", position " +
     std::to_string(position));
@@ -403,7 +406,25 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
     }
     EXPECT_NEAR(meanAbscissa, position * meanLength, 2.0 * coarsest);
   }
+  // The limbs at the device centerline's angle: each limb's ring centres
+  // fitted by a line over the middle half of the stretch where it runs
+  // free (past where it leaves the other limb's side at the septum, before
+  // where it bends onto its child's circle), against the device
+  // centerline's limbs fitted over the same stretch, within a degree (the
+  // limbs' axes lie on the smoothed centerline there). Before the limbs
+  // followed it, they parted at two thirds of its angle or less (14.6
+  // degrees against 23.2 with the default Y). Limbs too short for a free
+  // stretch (the septum at 0.7 or more, the real aorta's) leave nothing to
+  // measure.
   const vitest::LimbAngles limbs = vitest::MeasureLimbAngles(device);
+  if (limbsRunFree)
+  {
+    EXPECT_GE(std::min(limbs.Rings[0], limbs.Rings[1]), 2u) << "no free stretch on a limb";
+  }
+  if (std::min(limbs.Rings[0], limbs.Rings[1]) >= 2)
+  {
+    EXPECT_NEAR(limbs.Device, limbs.Centerline, 1.0);
+  }
   std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
             << ": limbs part at " << limbs.Device << " degrees, the device centerline's at " << limbs.Centerline
             << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1] << ")\n";
@@ -432,7 +453,7 @@ protected:
 TEST_P(BisectionOfPhantom, DefaultY)
 {
   const Bifurcation cut = this->Cut();
-  CheckBisection(cut, nullptr, 0.5, true);
+  CheckBisection(cut, nullptr, 0.5, true, true);
   CheckBisection(cut, nullptr, 0.7);
 }
 
@@ -481,7 +502,9 @@ TEST(BisectBifurcation, LimbsKeepTheAngleOfAGivenY)
   // A Y from the parent's centre to a branch point on the way to the
   // children's midpoint, placed so that its straight limbs to the
   // children's centres part at 20, 40 and 60 degrees; the septum at the
-  // branch point.
+  // branch point. At 40 and 60 degrees the limbs (about 47 and 32 long,
+  // 8.5 and 6 limb radii) leave each other's side and bend onto their
+  // children with no free stretch between.
   const Bifurcation cut = CutBifurcation(vtkVesselPhantomSource::SEGMENTATION);
   const std::vector<std::vector<vtkIdType>> contours = CutContours(cut.Surface);
   ASSERT_EQ(contours.size(), 3u);
@@ -520,7 +543,7 @@ TEST(BisectBifurcation, LimbsKeepTheAngleOfAGivenY)
     const double trunk = (branch - top).norm();
     const double limb = 0.5 * ((circles[1].Center - branch).norm() + (circles[2].Center - branch).norm());
     SCOPED_TRACE(std::to_string(degrees) + " degrees");
-    CheckBisection(cut, vi::MakeCenterlinePolyData(y), trunk / (trunk + limb));
+    CheckBisection(cut, vi::MakeCenterlinePolyData(y), trunk / (trunk + limb), false, degrees < 30.0);
   }
 }
 

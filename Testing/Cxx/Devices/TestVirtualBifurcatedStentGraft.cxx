@@ -302,7 +302,20 @@ void ExpectEveryPromiseKept(const GraftCase& c)
   {
     EXPECT_GT(sacBefore, 100u) << "the phantom's aneurysm, between the cuts, bulges beyond 1.3 device radii";
   }
+  // The limbs at the device centerline's angle, measured as the
+  // bisection's test measures it (vitest::MeasureLimbAngles), within a
+  // degree; on the phantom the limbs (about 80 long) run free over a few
+  // rings, on the real aorta (cut two radii into the iliacs) they bend from
+  // the septum straight onto their children.
   const vitest::LimbAngles limbs = vitest::MeasureLimbAngles(graft.Device);
+  if (vi::ReadLandmark(input, "LesionPoint"))
+  {
+    EXPECT_GE(std::min(limbs.Rings[0], limbs.Rings[1]), 2u) << "no free stretch on a limb";
+  }
+  if (std::min(limbs.Rings[0], limbs.Rings[1]) >= 2)
+  {
+    EXPECT_NEAR(limbs.Device, limbs.Centerline, 1.0);
+  }
   std::cout << c.Name << ": limbs part at " << limbs.Device << " degrees, the device centerline's at "
             << limbs.Centerline << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1] << ")\n";
   std::cout << c.Name << ": " << output->GetNumberOfCells() << " triangles, " << deviceCells
