@@ -17,6 +17,6 @@ add_test(NAME ParaView.test_gui_defaults
   COMMAND "${CMAKE_COMMAND}" "-DXVFB_RUN=${VI_XVFB_RUN}" "-DPARAVIEW=${VI_PARAVIEW}"
           "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/test_gui_defaults.py" "-DPLUGIN=$<TARGET_FILE:VirtualIntervention>"
           "-DDATA_DIR=${VI_TEST_DATA_DIR}" "-DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}"
-          "-DSCREENSHOTS=gui_defaults_stent_tube.png,gui_defaults_stent_real_aorta.png,gui_defaults_bifurcated_abdominal.png,gui_defaults_sidebranch_coronary.png,gui_defaults_split_coarctation.png,gui_defaults_morph_coarctation.png,gui_defaults_centerline_coronary.png"
+          "-DSCREENSHOTS=gui_defaults_stent_tube.png,gui_defaults_stent_real_aorta.png,gui_defaults_bifurcated_abdominal.png,gui_defaults_sidebranch_coronary.png,gui_defaults_bypass_coronary.png,gui_defaults_split_coarctation.png,gui_defaults_morph_coarctation.png,gui_defaults_centerline_coronary.png"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGuiTest.cmake")
 set_tests_properties(ParaView.test_gui_defaults PROPERTIES TIMEOUT 600 LABELS paraview)

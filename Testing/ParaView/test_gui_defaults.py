@@ -171,6 +171,20 @@ def run():
     check(regions is not None and regions.GetRange()[1] == 4, "VirtualSideBranchStent: no junction cells")
     screenshot(side_stent, "sidebranch_coronary", "InterventionRegion")
 
+    # VirtualBypassGraft on the same phantom: the filter has no Default
+    # getters, so its handles start at 0 0 0, equal, which the filter takes
+    # as unset (the landmarks); the path starts as no path.
+    bypass = VirtualBypassGraft(Input=stenosis)
+    check(list(bypass.ProximalPoint) == list(bypass.DistalPoint), "VirtualBypassGraft: the handles should start equal")
+    path = bypass.SMProxy.GetProperty("Path")
+    check(path.GetNumberOfProxies() == 1 and path.GetProxy(0).GetXMLName() == "VirtualBypassNoPath",
+          "VirtualBypassGraft: the path should start as no path")
+    data = apply(bypass)
+    check_surface("VirtualBypassGraft on CoronaryStenosis", bypass, 3)
+    regions = data.GetCellData().GetArray("InterventionRegion")
+    check(regions is not None and regions.GetRange()[1] == 4, "VirtualBypassGraft: no junction cells")
+    screenshot(bypass, "bypass_coronary", "InterventionRegion")
+
     # SplitByPlane on the coarctation: the plane at the lesion, across the
     # vessel (the normal along the centerline).
     coarctation = VesselPhantomSource(Model="Coarctation")

@@ -21,6 +21,7 @@ VirtualStent = globals()["VirtualStent"]
 VirtualBifurcatedStentGraft = globals()["VirtualBifurcatedStentGraft"]
 JoinBranch = globals()["JoinBranch"]
 VirtualSideBranchStent = globals()["VirtualSideBranchStent"]
+VirtualBypassGraft = globals()["VirtualBypassGraft"]
 
 
 def field_value(data, name):
@@ -233,4 +234,31 @@ on_main = VirtualSideBranchStent(Input=phantom, Centerline=OutputPort(phantom, 1
 check(servermanager.Fetch(on_main).GetNumberOfCells() == 0, "a SideBranchPoint on the main vessel should give nothing")
 print("side-branch stent ok:", data.GetNumberOfCells(), "triangles,", device_cells, "of the devices,", junction_cells,
       "at the junction")
+# A bypass graft around the CoronaryStenosis phantom's stenosis at its
+# landmarks: one clean manifold with the phantom's three openings, graft and
+# junction cells. The path port starts on the proxy list's polyline without
+# points (no path); the list's other entry is ParaView's polyline source
+# with its widget. A ProximalPoint far from the vessel: an empty output.
+path = VirtualBypassGraft(Input=phantom).SMProxy.GetProperty("Path")
+check(path.GetNumberOfProxies() == 1 and path.GetProxy(0).GetXMLName() == "VirtualBypassNoPath",
+      "the bypass graft's path should start as no path")
+paths = path.FindDomain("vtkSMProxyListDomain")
+check(paths is not None and [paths.GetProxy(i).GetXMLName() for i in range(paths.GetNumberOfProxies())]
+      == ["VirtualBypassNoPath", "PolyLineSource"], "the bypass graft's path should offer no path or a polyline")
+bypass = VirtualBypassGraft(Input=phantom, ProximalPoint=proximal, DistalPoint=distal)
+check(bypass.BooleanMethod == "Corefinement", "BooleanMethod should default to Corefinement")
+check(bypass.AnastomosisAngle == 45.0, "AnastomosisAngle should default to 45 degrees")
+data = servermanager.Fetch(bypass)
+check(data.GetNumberOfCells() > 1000, "the bypass graft should not be empty")
+graft_cells = cells_in_region(data, "the bypass graft", 3)
+junction_cells = cells_in_region(data, "the bypass graft", 4)
+check(graft_cells > 100, "the bypass graft should have graft cells (InterventionRegion 3), has %d" % graft_cells)
+check(junction_cells > 10, "the bypass graft should have junction cells (InterventionRegion 4), has %d"
+      % junction_cells)
+check_clean(bypass, "the bypass graft", 3)
+far = VirtualBypassGraft(Input=phantom, ProximalPoint=[proximal[0], proximal[1] + 40.0, proximal[2]],
+                         DistalPoint=distal)
+check(servermanager.Fetch(far).GetNumberOfCells() == 0, "a ProximalPoint far from the vessel should give nothing")
+print("bypass graft ok:", data.GetNumberOfCells(), "triangles,", graft_cells, "of the graft,", junction_cells,
+      "at the junctions")
 print("1 passed, 0 failed")

@@ -259,5 +259,98 @@
         <ShowInMenu category="Virtual Intervention"/>
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="VirtualBypassGraft" class="vtkVirtualBypassGraft" label="Virtual Bypass Graft">
+      <Documentation short_help="Put a bypass graft around a stenosis (case 4).">
+        Leaves the vessel as it is, stenosis included, and runs a graft tube of GraftRadius from ProximalPoint to
+        DistalPoint (on the wall on either side of the stenosis) along a path that leaves the wall at
+        AnastomosisAngle to the vessel's axis and bows Bow away from it, or along the Path polyline; each end is
+        immersed ImmersionDepth into the vessel, closed by a disc and united with the vessel by vtkJoinBranch's
+        local boolean. InterventionRegion: 0 wall, 3 graft, 4 junction.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The vessel surface, open or capped.</Documentation>
+      </InputProperty>
+      <!-- Port 1 is the graft's path. ParaView 5.11 puts a polyline widget
+           on an input port only through a proxy list (as its probe line and
+           stream tracer seeds do), which keeps the port connected: the first
+           entry is a polyline without points, which the filter takes as no
+           path. -->
+      <InputProperty name="Path" port_index="1" command="SetInputConnection" label="Graft Path">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="extended_sources" name="VirtualBypassNoPath"/>
+          <Proxy group="extended_sources" name="PolyLineSource"/>
+        </ProxyListDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>The graft's path: none (the default: the filter makes one from ProximalPoint and DistalPoint),
+          or a polyline from one anastomosis to the other, on the wall at both ends and outside the vessel between
+          (its points start at the corners of the input's bounds: move them).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="ProximalPoint" command="SetProximalPoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>The proximal anastomosis, on the vessel's wall before the stenosis. While it equals DistalPoint
+          (as both start, at 0 0 0) the two are unset and the filter takes the input's ProximalPoint and DistalPoint
+          landmarks, or a third and two thirds of the longest branch-free stretch.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="ProximalPoint" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="ProximalPoint"/>
+      </PropertyGroup>
+      <DoubleVectorProperty name="DistalPoint" command="SetDistalPoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>The distal anastomosis, on the vessel's wall past the stenosis.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="DistalPoint" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="DistalPoint"/>
+      </PropertyGroup>
+      <DoubleVectorProperty name="GraftRadius" command="SetGraftRadius" number_of_elements="1" default_values="0">
+        <Documentation>The graft's radius; 0: the smaller of the vessel's radii at the two anastomoses.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Bow" command="SetBow" number_of_elements="1" default_values="0">
+        <Documentation>How far the path bows away from the vessel between the anastomoses; 0: four graft
+          radii.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ImmersionDepth" command="SetImmersionDepth" number_of_elements="1" default_values="0">
+        <Documentation>How far each end of the graft reaches into the vessel; 0: the vessel's radius at that
+          end.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AnastomosisAngle" command="SetAnastomosisAngle" number_of_elements="1"
+                            default_values="45">
+        <DoubleRangeDomain name="range" min="10" max="90"/>
+        <Documentation>Degrees between the graft and the vessel's axis at each end (45, as surgeons sew
+          them).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BooleanMethod" command="SetBooleanMethod" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Nef"/>
+          <Entry value="1" text="Corefinement"/>
+        </EnumerationDomain>
+        <Documentation>The exact boolean that unites the graft with the vessel: Corefinement (the default, several
+          times faster) or the paper's Nef union; both give the same union.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Virtual Intervention"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="extended_sources">
+    <!-- VirtualBypassGraft's "no path": one polyline of no points. -->
+    <SourceProxy name="VirtualBypassNoPath" class="vtkPolyLineSource" label="None (from the points)">
+      <Documentation short_help="No graft path: the graft is made from ProximalPoint and DistalPoint."/>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
