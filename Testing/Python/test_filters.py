@@ -467,6 +467,72 @@ def test_side_branch_stent_refuses_a_side_branch_point_on_the_main_vessel(messag
     assert stent.GetOutput().GetNumberOfCells() == 0
 
 
+def bypass_graft_of(phantom, capped=False):
+    phantom.SetCapped(capped)
+    graft = vi.vtkVirtualBypassGraft()
+    graft.SetInputConnection(phantom.GetOutputPort(0))
+    return graft
+
+
+@pytest.mark.parametrize("capped", [False, True])
+def test_bypass_graft_at_its_defaults(messages, capped):
+    # No point set: the phantom's ProximalPoint and DistalPoint landmarks,
+    # either side of the stenosis; port 1 is the graft's path, left empty.
+    graft = messages.watch(bypass_graft_of(phantom_of("CoronaryStenosis"), capped))
+    graft.Update()
+    assert messages.errors == []
+    assert graft.GetBooleanMethod() == vi.vtkVirtualBypassGraft.COREFINEMENT
+    assert graft.GetAnastomosisAngle() == 45.0
+    result = graft.GetOutput()
+    integrity = vi.vtkSurfaceIntegrity()
+    integrity.SetInputData(result)
+    integrity.Update()
+    # Open, the main vessel's inlet and outlet and the side branch's outlet
+    # stay; capped, the surface stays closed: the graft adds no opening.
+    assert integrity.GetNumberOfBoundaryLoops() == (0 if capped else 3)
+    assert integrity.GetNumberOfNonManifoldEdges() == 0
+    assert integrity.GetNumberOfSelfIntersections() == 0
+    assert integrity.GetNumberOfConnectedComponents() == 1
+    assert region_values(result) == {ARRAYS.UNTOUCHED, ARRAYS.GRAFT, ARRAYS.JUNCTION}
+    regions = result.GetCellData().GetArray(ARRAYS.InterventionRegionArrayName())
+    junction = sum(1 for i in range(regions.GetNumberOfTuples()) if regions.GetValue(i) == ARRAYS.JUNCTION)
+    assert junction == graft.GetNumberOfJunctionTriangles() > 0
+
+
+def test_bypass_graft_takes_a_polyline_without_points_as_no_path(messages):
+    # ParaView's proxy keeps port 1 connected to such a polyline when no
+    # path is chosen: the graft must be the one made from the points.
+    phantom = phantom_of("CoronaryStenosis")
+    graft = messages.watch(bypass_graft_of(phantom))
+    graft.Update()
+    alone = vtk.vtkPolyData()
+    alone.DeepCopy(graft.GetOutput())
+    no_path = vtk.vtkPolyLineSource()
+    with_empty = messages.watch(bypass_graft_of(phantom))
+    with_empty.SetInputConnection(1, no_path.GetOutputPort())
+    with_empty.Update()
+    assert messages.errors == []
+    result = with_empty.GetOutput()
+    assert result.GetNumberOfPoints() == alone.GetNumberOfPoints() > 0
+    assert result.GetNumberOfCells() == alone.GetNumberOfCells()
+    assert all(result.GetPoint(i) == alone.GetPoint(i) for i in range(result.GetNumberOfPoints()))
+
+
+def test_bypass_graft_refuses_a_point_far_from_the_vessel(messages):
+    phantom = phantom_of("CoronaryStenosis")
+    phantom.Update()
+    surface = phantom.GetOutput(0)
+    graft = messages.watch(bypass_graft_of(phantom))
+    proximal = landmark(surface, "ProximalPoint")
+    graft.SetProximalPoint(proximal[0], proximal[1] + 40.0, proximal[2])
+    graft.SetDistalPoint(landmark(surface, "DistalPoint"))
+    graft.Update()
+    assert len(messages.errors) == 1
+    assert "ProximalPoint" in messages.errors[0]
+    assert graft.GetOutput().GetNumberOfPoints() == 0
+    assert graft.GetOutput().GetNumberOfCells() == 0
+
+
 def test_morph_bridge_and_bisection_reject_surfaces_without_cut_contours(messages):
     phantom = vi.vtkVesselPhantomSource()
     for filter_class in (vi.vtkMorphTransition, vi.vtkBridgeTube, vi.vtkBisectBifurcation):
