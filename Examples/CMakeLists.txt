@@ -16,3 +16,7 @@ vi_target_warnings(BifurcatedStentGraft)
 add_executable(SideBranchStent Cxx/SideBranchStent.cxx)
 target_link_libraries(SideBranchStent PRIVATE VirtualIntervention::Filters VTK::IOXML)
 vi_target_warnings(SideBranchStent)
+
+add_executable(BypassGraft Cxx/BypassGraft.cxx)
+target_link_libraries(BypassGraft PRIVATE VirtualIntervention::Filters VTK::IOXML)
+vi_target_warnings(BypassGraft)
