@@ -13,6 +13,7 @@ add_executable(viBenchmarks
   Cutting/BenchBisectBifurcation.cxx
   Cutting/BenchSplitByPlane.cxx
   Devices/BenchVirtualBifurcatedStentGraft.cxx
+  Devices/BenchVirtualBypassGraft.cxx
   Devices/BenchVirtualSideBranchStent.cxx
   Devices/BenchVirtualStent.cxx
   Sources/BenchVesselPhantomSource.cxx)
