@@ -20,3 +20,7 @@ vi_target_warnings(SideBranchStent)
 add_executable(JoinBranch Cxx/JoinBranch.cxx)
 target_link_libraries(JoinBranch PRIVATE VirtualIntervention::Filters VTK::FiltersCore VTK::FiltersSources VTK::IOXML)
 vi_target_warnings(JoinBranch)
+
+add_executable(BypassGraft Cxx/BypassGraft.cxx)
+target_link_libraries(BypassGraft PRIVATE VirtualIntervention::Filters VTK::IOXML)
+vi_target_warnings(BypassGraft)
