@@ -664,6 +664,7 @@ JoinedInPlace JoinIntoSurface(TriangleSurface& surface, std::vector<unsigned cha
   }
   outcome.JunctionTriangles = joined.JunctionTriangles;
   outcome.Perturbations = joined.Perturbations;
+  outcome.BranchTurned = joined.MainWasFlipped != joined.BranchWasFlipped;
   return outcome;
 }
 

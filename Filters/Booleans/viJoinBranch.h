@@ -85,6 +85,10 @@ struct JoinedInPlace
   std::vector<vtkIdType> JunctionPoints; // every point the join moved or inserted
   vtkIdType JunctionTriangles = 0;
   int Perturbations = 0;
+  // The branch's triangles in the union run the other way from how they
+  // were given (the branch faced otherwise than the main surface): what
+  // the caller adds to them later must be turned too.
+  bool BranchTurned = false;
 };
 VIRTUALINTERVENTIONFILTERS_EXPORT JoinedInPlace JoinIntoSurface(TriangleSurface& surface,
   std::vector<unsigned char>& region, const std::vector<Triangle>& branch, unsigned char branchRegion,

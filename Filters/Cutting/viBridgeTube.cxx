@@ -472,6 +472,7 @@ BridgeResult BuildBridgeTube(TriangleSurface& surface, const BridgeParameters& p
       rings[i].Ids.push_back(id);
       rings[i].Angles.push_back(angle);
       result.NewPoints.push_back(id);
+      result.NewPointRings.push_back(i);
     }
   }
 

@@ -121,6 +121,7 @@ struct BridgeResult
   std::vector<double> Radii; // per axis point
   std::vector<Triangle> Triangles;
   std::vector<vtkIdType> NewPoints; // ids of the ring vertices the tube added
+  std::vector<std::size_t> NewPointRings; // the ring (index into Axis) of each of them
   std::size_t Rings = 0;
 };
 

@@ -285,15 +285,62 @@ BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::ve
   }
   progress(0.3);
 
-  std::vector<Triangle> graft = tube.Triangles;
-  graft.insert(graft.end(), first.Disc.begin(), first.Disc.end());
-  graft.insert(graft.end(), second.Disc.begin(), second.Disc.end());
+  // Only the graft's two ends go into the exact union, up to where the
+  // axis stands three graft radii clear of the wall: its middle cannot meet
+  // the vessel, and joins the ends again along their cut after the union
+  // (which keeps a branch's openings bit for bit).
+  const std::vector<double> axisArc = ArcLengths(tube.Axis);
+  double nearEnd = 0.0, nearOtherEnd = axisArc.back();
+  for (std::size_t k = 0; k < tube.Axis.size() && vessel.OutsideBy(tube.Axis[k]) < 3.0 * graftRadius; ++k)
+  {
+    nearEnd = axisArc[k];
+  }
+  for (std::size_t k = tube.Axis.size(); k-- > 0 && vessel.OutsideBy(tube.Axis[k]) < 3.0 * graftRadius;)
+  {
+    nearOtherEnd = axisArc[k];
+  }
+  const double margin = 2.0 * graftRadius;
+  // Each tube vertex's place along the axis: its ring's (the closed ends'
+  // rings are the first and the last).
+  std::vector<double> abscissaOf(result.Points.size(), 0.0);
+  for (vtkIdType v : second.Ring)
+  {
+    abscissaOf[v] = axisArc.back();
+  }
+  for (std::size_t k = 0; k < tube.NewPoints.size(); ++k)
+  {
+    abscissaOf[tube.NewPoints[k]] = axisArc[tube.NewPointRings[k]];
+  }
+  std::vector<Triangle> graftEnds, graftMiddle;
+  for (const Triangle& tri : tube.Triangles)
+  {
+    bool inEnds = true;
+    for (vtkIdType v : tri)
+    {
+      const double s = abscissaOf[v];
+      inEnds = inEnds && (s <= nearEnd + margin || s >= nearOtherEnd - margin);
+    }
+    (inEnds || nearEnd + margin >= nearOtherEnd - margin ? graftEnds : graftMiddle).push_back(tri);
+  }
+  graftEnds.insert(graftEnds.end(), first.Disc.begin(), first.Disc.end());
+  graftEnds.insert(graftEnds.end(), second.Disc.begin(), second.Disc.end());
   const vtkIdType wallCell = result.Triangles.empty() ? -1 : 0;
-  const JoinedInPlace joined = JoinIntoSurface(result, result.Region, graft, RegionValue(Region::Graft), wallCell,
+  const JoinedInPlace joined = JoinIntoSurface(result, result.Region, graftEnds, RegionValue(Region::Graft), wallCell,
     parameters.Join, [&](double value) { progress(0.3 + 0.6 * value); });
   if (!joined.Error.empty())
   {
     return Failure("Joining the graft: " + joined.Error);
+  }
+  for (Triangle tri : graftMiddle)
+  {
+    if (joined.BranchTurned)
+    {
+      std::swap(tri[1], tri[2]); // as the ends now run
+    }
+    result.Triangles.push_back(tri);
+    result.SourceTriangle.push_back(-1);
+    result.CellDataFrom.push_back(wallCell);
+    result.Region.push_back(RegionValue(Region::Graft));
   }
   if (CountIntersectionsAmong(result, [&](std::size_t t) { return result.Region[t] != RegionValue(Region::Untouched); }) > 0)
   {
