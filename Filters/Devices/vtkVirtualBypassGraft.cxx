@@ -5,8 +5,6 @@
 #include "viDefaultLocations.h"
 #include "viFilterInput.h"
 
-#include <vtkCellArray.h>
-#include <vtkIdList.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
@@ -23,25 +21,6 @@ namespace
 vi::Point3 Read(const double point[3])
 {
   return vi::Point3(point[0], point[1], point[2]);
-}
-
-// The points of the polyline's first line, in order; empty without one.
-std::vector<vi::Point3> FirstLine(vtkPolyData* line)
-{
-  std::vector<vi::Point3> points;
-  if (!line || !line->GetLines() || line->GetNumberOfLines() == 0)
-  {
-    return points;
-  }
-  vtkNew<vtkIdList> ids;
-  line->GetLines()->GetCellAtId(0, ids);
-  for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-  {
-    double p[3];
-    line->GetPoint(ids->GetId(k), p);
-    points.emplace_back(p[0], p[1], p[2]);
-  }
-  return points;
 }
 
 } // namespace
@@ -80,7 +59,12 @@ void vtkVirtualBypassGraft::EditSurface(vtkPolyData* triangles, vtkPolyData* pat
     return;
   }
   vi::BypassGraftParameters parameters;
-  parameters.Path = FirstLine(path);
+  // The path's first polyline (ReadCenterlinePaths reads any polyline).
+  const std::vector<vi::CenterlinePath> given = vi::ReadCenterlinePaths(path);
+  if (!given.empty())
+  {
+    parameters.Path = given.front().Points;
+  }
   parameters.ProximalPoint = Read(this->ProximalPoint);
   parameters.DistalPoint = Read(this->DistalPoint);
   if (parameters.Path.size() < 2 && parameters.ProximalPoint == parameters.DistalPoint)

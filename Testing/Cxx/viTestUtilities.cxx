@@ -327,6 +327,14 @@ void ExpectOpeningsKept(vtkPolyData* input, vtkPolyData* output)
 }
 
 
+double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& c)
+{
+  auto angle = [](const vi::Point3& p, const vi::Point3& q, const vi::Point3& r) {
+    return std::acos(std::clamp((q - p).normalized().dot((r - p).normalized()), -1.0, 1.0)) * 180.0 / vi::Pi;
+  };
+  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
+}
+
 double EnclosedVolume(vtkPolyData* surface)
 {
   const bool open = !vi::ExtractBoundaryLoops(vi::ToTriangleSurface(surface)).empty();

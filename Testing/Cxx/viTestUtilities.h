@@ -120,6 +120,9 @@ struct WallProbe
 };
 WallProbe ProbeWall(vtkStaticCellLocator* locator, vtkPolyData* surface, const double p[3], double facing = 1.0);
 
+// The smallest angle of the triangle (a, b, c), in degrees.
+double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& c);
+
 // The volume a surface encloses, closed at its openings (FillHoles) when
 // it has any.
 double EnclosedVolume(vtkPolyData* surface);

@@ -171,13 +171,6 @@ double MeanEdge(vtkPolyData* data, const std::vector<vtkIdType>& loop)
   return sum / static_cast<double>(loop.size());
 }
 
-double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& c)
-{
-  auto angle = [](const vi::Point3& p, const vi::Point3& q, const vi::Point3& r) {
-    return std::acos(std::clamp((q - p).normalized().dot((r - p).normalized()), -1.0, 1.0)) * 180.0 / vi::Pi;
-  };
-  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
-}
 
 // Everything the filter promises, for one cut bifurcation.
 // A capped result is also volume-meshed where `volumeMesh` says so (TetGen
@@ -336,7 +329,7 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
     EXPECT_EQ(region->GetValue(cell), 2);
     const auto ids = CellPoints(output, cell);
     const vi::Point3 a = PointOf(output, ids[0]), b = PointOf(output, ids[1]), c = PointOf(output, ids[2]);
-    worstAngle = std::min(worstAngle, MinimumAngle(a, b, c));
+    worstAngle = std::min(worstAngle, vitest::MinimumAngle(a, b, c));
     for (double length : { (a - b).norm(), (b - c).norm(), (c - a).norm() })
     {
       shortest = std::min(shortest, length);

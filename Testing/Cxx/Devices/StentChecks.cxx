@@ -27,13 +27,6 @@ namespace
 
 constexpr double Pi = 3.14159265358979323846;
 
-double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& c)
-{
-  auto angle = [](const vi::Point3& p, const vi::Point3& q, const vi::Point3& r) {
-    return std::acos(std::clamp((q - p).normalized().dot((r - p).normalized()), -1.0, 1.0)) * 180.0 / Pi;
-  };
-  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
-}
 
 } // namespace
 
@@ -173,7 +166,7 @@ DeviceQuality ExpectEveryPromiseKept(
     }
     const vi::Triangle& tri = stent.Triangles[t];
     const vi::Point3 &a = stent.Points[tri[0]], &b = stent.Points[tri[1]], &d = stent.Points[tri[2]];
-    quality.WorstAngle = std::min(quality.WorstAngle, MinimumAngle(a, b, d));
+    quality.WorstAngle = std::min(quality.WorstAngle, vitest::MinimumAngle(a, b, d));
     for (const auto& edge : { b - a, d - b, a - d })
     {
       shortest = std::min(shortest, edge.norm());

@@ -65,14 +65,6 @@ BypassCase CoronaryCase(int triangulation, bool capped)
   return c;
 }
 
-double MinimumAngle(const Point3& a, const Point3& b, const Point3& c)
-{
-  auto angle = [](const Point3& p, const Point3& q, const Point3& r) {
-    const Point3 u = q - p, v = r - p;
-    return std::atan2(u.cross(v).norm(), u.dot(v)) * 180.0 / vi::Pi;
-  };
-  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
-}
 
 void ExpectEveryPromiseKept(const BypassCase& c)
 {
@@ -97,7 +89,7 @@ void ExpectEveryPromiseKept(const BypassCase& c)
     {
       const vi::Triangle& tri = graft.Triangles[t];
       junctionAngle = std::min(
-        junctionAngle, MinimumAngle(graft.Points[tri[0]], graft.Points[tri[1]], graft.Points[tri[2]]));
+        junctionAngle, vitest::MinimumAngle(graft.Points[tri[0]], graft.Points[tri[1]], graft.Points[tri[2]]));
       for (vtkIdType v : tri)
       {
         junction.push_back(graft.Points[v]);

@@ -92,13 +92,6 @@ GraftCase PhantomCase(int triangulation, bool capped, int seed, double unitScale
   return c;
 }
 
-double MinimumAngle(const vi::Point3& a, const vi::Point3& b, const vi::Point3& c)
-{
-  auto angle = [](const vi::Point3& p, const vi::Point3& q, const vi::Point3& r) {
-    return std::acos(std::clamp((q - p).normalized().dot((r - p).normalized()), -1.0, 1.0)) * 180.0 / vi::Pi;
-  };
-  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
-}
 
 // Between the cuts: in front of all three planes, seen from the removed
 // part. Farther from the device centerline than `limit` there.
@@ -187,7 +180,7 @@ void ExpectEveryPromiseKept(const GraftCase& c)
     EXPECT_EQ(region->GetValue(cell), 2);
     const auto ids = CellPoints(output, cell);
     const vi::Point3 a = PointOf(output, ids[0]), b = PointOf(output, ids[1]), d = PointOf(output, ids[2]);
-    worstAngle = std::min(worstAngle, MinimumAngle(a, b, d));
+    worstAngle = std::min(worstAngle, vitest::MinimumAngle(a, b, d));
     for (double length : { (a - b).norm(), (b - d).norm(), (d - a).norm() })
     {
       shortest = std::min(shortest, length);

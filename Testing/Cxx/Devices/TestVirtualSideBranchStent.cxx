@@ -112,14 +112,6 @@ vi::SideBranchStentResult RunCore(const SideCase& c, const vi::JoinParameters& j
   return vi::PlaceSideBranchStent(surface, paths, parameters);
 }
 
-double MinimumAngle(const Point3& a, const Point3& b, const Point3& c)
-{
-  auto angle = [](const Point3& p, const Point3& q, const Point3& r) {
-    const Point3 u = q - p, v = r - p;
-    return std::atan2(u.cross(v).norm(), u.dot(v)) * 180.0 / vi::Pi;
-  };
-  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
-}
 
 // |distance from the axis - radius| / radius for a point of a tube whose
 // radius runs linearly from `r0` to `r1` along the axis.
@@ -187,7 +179,7 @@ Measured ExpectEveryPromiseKept(const SideCase& c)
     if (value == vi::RegionValue(vi::Region::Junction))
     {
       measured.JunctionAngle = std::min(
-        measured.JunctionAngle, MinimumAngle(PointOf(output, ids[0]), PointOf(output, ids[1]), PointOf(output, ids[2])));
+        measured.JunctionAngle, vitest::MinimumAngle(PointOf(output, ids[0]), PointOf(output, ids[1]), PointOf(output, ids[2])));
       for (vtkIdType v : ids)
       {
         onJunction[v] = 1;
