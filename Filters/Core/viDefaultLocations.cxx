@@ -320,9 +320,16 @@ std::vector<std::array<Point3, 3>> DefaultSideBranchPlacements(
   // margins first.
   struct Candidate
   {
+    // The side device must end inside the main one with a tenth of the main
+    // radius to spare beside the offset of its end, and the main device is
+    // no narrower there than at its narrower end: a side branch wider than
+    // 0.85 of that (a bifurcation's other child) fits only where its axis
+    // meets the main one almost exactly, and comes last.
+    bool Crowded = false;
     int Margin = 0;
     double SideRadius = 0.0;
     std::array<Point3, 3> Points;
+    double MainRadius = 0.0;
   };
   std::vector<Candidate> candidates;
   for (std::size_t a = 0; a < paths.size(); ++a)
@@ -402,10 +409,12 @@ std::vector<std::array<Point3, 3>> DefaultSideBranchPlacements(
         {
           continue;
         }
-        candidates.push_back({ m, sideRadius,
-          { LocateAbscissa(paths[a].Points, arcA, exit->OnMain - up).Point,
-            LocateAbscissa(paths[a].Points, arcA, exit->OnMain + down).Point,
-            LocateAbscissa(paths[b].Points, arcB, *sideAt).Point } });
+        const PolylineLocation proximal = LocateAbscissa(paths[a].Points, arcA, exit->OnMain - up);
+        const PolylineLocation distal = LocateAbscissa(paths[a].Points, arcA, exit->OnMain + down);
+        const double narrowerEnd =
+          std::min(Tolerance(paths[a], proximal, arcA.back()), Tolerance(paths[a], distal, arcA.back()));
+        candidates.push_back({ sideRadius > 0.85 * narrowerEnd, m, sideRadius,
+          { proximal.Point, distal.Point, LocateAbscissa(paths[b].Points, arcB, *sideAt).Point }, radius });
         if (up >= 3.0 * radius && down >= 3.0 * radius)
         {
           break; // the margin did not limit them
@@ -414,12 +423,29 @@ std::vector<std::array<Point3, 3>> DefaultSideBranchPlacements(
     }
   }
   std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    if (x.Crowded != y.Crowded)
+    {
+      return y.Crowded;
+    }
     return x.Margin != y.Margin ? x.Margin < y.Margin : x.SideRadius > y.SideRadius;
   });
+  // Paths that share their trunk give the same placement once per pair;
+  // each is tried once.
   std::vector<std::array<Point3, 3>> placements;
+  std::vector<double> radii;
   for (const Candidate& candidate : candidates)
   {
-    placements.push_back(candidate.Points);
+    const bool seen = std::any_of(placements.begin(), placements.end(), [&](const std::array<Point3, 3>& kept) {
+      const std::size_t k = static_cast<std::size_t>(&kept - placements.data());
+      const double near = 0.25 * std::min(radii[k], candidate.MainRadius);
+      return (kept[0] - candidate.Points[0]).norm() < near && (kept[1] - candidate.Points[1]).norm() < near &&
+        (kept[2] - candidate.Points[2]).norm() < near;
+    });
+    if (!seen)
+    {
+      placements.push_back(candidate.Points);
+      radii.push_back(candidate.MainRadius);
+    }
   }
   return placements;
 }

@@ -119,7 +119,7 @@ void vtkVirtualSideBranchStent::EditSurface(
       return;
     }
     std::size_t used = 0;
-    stent = vi::PlaceSideBranchStentAtFirstOf(surface, paths, placements, parameters, 6, &used, progress);
+    stent = vi::PlaceSideBranchStentAtFirstOf(surface, paths, placements, parameters, 10, &used, progress);
     Store(placements[used][0], this->DefaultProximalPoint);
     Store(placements[used][1], this->DefaultDistalPoint);
     Store(placements[used][2], this->DefaultSideBranchPoint);

@@ -368,6 +368,31 @@ TEST(VirtualSideBranchStent, ComputesACenterlineWhenNoneIsConnected)
   ExpectEveryPromiseKept(c);
 }
 
+// A coronary tree with its own centerline computed, as a user connects
+// one: the paths share their trunks and every bifurcation offers itself
+// once per pair of paths, the left main's nearly equal children first; the
+// defaults must still find a placement that gives a stent. The lofted
+// meshing kinks the computed centerline at the left main's bifurcation.
+class SideBranchTreeAtTheDefaults : public testing::TestWithParam<std::tuple<int, bool>>
+{
+};
+
+TEST_P(SideBranchTreeAtTheDefaults, KeepsEveryPromise)
+{
+  const auto [triangulation, capped] = GetParam();
+  SideCase c = PhantomCase(vtkVesselPhantomSource::CORONARY_TREE, triangulation, capped, 0);
+  c.Name += "OwnCenterline";
+  c.Centerlines = nullptr;
+  const Measured measured = ExpectEveryPromiseKept(c);
+  EXPECT_GT(measured.JunctionCells, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(CoronaryTree, SideBranchTreeAtTheDefaults,
+  testing::Combine(testing::Range(0, vitest::NumberOfPhantomTriangulations), testing::Bool()),
+  [](const testing::TestParamInfo<SideBranchTreeAtTheDefaults::ParamType>& info) {
+    return vitest::TriangulationName(std::get<0>(info.param)) + (std::get<1>(info.param) ? "Capped" : "Open");
+  });
+
 TEST(VirtualSideBranchStent, ReportsTheLandmarksAsDefaults)
 {
   const SideCase c = PhantomCase(vtkVesselPhantomSource::CORONARY_STENOSIS, 0, false, 0);
