@@ -324,7 +324,8 @@ std::vector<std::array<Point3, 3>> DefaultSideBranchPlacements(
     // radius to spare beside the offset of its end, and the main device is
     // no narrower there than at its narrower end: a side branch wider than
     // 0.85 of that (a bifurcation's other child) fits only where its axis
-    // meets the main one almost exactly, and comes last.
+    // meets the main one almost exactly, and comes after the others of its
+    // margin.
     bool Crowded = false;
     int Margin = 0;
     double SideRadius = 0.0;
@@ -423,11 +424,11 @@ std::vector<std::array<Point3, 3>> DefaultSideBranchPlacements(
     }
   }
   std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-    if (x.Crowded != y.Crowded)
+    if (x.Margin != y.Margin)
     {
-      return y.Crowded;
+      return x.Margin < y.Margin;
     }
-    return x.Margin != y.Margin ? x.Margin < y.Margin : x.SideRadius > y.SideRadius;
+    return x.Crowded != y.Crowded ? y.Crowded : x.SideRadius > y.SideRadius;
   });
   // Paths that share their trunk give the same placement once per pair;
   // each is tried once.

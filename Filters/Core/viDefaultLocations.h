@@ -127,9 +127,9 @@ VIRTUALINTERVENTIONFILTERS_EXPORT std::optional<SideBranchExit> WhereSideBranchL
 // outside the main vessel's wall; roomier placements first, and the widest
 // side branch first among equals, except that a side branch wider than
 // 0.85 of the main path's narrower cut (a bifurcation's other child, into
-// which a side device rarely fits) comes after every other. Paths that
-// share a trunk propose the same placement; it is listed once. Empty
-// without landmarks or such a branch.
+// which a side device rarely fits) comes after the others of its margin.
+// Paths that share a trunk propose the same placement; it is listed once.
+// Empty without landmarks or such a branch.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<std::array<Point3, 3>> DefaultSideBranchPlacements(
   std::initializer_list<vtkDataObject*> sources, const std::vector<CenterlinePath>& paths);
 

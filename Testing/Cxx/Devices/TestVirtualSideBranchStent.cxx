@@ -471,6 +471,21 @@ TEST(VirtualSideBranchStent, RealThoracicAortaAtTheDefaults)
   EXPECT_GT(measured.JunctionCells, 0);
 }
 
+// Capped by a hole filler, the same aorta's computed centerline differs:
+// the first placements of the roomiest margin fail (the side device does
+// not fit, the cuts reach the next ostium), and a later one of the same
+// margin, into a supra-aortic branch's own child, succeeds.
+TEST(VirtualSideBranchStent, RealThoracicAortaCappedAtTheDefaults)
+{
+  SideCase c;
+  c.Surface = vitest::FillHoles(vitest::ReadTestSurface("thoracic_aorta_arch.vtp"));
+  c.Capped = true;
+  c.Name = "RealThoracicAortaCappedDefaults";
+  c.Centerlines = CenterlinesOf(c);
+  const Measured measured = ExpectEveryPromiseKept(c);
+  EXPECT_GT(measured.JunctionCells, 0);
+}
+
 // The points placed as a user would: the main stent from the descending
 // aorta to just short of the left carotid artery, the side stent into the
 // left subclavian artery, the branch nearest the descending aorta.
