@@ -40,6 +40,19 @@ VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<std::vector<vtkIdType>> MarkedCont
 vtkSmartPointer<vtkPolyData> MakeEditedSurface(
   vtkPolyData* input, const TriangleSurface& surface, const std::vector<unsigned char>& region);
 
+// A point parameter (vtkSetVector3Macro's double[3]) read into a Point3,
+// and a Point3 written into one (a Default* getter's member).
+inline Point3 ReadPointParameter(const double point[3])
+{
+  return Point3(point[0], point[1], point[2]);
+}
+inline void StorePointParameter(const Point3& point, double target[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    target[k] = point[k];
+  }
+}
 
 } // namespace vi
 

@@ -20,19 +20,6 @@ namespace
 
 const char* const LandmarkNames[3] = { "ProximalPoint", "DistalPoint1", "DistalPoint2" };
 
-void Store(const vi::Point3& point, double target[3])
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    target[k] = point[k];
-  }
-}
-
-vi::Point3 Read(const double point[3])
-{
-  return vi::Point3(point[0], point[1], point[2]);
-}
-
 // The three landmarks of the first source that has each; unset unless
 // all three are found.
 std::optional<std::array<vi::Point3, 3>> FindLandmarks(vtkPolyData* surface, vtkPolyData* line)
@@ -71,7 +58,9 @@ vtkVirtualBifurcatedStentGraft::~vtkVirtualBifurcatedStentGraft()
 
 bool vtkVirtualBifurcatedStentGraft::PointsUnset() const
 {
-  return Read(this->ProximalPoint) == Read(this->DistalPoint1) && Read(this->DistalPoint1) == Read(this->DistalPoint2);
+  const vi::Point3 distal1 = vi::ReadPointParameter(this->DistalPoint1);
+  return vi::ReadPointParameter(this->ProximalPoint) == distal1 &&
+    distal1 == vi::ReadPointParameter(this->DistalPoint2);
 }
 
 bool vtkVirtualBifurcatedStentGraft::UpdateDefaults(vtkPolyData* surface, vtkPolyData* line)
@@ -82,9 +71,9 @@ bool vtkVirtualBifurcatedStentGraft::UpdateDefaults(vtkPolyData* surface, vtkPol
   }
   if (const auto landmarks = FindLandmarks(surface, line))
   {
-    Store((*landmarks)[0], this->DefaultProximalPoint);
-    Store((*landmarks)[1], this->DefaultDistalPoint1);
-    Store((*landmarks)[2], this->DefaultDistalPoint2);
+    vi::StorePointParameter((*landmarks)[0], this->DefaultProximalPoint);
+    vi::StorePointParameter((*landmarks)[1], this->DefaultDistalPoint1);
+    vi::StorePointParameter((*landmarks)[2], this->DefaultDistalPoint2);
   }
   return true;
 }
@@ -100,9 +89,9 @@ void vtkVirtualBifurcatedStentGraft::EditSurface(
     return;
   }
   vi::BifurcatedStentGraftParameters parameters;
-  parameters.ProximalPoint = Read(this->ProximalPoint);
-  parameters.DistalPoint1 = Read(this->DistalPoint1);
-  parameters.DistalPoint2 = Read(this->DistalPoint2);
+  parameters.ProximalPoint = vi::ReadPointParameter(this->ProximalPoint);
+  parameters.DistalPoint1 = vi::ReadPointParameter(this->DistalPoint1);
+  parameters.DistalPoint2 = vi::ReadPointParameter(this->DistalPoint2);
   if (this->PointsUnset())
   {
     const auto defaults = vi::DefaultBifurcationPoints({ triangles, centerline }, paths);
@@ -116,9 +105,9 @@ void vtkVirtualBifurcatedStentGraft::EditSurface(
     parameters.ProximalPoint = (*defaults)[0];
     parameters.DistalPoint1 = (*defaults)[1];
     parameters.DistalPoint2 = (*defaults)[2];
-    Store((*defaults)[0], this->DefaultProximalPoint);
-    Store((*defaults)[1], this->DefaultDistalPoint1);
-    Store((*defaults)[2], this->DefaultDistalPoint2);
+    vi::StorePointParameter((*defaults)[0], this->DefaultProximalPoint);
+    vi::StorePointParameter((*defaults)[1], this->DefaultDistalPoint1);
+    vi::StorePointParameter((*defaults)[2], this->DefaultDistalPoint2);
   }
   this->UpdateProgress(0.2);
   parameters.MainRadius = this->MainRadius;

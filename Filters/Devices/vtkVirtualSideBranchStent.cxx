@@ -15,24 +15,6 @@
 
 vtkStandardNewMacro(vtkVirtualSideBranchStent);
 
-namespace
-{
-
-void Store(const vi::Point3& point, double target[3])
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    target[k] = point[k];
-  }
-}
-
-vi::Point3 Read(const double point[3])
-{
-  return vi::Point3(point[0], point[1], point[2]);
-}
-
-} // namespace
-
 class vtkVirtualSideBranchStent::vtkInternals
 {
 public:
@@ -57,7 +39,9 @@ const char* vtkVirtualSideBranchStent::GetBooleanMethodAsString()
 
 bool vtkVirtualSideBranchStent::PointsUnset() const
 {
-  return Read(this->ProximalPoint) == Read(this->DistalPoint) && Read(this->DistalPoint) == Read(this->SideBranchPoint);
+  const vi::Point3 distal = vi::ReadPointParameter(this->DistalPoint);
+  return vi::ReadPointParameter(this->ProximalPoint) == distal &&
+    distal == vi::ReadPointParameter(this->SideBranchPoint);
 }
 
 void vtkVirtualSideBranchStent::ClearResults()
@@ -77,9 +61,9 @@ bool vtkVirtualSideBranchStent::UpdateDefaults(vtkPolyData* surface, vtkPolyData
     vi::FindLandmark({ surface, line }, "DistalPoint"), vi::FindLandmark({ surface, line }, "SideBranchPoint") };
   if (landmarks[0] && landmarks[1] && landmarks[2])
   {
-    Store(*landmarks[0], this->DefaultProximalPoint);
-    Store(*landmarks[1], this->DefaultDistalPoint);
-    Store(*landmarks[2], this->DefaultSideBranchPoint);
+    vi::StorePointParameter(*landmarks[0], this->DefaultProximalPoint);
+    vi::StorePointParameter(*landmarks[1], this->DefaultDistalPoint);
+    vi::StorePointParameter(*landmarks[2], this->DefaultSideBranchPoint);
   }
   return true;
 }
@@ -95,9 +79,9 @@ void vtkVirtualSideBranchStent::EditSurface(
     return;
   }
   vi::SideBranchStentParameters parameters;
-  parameters.ProximalPoint = Read(this->ProximalPoint);
-  parameters.DistalPoint = Read(this->DistalPoint);
-  parameters.SideBranchPoint = Read(this->SideBranchPoint);
+  parameters.ProximalPoint = vi::ReadPointParameter(this->ProximalPoint);
+  parameters.DistalPoint = vi::ReadPointParameter(this->DistalPoint);
+  parameters.SideBranchPoint = vi::ReadPointParameter(this->SideBranchPoint);
   parameters.StentRadius = this->StentRadius;
   parameters.SideBranchRadius = this->SideBranchRadius;
   parameters.TransitionLength = this->TransitionLength;
@@ -120,9 +104,9 @@ void vtkVirtualSideBranchStent::EditSurface(
     }
     std::size_t used = 0;
     stent = vi::PlaceSideBranchStentAtFirstOf(surface, paths, placements, parameters, 10, &used, progress);
-    Store(placements[used][0], this->DefaultProximalPoint);
-    Store(placements[used][1], this->DefaultDistalPoint);
-    Store(placements[used][2], this->DefaultSideBranchPoint);
+    vi::StorePointParameter(placements[used][0], this->DefaultProximalPoint);
+    vi::StorePointParameter(placements[used][1], this->DefaultDistalPoint);
+    vi::StorePointParameter(placements[used][2], this->DefaultSideBranchPoint);
   }
   else
   {

@@ -13,19 +13,6 @@
 
 vtkStandardNewMacro(vtkVirtualStent);
 
-namespace
-{
-
-void Store(const vi::Point3& point, double target[3])
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    target[k] = point[k];
-  }
-}
-
-} // namespace
-
 class vtkVirtualStent::vtkInternals
 {
 public:
@@ -59,8 +46,8 @@ bool vtkVirtualStent::UpdateDefaults(vtkPolyData* surface, vtkPolyData* line)
     vi::DefaultDeviceEnds({ surface, line }, this->Internals->Centerlines.PathsIfAny(surface, line));
   if (ends)
   {
-    Store(ends->first, this->DefaultProximalPoint);
-    Store(ends->second, this->DefaultDistalPoint);
+    vi::StorePointParameter(ends->first, this->DefaultProximalPoint);
+    vi::StorePointParameter(ends->second, this->DefaultDistalPoint);
   }
   return true;
 }
@@ -90,8 +77,8 @@ void vtkVirtualStent::EditSurface(vtkPolyData* triangles, vtkPolyData* centerlin
     }
     parameters.ProximalPoint = ends->first;
     parameters.DistalPoint = ends->second;
-    Store(ends->first, this->DefaultProximalPoint);
-    Store(ends->second, this->DefaultDistalPoint);
+    vi::StorePointParameter(ends->first, this->DefaultProximalPoint);
+    vi::StorePointParameter(ends->second, this->DefaultDistalPoint);
   }
   parameters.StentRadius = this->StentRadius;
   parameters.TransitionLength = this->TransitionLength;
