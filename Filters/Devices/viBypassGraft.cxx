@@ -108,21 +108,47 @@ bool ApproachesItself(const std::vector<Point3>& path, double clearance, double 
 
 std::vector<Point3> BypassPath(const WallEnd& proximal, const WallEnd& distal, double bow, std::size_t samples)
 {
-  // A cubic Bezier curve: each arm leaves its wall point along its leaving
-  // direction, and both are lifted away from the vessel by the bow.
+  // A quartic Bezier curve: its first and last arms lie along the leaving
+  // directions, so that the path goes on straight from the immersed ends
+  // (a kink at the wall would crowd the graft's rings where the join cuts
+  // them), and its middle control point lifts it to the bow. The arms stop
+  // short of each other along the chord: crossing, they would loop.
+  const Point3 chord = distal.Wall - proximal.Wall;
+  const double span = chord.norm();
+  const Point3 along = span > 0.0 ? Point3(chord / span) : Point3::Zero();
+  const double forward = std::max({ proximal.Leaving.dot(along), -distal.Leaving.dot(along), 1e-3 });
+  const double arm = std::min(bow, 0.4 * span / forward);
   const Point3 lift = (proximal.Outward + distal.Outward).normalized();
-  const Point3 b0 = proximal.Wall;
-  const Point3 b1 = proximal.Wall + bow * proximal.Leaving + bow * lift;
-  const Point3 b2 = distal.Wall + bow * distal.Leaving + bow * lift;
-  const Point3 b3 = distal.Wall;
+  const Point3 middle = 0.5 * (proximal.Wall + distal.Wall);
+  // The curve's middle is (b0 + 4 b1 + 6 b2 + 4 b3 + b4) / 16: `bow` above
+  // the chord's middle.
+  const double raise = (16.0 * bow - 4.0 * arm * (proximal.Leaving + distal.Leaving).dot(lift)) / 6.0;
+  const Point3 b[5] = { proximal.Wall, proximal.Wall + arm * proximal.Leaving, middle + raise * lift,
+    distal.Wall + arm * distal.Leaving, distal.Wall };
   std::vector<Point3> path;
   for (std::size_t k = 0; k <= samples; ++k)
   {
     const double t = static_cast<double>(k) / static_cast<double>(samples);
     const double u = 1.0 - t;
-    path.push_back(u * u * u * b0 + 3.0 * u * u * t * b1 + 3.0 * u * t * t * b2 + t * t * t * b3);
+    path.push_back(u * u * u * u * b[0] + 4.0 * u * u * u * t * b[1] + 6.0 * u * u * t * t * b[2] +
+      4.0 * u * t * t * t * b[3] + t * t * t * t * b[4]);
   }
   return path;
+}
+
+double LargestCurvature(const std::vector<Point3>& path)
+{
+  double largest = 0.0;
+  for (std::size_t k = 1; k + 1 < path.size(); ++k)
+  {
+    const Point3 in = path[k] - path[k - 1], out = path[k + 1] - path[k];
+    const double lengths = 0.5 * (in.norm() + out.norm());
+    if (lengths > 0.0)
+    {
+      largest = std::max(largest, std::atan2(in.cross(out).norm(), in.dot(out)) / lengths);
+    }
+  }
+  return largest;
 }
 
 BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines,
@@ -185,8 +211,32 @@ BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::ve
   const double edge = MeanEdgeLength(surface);
   const double step = std::min(0.5 * edge, 0.25 * graftRadius);
 
+  // Away from its ends the graft stays out of the vessel, by a graft
+  // radius; an empty answer is a path that does.
+  auto throughVessel = [&](const std::vector<Point3>& candidate) {
+    const std::vector<double> arc = ArcLengths(candidate);
+    for (std::size_t k = 0; k < candidate.size(); ++k)
+    {
+      const double fromEnds = std::min(arc[k], arc.back() - arc[k]);
+      double radius = 0.0;
+      const double outside = vessel.OutsideBy(candidate[k], &radius);
+      if (fromEnds > 3.0 * (graftRadius + radius) && outside < graftRadius)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  // The bridge needs a bend no tighter than the graft's radius; half of
+  // that leaves room for its smoothing of the axis.
+  const double tightestBend = 2.0 * graftRadius;
+  auto crossesItself = [&](const std::vector<Point3>& candidate) {
+    return ApproachesItself(candidate, 2.0 * graftRadius, 4.0 * graftRadius);
+  };
+
   // The path between the wall points: given, or bowed.
   std::vector<Point3> path;
+  double bow = 0.0;
   if (pathGiven)
   {
     path = parameters.Path;
@@ -195,31 +245,86 @@ BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::ve
     ends[1].Leaving = (path[path.size() - 2] - path.back()).normalized();
     ends[0].Wall = path.front();
     ends[1].Wall = path.back();
+    if (throughVessel(path))
+    {
+      return Failure("The path runs through the vessel, or within a graft radius of its wall, away from its ends; "
+                     "route it outside the vessel.");
+    }
+    if (crossesItself(path))
+    {
+      return Failure("The path crosses or nearly touches itself; give a path that stays two graft radii clear of "
+                     "itself.");
+    }
   }
   else
   {
-    const double bow = parameters.Bow > 0.0 ? parameters.Bow : 4.0 * graftRadius;
-    const double length = (ends[1].Wall - ends[0].Wall).norm() + 4.0 * bow;
-    path = BypassPath(ends[0], ends[1], bow, static_cast<std::size_t>(std::ceil(length / step)));
-  }
-  // Away from its ends the graft stays out of the vessel, by a graft radius.
-  const std::vector<double> arc = ArcLengths(path);
-  for (std::size_t k = 0; k < path.size(); ++k)
-  {
-    const double fromEnds = std::min(arc[k], arc.back() - arc[k]);
-    double radius = 0.0;
-    const double outside = vessel.OutsideBy(path[k], &radius);
-    if (fromEnds > 3.0 * (graftRadius + radius) && outside < graftRadius)
+    const double span = (ends[1].Wall - ends[0].Wall).norm();
+    auto bowed = [&](double height) {
+      const double length = span + 4.0 * height;
+      return BypassPath(ends[0], ends[1], height, static_cast<std::size_t>(std::ceil(length / step)));
+    };
+    auto feasible = [&](const std::vector<Point3>& candidate) {
+      return LargestCurvature(candidate) * tightestBend <= 1.0 && !crossesItself(candidate) &&
+        !throughVessel(candidate);
+    };
+    if (parameters.Bow > 0.0)
     {
-      return Failure(pathGiven ? "The path runs through the vessel, or within a graft radius of its wall, away from "
-                                 "its ends; route it outside the vessel."
-                               : "The bowed path runs within a graft radius of the vessel's wall; increase Bow.");
+      bow = parameters.Bow;
+      path = bowed(bow);
+      if (LargestCurvature(path) * tightestBend > 1.0)
+      {
+        // Too low a bow turns sharply at the ends, too high one at the top.
+        const bool higher = LargestCurvature(bowed(1.5 * bow)) < LargestCurvature(bowed(bow / 1.5));
+        std::ostringstream message;
+        message << "Bow " << bow << " bends the graft's path tighter than GraftRadius " << graftRadius
+                << " allows; make Bow " << (higher ? "larger" : "smaller") << ".";
+        return Failure(message.str());
+      }
+      if (throughVessel(path))
+      {
+        return Failure("The bowed path runs within a graft radius of the vessel's wall; make Bow larger.");
+      }
+      if (crossesItself(path))
+      {
+        return Failure("The bowed path nearly touches itself; move ProximalPoint and DistalPoint farther apart.");
+      }
     }
-  }
-  if (ApproachesItself(path, 2.0 * graftRadius, 4.0 * graftRadius))
-  {
-    return Failure("The path crosses or nearly touches itself; give a path that stays two graft radii clear of "
-                   "itself.");
+    else
+    {
+      // Four graft radii, or the nearest height to it that suits the graft
+      // and the span: higher first (a long span turns gently only when
+      // high), then lower, down to the circular arc's (a short span turns
+      // tightly at the top of a high bow).
+      const Point3 along = (ends[1].Wall - ends[0].Wall).normalized();
+      const double tilt = std::acos(std::clamp(0.5 * (ends[0].Leaving.dot(along) - ends[1].Leaving.dot(along)), -1.0, 1.0));
+      const double arc = 0.5 * span * std::tan(0.5 * tilt);
+      std::vector<double> heights;
+      for (double factor : { 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 0.8, 0.6, 0.45, 0.35, 0.25 })
+      {
+        if (4.0 * graftRadius * factor > arc)
+        {
+          heights.push_back(4.0 * graftRadius * factor);
+        }
+      }
+      heights.push_back(arc);
+      for (double height : heights)
+      {
+        std::vector<Point3> candidate = bowed(height);
+        if (feasible(candidate))
+        {
+          bow = height;
+          path = std::move(candidate);
+          break;
+        }
+      }
+      if (path.empty())
+      {
+        std::ostringstream message;
+        message << "No bowed path between ProximalPoint and DistalPoint (" << span << " apart) bends gently enough "
+                << "for GraftRadius " << graftRadius << " and stays clear of the vessel; make GraftRadius smaller.";
+        return Failure(message.str());
+      }
+    }
   }
   progress(0.1);
 
@@ -349,6 +454,7 @@ BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::ve
   }
   result.GraftAxis = tube.Axis;
   result.GraftRadius = graftRadius;
+  result.Bow = bow;
   result.Anastomoses = { ends[0].Wall, ends[1].Wall };
   result.ImmersedEnds = immersed;
   result.EndNormals = { -ends[0].Leaving, -ends[1].Leaving };

@@ -27,7 +27,7 @@ struct BypassGraftParameters
   // points: made from the points (see BypassPath).
   std::vector<Point3> Path;
   double GraftRadius = 0.0;   // <= 0: the smaller of the vessel's radii at the anastomoses
-  double Bow = 0.0;           // <= 0: four graft radii
+  double Bow = 0.0;           // <= 0: four graft radii, scaled until the path's bend suits the graft
   double ImmersionDepth = 0.0; // <= 0: at each end the vessel's radius there
   double AnastomosisAngle = 45.0; // degrees between the graft and the vessel's axis at each end
   JoinParameters Join;
@@ -42,6 +42,7 @@ struct BypassGraftResult : TriangleSurface
   std::vector<unsigned char> Region;
   std::vector<Point3> GraftAxis; // as built, from the proximal immersed end to the distal one
   double GraftRadius = 0.0;
+  double Bow = 0.0; // the bowed path's, 0 for a given path
   std::array<Point3, 2> Anastomoses; // where the path meets the wall
   std::array<Point3, 2> ImmersedEnds, EndNormals; // the discs' centres, and their normals into the vessel
   std::vector<vtkIdType> JunctionPoints; // every vertex the join moved or inserted
@@ -50,8 +51,9 @@ struct BypassGraftResult : TriangleSurface
 
 // The default path between two wall points: from each anastomosis W along
 // a direction D that leaves the wall at `angle` to the vessel's axis
-// (towards the other end), a cubic curve whose arms are `bow` long and
-// which is lifted by `bow` away from the vessel in its middle.
+// (towards the other end), a quartic curve that leaves and meets the wall
+// along D and whose middle stands `bow` away from the chord between the
+// two wall points, lifted away from the vessel.
 struct WallEnd
 {
   Point3 Wall = Point3::Zero();      // W: where the graft meets the wall
@@ -61,6 +63,10 @@ struct WallEnd
 };
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<Point3> BypassPath(
   const WallEnd& proximal, const WallEnd& distal, double bow, std::size_t samples);
+
+// The largest curvature of a polyline (turning angle over the mean length
+// of the two segments at each interior point).
+VIRTUALINTERVENTIONFILTERS_EXPORT double LargestCurvature(const std::vector<Point3>& path);
 
 // Requires a triangle surface and its centerline paths (inlet to outlets).
 VIRTUALINTERVENTIONFILTERS_EXPORT BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface,

@@ -23,6 +23,31 @@ vi::Point3 Read(const double point[3])
   return vi::Point3(point[0], point[1], point[2]);
 }
 
+void Store(const vi::Point3& point, double target[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    target[k] = point[k];
+  }
+}
+
+// The points the filter takes when none is set: the input's landmarks,
+// else a third and two thirds of the longest branch-free stretch (a
+// branch between them is no matter here: the graft passes over it).
+// The centerline is asked for only without the landmarks.
+template <typename PathsFunction>
+std::optional<std::pair<vi::Point3, vi::Point3>> DefaultEnds(vtkPolyData* surface, const PathsFunction& centerline)
+{
+  const std::optional<vi::Point3> proximal = vi::FindLandmark({ surface }, "ProximalPoint");
+  const std::optional<vi::Point3> distal = vi::FindLandmark({ surface }, "DistalPoint");
+  if (proximal && distal)
+  {
+    return std::make_pair(*proximal, *distal);
+  }
+  const std::vector<vi::CenterlinePath> paths = centerline();
+  return paths.empty() ? std::nullopt : vi::DefaultDeviceEnds({ surface }, paths);
+}
+
 } // namespace
 
 class vtkVirtualBypassGraft::vtkInternals
@@ -45,6 +70,31 @@ vtkVirtualBypassGraft::~vtkVirtualBypassGraft()
 void vtkVirtualBypassGraft::ClearResults()
 {
   this->NumberOfJunctionTriangles = 0;
+  this->DefaultGraftRadius = 0.0;
+  this->DefaultBow = 0.0;
+}
+
+bool vtkVirtualBypassGraft::PointsUnset() const
+{
+  return Read(this->ProximalPoint) == Read(this->DistalPoint);
+}
+
+bool vtkVirtualBypassGraft::UpdateDefaults(vtkPolyData* surface, vtkPolyData*)
+{
+  if (!this->PointsUnset())
+  {
+    return false; // set: nothing to work out (it may cost a centerline)
+  }
+  // Port 1 is the graft's path: the centerline is the vessel's own, kept
+  // for the update that follows.
+  const std::optional<std::pair<vi::Point3, vi::Point3>> ends =
+    DefaultEnds(surface, [&]() { return this->Internals->Centerlines.PathsIfAny(surface, nullptr); });
+  if (ends)
+  {
+    Store(ends->first, this->DefaultProximalPoint);
+    Store(ends->second, this->DefaultDistalPoint);
+  }
+  return true;
 }
 
 void vtkVirtualBypassGraft::EditSurface(vtkPolyData* triangles, vtkPolyData* path, vtkInformationVector* outputVector)
@@ -67,14 +117,9 @@ void vtkVirtualBypassGraft::EditSurface(vtkPolyData* triangles, vtkPolyData* pat
   }
   parameters.ProximalPoint = Read(this->ProximalPoint);
   parameters.DistalPoint = Read(this->DistalPoint);
-  if (parameters.Path.size() < 2 && parameters.ProximalPoint == parameters.DistalPoint)
+  if (parameters.Path.size() < 2 && this->PointsUnset())
   {
-    const std::optional<vi::Point3> proximal = vi::FindLandmark({ triangles }, "ProximalPoint");
-    const std::optional<vi::Point3> distal = vi::FindLandmark({ triangles }, "DistalPoint");
-    // A branch between the landmarks is no matter here: the graft passes
-    // over it.
-    const auto ends = proximal && distal ? std::make_optional(std::make_pair(*proximal, *distal))
-                                         : vi::DefaultDeviceEnds({ triangles }, paths);
+    const auto ends = DefaultEnds(triangles, [&]() { return paths; });
     if (!ends)
     {
       vtkErrorMacro("ProximalPoint and DistalPoint are unset (equal) and no path is connected; set them on the "
@@ -83,6 +128,8 @@ void vtkVirtualBypassGraft::EditSurface(vtkPolyData* triangles, vtkPolyData* pat
     }
     parameters.ProximalPoint = ends->first;
     parameters.DistalPoint = ends->second;
+    Store(ends->first, this->DefaultProximalPoint);
+    Store(ends->second, this->DefaultDistalPoint);
   }
   parameters.GraftRadius = this->GraftRadius;
   parameters.Bow = this->Bow;
@@ -98,6 +145,8 @@ void vtkVirtualBypassGraft::EditSurface(vtkPolyData* triangles, vtkPolyData* pat
     return;
   }
   this->NumberOfJunctionTriangles = graft.JunctionTriangles;
+  this->DefaultGraftRadius = graft.GraftRadius;
+  this->DefaultBow = graft.Bow;
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(vi::MakeEditedSurface(triangles, graft, graft.Region));
   this->UpdateProgress(1.0);
 }
@@ -111,6 +160,12 @@ void vtkVirtualBypassGraft::PrintSelf(ostream& os, vtkIndent indent)
      << this->DistalPoint[2] << "\n";
   os << indent << "GraftRadius: " << this->GraftRadius << "\n";
   os << indent << "Bow: " << this->Bow << "\n";
+  os << indent << "DefaultProximalPoint: " << this->DefaultProximalPoint[0] << ", " << this->DefaultProximalPoint[1]
+     << ", " << this->DefaultProximalPoint[2] << "\n";
+  os << indent << "DefaultDistalPoint: " << this->DefaultDistalPoint[0] << ", " << this->DefaultDistalPoint[1] << ", "
+     << this->DefaultDistalPoint[2] << "\n";
+  os << indent << "DefaultGraftRadius: " << this->DefaultGraftRadius << "\n";
+  os << indent << "DefaultBow: " << this->DefaultBow << "\n";
   os << indent << "ImmersionDepth: " << this->ImmersionDepth << "\n";
   os << indent << "AnastomosisAngle: " << this->AnastomosisAngle << "\n";
   os << indent << "BooleanMethod: " << (this->BooleanMethod == NEF ? "Nef" : "Corefinement") << "\n";

@@ -17,13 +17,17 @@
  *
  * Points left unset (equal, as by default) are the input's ProximalPoint
  * and DistalPoint landmarks, else a third and two thirds of the longest
- * branch-free stretch (as vtkVirtualStent). A point on the axis leaves the
- * side open: the graft bows to the side both points lie on, or else to one
+ * branch-free stretch (as vtkVirtualStent); DefaultProximalPoint and
+ * DefaultDistalPoint report them. A point on the axis leaves the side
+ * open: the graft bows to the side both points lie on, or else to one
  * square to the vessel's axis.
  *
  * GraftRadius <= 0 takes the smaller of the vessel's radii at the two
- * anastomoses; Bow <= 0 four graft radii; ImmersionDepth <= 0 the vessel's
- * radius at each end. The output carries the input's point and cell data,
+ * anastomoses; Bow <= 0 four graft radii, or the nearest height to it at
+ * which the path bends gently enough for the graft between the two
+ * anastomoses (higher on a long span, lower on a short one);
+ * ImmersionDepth <= 0 the vessel's radius at each end. DefaultGraftRadius
+ * and DefaultBow report what the last update used. The output carries the input's point and cell data,
  * vtkOriginalPointIds and vtkOriginalCellIds, and InterventionRegion: 0
  * untouched wall, 3 graft, 4 junction.
  *
@@ -58,6 +62,16 @@ public:
 
   ///@{
   /**
+   * Where unset points go on the current input (its landmarks, or the
+   * centerline's third and two thirds, before an update; the points used
+   * after it); 0, 0, 0 until they are known.
+   */
+  vtkGetVector3Macro(DefaultProximalPoint, double);
+  vtkGetVector3Macro(DefaultDistalPoint, double);
+  ///@}
+
+  ///@{
+  /**
    * The graft's radius, how far its path bows away from the vessel, how far
    * each end reaches into it (default 0 each: see above).
    */
@@ -67,6 +81,15 @@ public:
   vtkGetMacro(Bow, double);
   vtkSetMacro(ImmersionDepth, double);
   vtkGetMacro(ImmersionDepth, double);
+  ///@}
+
+  ///@{
+  /**
+   * After an update: the graft's radius and the bowed path's height used
+   * (GraftRadius and Bow where set; Bow 0 for a connected path).
+   */
+  vtkGetMacro(DefaultGraftRadius, double);
+  vtkGetMacro(DefaultBow, double);
   ///@}
 
   ///@{
@@ -106,9 +129,15 @@ protected:
 
   void ClearResults() override;
   void EditSurface(vtkPolyData* triangles, vtkPolyData* path, vtkInformationVector* outputVector) override;
+  bool UpdateDefaults(vtkPolyData* surface, vtkPolyData* path) override;
+  bool PointsUnset() const;
 
   double ProximalPoint[3] = { 0.0, 0.0, 0.0 };
   double DistalPoint[3] = { 0.0, 0.0, 0.0 };
+  double DefaultProximalPoint[3] = { 0.0, 0.0, 0.0 };
+  double DefaultDistalPoint[3] = { 0.0, 0.0, 0.0 };
+  double DefaultGraftRadius = 0.0;
+  double DefaultBow = 0.0;
   double GraftRadius = 0.0;
   double Bow = 0.0;
   double ImmersionDepth = 0.0;
