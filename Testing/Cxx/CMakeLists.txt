@@ -78,7 +78,7 @@ vi_add_tests(Devices
   SOURCES Devices/StentChecks.cxx Devices/TestVirtualStent.cxx Devices/TestStentDefaults.cxx
           Devices/TestStentPlacementSearch.cxx Devices/TestVirtualBifurcatedStentGraft.cxx
           Devices/TestVirtualSideBranchStent.cxx Devices/TestBypassGraft.cxx
-  SLOW "*StentOfPhantom*:*OpensTheCoarctation*:*StentPlacementSearch*:*BifurcatedStentGraftOfPhantom*Capped*:*SideBranchPhantom*Capped*:*SideBranchTreeAtTheDefaults*Capped*:*BypassOfCoronaryStenosis*Capped*"
+  SLOW "*StentOfPhantom*:*OpensTheCoarctation*:*StentPlacementSearch*:*BifurcatedStentGraftOfPhantom*Capped*:*SideBranchPhantom*Capped*:*SideBranchTreeAtTheDefaults*Capped*:*BypassOfCoronaryStenosis*Capped*:*BypassAtDefaults*Capped*"
   REAL_DATA "*Real*")
 vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx

@@ -171,11 +171,12 @@ def run():
     check(regions is not None and regions.GetRange()[1] == 4, "VirtualSideBranchStent: no junction cells")
     screenshot(side_stent, "sidebranch_coronary", "InterventionRegion")
 
-    # VirtualBypassGraft on the same phantom: the filter has no Default
-    # getters, so its handles start at 0 0 0, equal, which the filter takes
-    # as unset (the landmarks); the path starts as no path.
+    # VirtualBypassGraft on the same phantom: the two handles at its
+    # landmarks; the path starts as no path.
     bypass = VirtualBypassGraft(Input=stenosis)
-    check(list(bypass.ProximalPoint) == list(bypass.DistalPoint), "VirtualBypassGraft: the handles should start equal")
+    for name in ("ProximalPoint", "DistalPoint"):
+        check(distance(getattr(bypass, name), landmark(stenosis_surface, name)) < 1e-9,
+              "VirtualBypassGraft: %s %s is not the phantom's landmark" % (name, list(getattr(bypass, name))))
     path = bypass.SMProxy.GetProperty("Path")
     check(path.GetNumberOfProxies() == 1 and path.GetProxy(0).GetXMLName() == "VirtualBypassNoPath",
           "VirtualBypassGraft: the path should start as no path")
@@ -183,6 +184,21 @@ def run():
     check_surface("VirtualBypassGraft on CoronaryStenosis", bypass, 3)
     regions = data.GetCellData().GetArray("InterventionRegion")
     check(regions is not None and regions.GetRange()[1] == 4, "VirtualBypassGraft: no junction cells")
+    # After Apply the panel can show the radius and bow that 0 stood for.
+    bypass.SMProxy.UpdatePropertyInformation()
+    used = {name: bypass.SMProxy.GetProperty(name).GetElement(0) for name in ("DefaultGraftRadius", "DefaultBow")}
+    check(used["DefaultGraftRadius"] > 0.0 and used["DefaultBow"] > 0.0,
+          "VirtualBypassGraft: DefaultGraftRadius and DefaultBow not reported after Apply: %s" % used)
+
+    # VirtualBypassGraft on the real thoracic aorta (no landmarks): the
+    # handles start apart on the vessel, a third and two thirds of the
+    # centerline's longest branch-free stretch, and Apply gives a graft.
+    real_bypass = VirtualBypassGraft(Input=aorta)
+    check(distance(real_bypass.ProximalPoint, real_bypass.DistalPoint) > 10.0,
+          "VirtualBypassGraft on the real aorta: the handles did not start apart: %s %s"
+          % (list(real_bypass.ProximalPoint), list(real_bypass.DistalPoint)))
+    apply(real_bypass)
+    check_surface("VirtualBypassGraft on the real aorta", real_bypass, 6)
     screenshot(bypass, "bypass_coronary", "InterventionRegion")
 
     # SplitByPlane on the coarctation: the plane at the lesion, across the

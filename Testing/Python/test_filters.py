@@ -518,6 +518,31 @@ def test_bypass_graft_takes_a_polyline_without_points_as_no_path(messages):
     assert all(result.GetPoint(i) == alone.GetPoint(i) for i in range(result.GetNumberOfPoints()))
 
 
+def test_bypass_graft_reports_its_defaults(messages):
+    # Before an update the points it will take (ParaView starts its handles
+    # there); after it the radius and the bow it used. On the aortic-size
+    # AbdominalAneurysm phantom four graft radii of bow turn too tightly
+    # for the graft, so the bow used is lower.
+    phantom = phantom_of("AbdominalAneurysm")
+    phantom.Update()
+    surface = phantom.GetOutput(0)
+    graft = messages.watch(bypass_graft_of(phantom))
+    graft.UpdateInformation()
+    assert graft.GetDefaultProximalPoint() != graft.GetDefaultDistalPoint()
+    assert graft.GetDefaultGraftRadius() == 0.0
+    graft.Update()
+    assert messages.errors == []
+    radius, bow = graft.GetDefaultGraftRadius(), graft.GetDefaultBow()
+    assert 5.0 < radius and 0.0 < bow < 4.0 * radius
+    # The points reported, set, give the same graft.
+    set_graft = messages.watch(bypass_graft_of(phantom))
+    set_graft.SetProximalPoint(graft.GetDefaultProximalPoint())
+    set_graft.SetDistalPoint(graft.GetDefaultDistalPoint())
+    set_graft.Update()
+    assert messages.errors == []
+    assert set_graft.GetOutput().GetNumberOfCells() == graft.GetOutput().GetNumberOfCells() > surface.GetNumberOfCells()
+
+
 def test_bypass_graft_refuses_a_point_far_from_the_vessel(messages):
     phantom = phantom_of("CoronaryStenosis")
     phantom.Update()

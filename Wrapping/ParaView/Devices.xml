@@ -302,16 +302,44 @@
           or a polyline from one anastomosis to the other, on the wall at both ends and outside the vessel between
           (its points start at the corners of the input's bounds: move them).</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="ProximalPoint" command="SetProximalPoint" number_of_elements="3" default_values="0 0 0">
-        <Documentation>The proximal anastomosis, on the vessel's wall before the stenosis. While it equals DistalPoint
-          (as both start, at 0 0 0) the two are unset and the filter takes the input's ProximalPoint and DistalPoint
-          landmarks, or a third and two thirds of the longest branch-free stretch.</Documentation>
+      <DoubleVectorProperty name="DefaultProximalPoint" command="GetDefaultProximalPoint" information_only="1"
+                            number_of_elements="3" default_values="0 0 0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Where ProximalPoint starts: the input's ProximalPoint landmark, or a third of the longest
+          branch-free stretch of the vessel's centerline.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DefaultDistalPoint" command="GetDefaultDistalPoint" information_only="1"
+                            number_of_elements="3" default_values="0 0 0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Where DistalPoint starts: the input's DistalPoint landmark, or two thirds of the longest
+          branch-free stretch.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DefaultGraftRadius" command="GetDefaultGraftRadius" information_only="1"
+                            number_of_elements="1" default_values="0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>After Apply: the graft's radius used (GraftRadius, or the smaller vessel radius at the
+          anastomoses when GraftRadius is 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DefaultBow" command="GetDefaultBow" information_only="1" number_of_elements="1"
+                            default_values="0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>After Apply: the bowed path's height used (Bow, or the height the filter chose when Bow is
+          0; 0 with a Graft Path).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ProximalPoint" command="SetProximalPoint" number_of_elements="3" default_values="0 0 0"
+                            information_property="DefaultProximalPoint">
+        <Documentation>The proximal anastomosis, on the vessel's wall before the stenosis. Starts at
+          DefaultProximalPoint; while it equals DistalPoint the two are unset and the filter takes the input's
+          ProximalPoint and DistalPoint landmarks, or a third and two thirds of the longest branch-free
+          stretch.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="ProximalPoint" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="ProximalPoint"/>
       </PropertyGroup>
-      <DoubleVectorProperty name="DistalPoint" command="SetDistalPoint" number_of_elements="3" default_values="0 0 0">
-        <Documentation>The distal anastomosis, on the vessel's wall past the stenosis.</Documentation>
+      <DoubleVectorProperty name="DistalPoint" command="SetDistalPoint" number_of_elements="3" default_values="0 0 0"
+                            information_property="DefaultDistalPoint">
+        <Documentation>The distal anastomosis, on the vessel's wall past the stenosis. Starts at
+          DefaultDistalPoint.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="DistalPoint" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="DistalPoint"/>
@@ -320,8 +348,9 @@
         <Documentation>The graft's radius; 0: the smaller of the vessel's radii at the two anastomoses.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Bow" command="SetBow" number_of_elements="1" default_values="0">
-        <Documentation>How far the path bows away from the vessel between the anastomoses; 0: four graft
-          radii.</Documentation>
+        <Documentation>How far the path bows away from the vessel between the anastomoses; 0: four graft radii, or
+          the nearest height at which the path bends gently enough for the graft between the two anastomoses
+          (DefaultBow reports it).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ImmersionDepth" command="SetImmersionDepth" number_of_elements="1" default_values="0">
         <Documentation>How far each end of the graft reaches into the vessel; 0: the vessel's radius at that

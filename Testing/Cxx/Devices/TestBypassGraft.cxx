@@ -4,7 +4,9 @@
 // from the two anastomoses bit for bit, the graft round at its radius along
 // its path, a junction of at least 5 degrees (the 15 is not met
 // yet); and one error sentence for each bad input. Also on the CoronaryTree
-// phantom and from the ascending to the descending real thoracic aorta.
+// phantom, from the ascending to the descending real thoracic aorta, and
+// at the filter's defaults on the aortic-size AbdominalAneurysm phantom and
+// the real abdominal aorta.
 #include "viBypassGraft.h"
 #include "viBoundaryLoops.h"
 #include "viCenterlineGeometry.h"
@@ -245,6 +247,101 @@ TEST(VirtualBypassGraft, TheFilterAtItsDefaultsGivesOneCleanPiece)
   EXPECT_GT(bypass->GetNumberOfJunctionTriangles(), 0);
 }
 
+void ExpectRefusedWith(BypassCase c, const std::string& word);
+
+// The filter with nothing set on the aortic-size AbdominalAneurysm phantom
+// (graft radius about 10 mm, anastomoses 54 mm apart): four graft radii of
+// bow turn tighter than the graft allows, so the filter lowers the bow;
+// the points it reports, given to the core, keep every promise above.
+class BypassAtDefaults : public testing::TestWithParam<std::tuple<int, bool>>
+{
+};
+
+TEST_P(BypassAtDefaults, AbdominalAneurysmGetsAGentlerBow)
+{
+  vitest::PhantomMesh mesh;
+  mesh.Triangulation = std::get<0>(GetParam());
+  mesh.Capped = std::get<1>(GetParam());
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM, 1.0, 0, 1.0, mesh);
+  vtkNew<vtkVirtualBypassGraft> bypass;
+  vtkNew<vitest::MessageCapture> messages;
+  messages->Watch(bypass);
+  bypass->SetInputData(phantom.Surface);
+  bypass->Update();
+  ASSERT_TRUE(messages->Errors.empty()) << messages->Errors.front();
+  vitest::ExpectOneCleanManifold(bypass->GetOutput());
+  vitest::ExpectOpeningsKept(phantom.Surface, bypass->GetOutput());
+  const double radius = bypass->GetDefaultGraftRadius();
+  EXPECT_GT(radius, 5.0);
+  EXPECT_GT(bypass->GetDefaultBow(), 0.0);
+  EXPECT_LT(bypass->GetDefaultBow(), 4.0 * radius);
+
+  BypassCase c;
+  c.Name = "AbdominalAneurysm" + vitest::TriangulationName(mesh.Triangulation) + (mesh.Capped ? "Capped" : "Open");
+  c.Surface = phantom.Surface;
+  vtkNew<vtkVesselCenterline> centerline;
+  centerline->SetInputData(c.Surface);
+  centerline->Update();
+  c.Paths = vi::ReadCenterlinePaths(centerline->GetOutput());
+  c.Parameters.ProximalPoint = Point3(bypass->GetDefaultProximalPoint());
+  c.Parameters.DistalPoint = Point3(bypass->GetDefaultDistalPoint());
+  ExpectEveryPromiseKept(c);
+}
+
+INSTANTIATE_TEST_SUITE_P(Devices, BypassAtDefaults,
+  testing::Combine(testing::Range(0, vitest::NumberOfPhantomTriangulations), testing::Bool()),
+  [](const testing::TestParamInfo<BypassAtDefaults::ParamType>& info) {
+    return vitest::TriangulationName(std::get<0>(info.param)) + (std::get<1>(info.param) ? "Capped" : "Open");
+  });
+
+// The real abdominal aorta with nothing set: the longest branch-free
+// stretch is short, its third and two thirds 14 mm apart for a graft as
+// wide as the aorta (7 mm), so no bow bends gently enough: one sentence
+// that says to make GraftRadius smaller; done, a clean bypass.
+TEST(VirtualBypassGraft, RealAbdominalAortaAtItsDefaultsAsksForASmallerGraft)
+{
+  for (bool capped : { false, true })
+  {
+    SCOPED_TRACE(capped ? "capped" : "open");
+    vtkSmartPointer<vtkPolyData> surface = vitest::ReadTestSurface("abdominal_aorta_open_ends.stl");
+    if (capped)
+    {
+      surface = vitest::FillHolesAlone(surface);
+    }
+    vtkNew<vtkVirtualBypassGraft> bypass;
+    vtkNew<vitest::MessageCapture> messages;
+    messages->Watch(bypass);
+    bypass->SetInputData(surface);
+    bypass->Update();
+    ASSERT_EQ(messages->Errors.size(), 1u);
+    const std::string& error = messages->Errors.front();
+    EXPECT_NE(error.find("GraftRadius"), std::string::npos) << error;
+    EXPECT_NE(error.find("smaller"), std::string::npos) << error;
+    EXPECT_EQ(error.find("give a path"), std::string::npos) << error;
+    EXPECT_EQ(bypass->GetOutput()->GetNumberOfCells(), 0);
+    EXPECT_GT((Point3(bypass->GetDefaultProximalPoint()) - Point3(bypass->GetDefaultDistalPoint())).norm(), 10.0);
+
+    // Half the aorta's radius.
+    bypass->SetGraftRadius(3.5);
+    messages->Errors.clear();
+    bypass->Update();
+    ASSERT_TRUE(messages->Errors.empty()) << messages->Errors.front();
+    vitest::ExpectOneCleanManifold(bypass->GetOutput());
+    vitest::ExpectOpeningsKept(surface, bypass->GetOutput());
+    EXPECT_GT(bypass->GetNumberOfJunctionTriangles(), 0);
+  }
+}
+
+// A Bow given too low for the span turns the path too tightly at its
+// ends: the sentence says to make it larger.
+TEST(BypassGraft, TooLowABowAsksForALargerOne)
+{
+  BypassCase c = CoronaryCase(0, false);
+  c.Parameters.Bow = 0.3;
+  c.Parameters.GraftRadius = 1.0;
+  ExpectRefusedWith(c, "make Bow larger");
+}
+
 // One error sentence naming what to change, and an empty output.
 void ExpectRefused(BypassCase c, const std::string& word)
 {
@@ -255,6 +352,11 @@ void ExpectRefused(BypassCase c, const std::string& word)
   EXPECT_EQ(graft.Error.find(". "), std::string::npos) << "one sentence: " << graft.Error;
   EXPECT_NE(graft.Error.find(word), std::string::npos) << graft.Error;
   EXPECT_TRUE(graft.Triangles.empty());
+}
+
+void ExpectRefusedWith(BypassCase c, const std::string& word)
+{
+  ExpectRefused(std::move(c), word);
 }
 
 TEST(BypassGraft, BadInputGivesOneErrorSentence)
