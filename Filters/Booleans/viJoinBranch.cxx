@@ -89,21 +89,43 @@ std::vector<vtkIdType> TrianglesNearBranch(const std::vector<Point3>& points, co
   branchBoxes.reserve(branch.size());
   CGAL::Bbox_3 branchBox;
   // Boxes of runs of branch triangles too (a long oblique tube's box holds
-  // far more of the main surface than the tube meets).
+  // far more of the main surface than the tube meets), and of runs of
+  // those runs (a bypass's two ends, far apart, hold the vessel between
+  // them in their common box, and a few hundred runs per main triangle
+  // would cost more than the union).
   constexpr std::size_t run = 32;
   std::vector<CGAL::Bbox_3> runBoxes((branch.size() + run - 1) / run);
+  std::vector<CGAL::Bbox_3> groupBoxes((runBoxes.size() + run - 1) / run);
   for (std::size_t t = 0; t < branch.size(); ++t)
   {
     branchBoxes.emplace_back(TriangleBox(points, branch[t]), t);
     branchBox += branchBoxes.back().bbox();
     runBoxes[t / run] += branchBoxes.back().bbox();
+    groupBoxes[t / (run * run)] += branchBoxes.back().bbox();
   }
+  auto meetsARun = [&](const CGAL::Bbox_3& box) {
+    for (std::size_t g = 0; g < groupBoxes.size(); ++g)
+    {
+      if (!CGAL::do_overlap(box, groupBoxes[g]))
+      {
+        continue;
+      }
+      const std::size_t last = std::min(runBoxes.size(), (g + 1) * run);
+      for (std::size_t r = g * run; r < last; ++r)
+      {
+        if (CGAL::do_overlap(box, runBoxes[r]))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
   std::vector<Box> mainBoxes;
   for (std::size_t t = 0; t < main.size(); ++t)
   {
     const CGAL::Bbox_3 box = TriangleBox(points, main[t]);
-    if (CGAL::do_overlap(box, branchBox) &&
-      std::any_of(runBoxes.begin(), runBoxes.end(), [&](const CGAL::Bbox_3& r) { return CGAL::do_overlap(box, r); }))
+    if (CGAL::do_overlap(box, branchBox) && meetsARun(box))
     {
       mainBoxes.emplace_back(box, t);
     }

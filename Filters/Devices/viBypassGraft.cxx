@@ -390,21 +390,23 @@ BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::ve
   }
   progress(0.3);
 
-  // Only the graft's two ends go into the exact union, up to where the
-  // axis stands three graft radii clear of the wall: its middle cannot meet
-  // the vessel, and joins the ends again along their cut after the union
-  // (which keeps a branch's openings bit for bit).
+  // Only the graft's two ends go into the exact union, up to a graft
+  // radius past where the axis stands one and a half graft radii clear of
+  // the wall: its middle cannot meet the vessel, and joins the ends again
+  // along their cut after the union (which keeps a branch's openings bit
+  // for bit). The union's cleanup relaxes every vertex normal of what it
+  // unites, so each length of graft kept out of it is time saved.
   const std::vector<double> axisArc = ArcLengths(tube.Axis);
   double nearEnd = 0.0, nearOtherEnd = axisArc.back();
-  for (std::size_t k = 0; k < tube.Axis.size() && vessel.OutsideBy(tube.Axis[k]) < 3.0 * graftRadius; ++k)
+  for (std::size_t k = 0; k < tube.Axis.size() && vessel.OutsideBy(tube.Axis[k]) < 1.5 * graftRadius; ++k)
   {
     nearEnd = axisArc[k];
   }
-  for (std::size_t k = tube.Axis.size(); k-- > 0 && vessel.OutsideBy(tube.Axis[k]) < 3.0 * graftRadius;)
+  for (std::size_t k = tube.Axis.size(); k-- > 0 && vessel.OutsideBy(tube.Axis[k]) < 1.5 * graftRadius;)
   {
     nearOtherEnd = axisArc[k];
   }
-  const double margin = 2.0 * graftRadius;
+  const double margin = 1.0 * graftRadius;
   // Each tube vertex's place along the axis: its ring's (the closed ends'
   // rings are the first and the last).
   std::vector<double> abscissaOf(result.Points.size(), 0.0);
