@@ -404,19 +404,23 @@ double AngleBetween(const vi::Point3& a, const vi::Point3& b)
 }
 } // namespace
 
-LimbAngles MeasureLimbAngles(const vi::BisectionResult& device)
+namespace
+{
+// The angle between the two limbs fitted over [low, high] of each limb's
+// axis abscissa (low[i], high[i]), and between the device centerline's
+// limbs over the same stretch.
+LimbAngles AnglesOver(const vi::BisectionResult& device, const std::array<double, 2>& low,
+  const std::array<double, 2>& high)
 {
   LimbAngles angles;
   std::array<vi::Point3, 2> limb, path;
   for (int i = 0; i < 2; ++i)
   {
-    const auto [from, to] = device.LimbFreeStretch[i];
-    const double low = from + 0.25 * (to - from), high = from + 0.75 * (to - from);
     std::vector<vi::Point3> centres;
     std::vector<double> abscissas;
     for (std::size_t k = 0; k < device.LimbAxes[i].size(); ++k)
     {
-      if (device.LimbAbscissas[i][k] >= low && device.LimbAbscissas[i][k] <= high)
+      if (device.LimbAbscissas[i][k] >= low[i] && device.LimbAbscissas[i][k] <= high[i])
       {
         centres.push_back(device.LimbAxes[i][k]);
         abscissas.push_back(device.LimbAbscissas[i][k]);
@@ -444,6 +448,31 @@ LimbAngles MeasureLimbAngles(const vi::BisectionResult& device)
   angles.Device = AngleBetween(limb[0], limb[1]);
   angles.Centerline = AngleBetween(path[0], path[1]);
   return angles;
+}
+} // namespace
+
+LimbAngles MeasureLimbAngles(const vi::BisectionResult& device)
+{
+  std::array<double, 2> low{}, high{};
+  for (int i = 0; i < 2; ++i)
+  {
+    const auto [from, to] = device.LimbFreeStretch[i];
+    low[i] = from + 0.25 * (to - from);
+    high[i] = from + 0.75 * (to - from);
+  }
+  return AnglesOver(device, low, high);
+}
+
+LimbAngles MeasureLimbPartingAngles(const vi::BisectionResult& device, double from, double to)
+{
+  std::array<double, 2> low{}, high{};
+  for (int i = 0; i < 2; ++i)
+  {
+    const double r = device.LimbRingRadii[i].empty() ? 0.0 : device.LimbRingRadii[i].front();
+    low[i] = from * r;
+    high[i] = to * r;
+  }
+  return AnglesOver(device, low, high);
 }
 
 } // namespace vitest

@@ -147,6 +147,15 @@ struct LimbAngles
 };
 LimbAngles MeasureLimbAngles(const vi::BisectionResult& device);
 
+// The angle (degrees) at which a bisected device's limbs part just past
+// the septum, where short limbs (no free stretch) are measured too: each
+// limb's ring centres from `from` to `to` limb radii past Pi3 along its
+// axis fitted by a line, against the device centerline's limbs
+// (BisectionResult::Paths, as given, unsmoothed) fitted over the same
+// stretch (from where the first ring centre fitted projects onto them to
+// where the last does). Zero both when a stretch holds fewer than two rings.
+LimbAngles MeasureLimbPartingAngles(const vi::BisectionResult& device, double from = 1.0, double to = 2.0);
+
 // Records the error and warning messages an algorithm emits, instead of
 // printing them: the suite's own capture.
 using MessageCapture = vi::MessageCapture;

@@ -418,6 +418,11 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
   {
     EXPECT_NEAR(limbs.Device, limbs.Centerline, 1.0);
   }
+  const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(device);
+  std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
+            << ": PARTING " << parting.Device << " against " << parting.Centerline << " (rings " << parting.Rings[0]
+            << "+" << parting.Rings[1] << "), limbs " << device.LimbAbscissas[0].back() / device.LimbRingRadii[0][0]
+            << " and " << device.LimbAbscissas[1].back() / device.LimbRingRadii[1][0] << " radii long\n";
   std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
             << ": limbs part at " << limbs.Device << " degrees, the device centerline's at " << limbs.Centerline
             << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1] << ")\n";

@@ -309,6 +309,9 @@ void ExpectEveryPromiseKept(const GraftCase& c)
   {
     EXPECT_NEAR(limbs.Device, limbs.Centerline, 1.0);
   }
+  const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(graft.Device);
+  std::cout << c.Name << ": PARTING " << parting.Device << " against " << parting.Centerline << " (rings "
+            << parting.Rings[0] << "+" << parting.Rings[1] << ")\n";
   std::cout << c.Name << ": limbs part at " << limbs.Device << " degrees, the device centerline's at "
             << limbs.Centerline << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1] << ")\n";
   std::cout << c.Name << ": " << output->GetNumberOfCells() << " triangles, " << deviceCells
@@ -571,6 +574,24 @@ TEST(VirtualBifurcatedStentGraft, DefaultsOnTheCoronaryStenosisGiveAGraftOrNameT
         deviceCells += region->GetValue(cell) == 2;
       }
       EXPECT_GT(deviceCells, 0);
+      {
+        vtkNew<vtkVesselCenterline> compute;
+        compute->SetInputData(c.Surface);
+        compute->Update();
+        const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(compute->GetOutput());
+        const auto defaults = vi::DefaultBifurcationPoints({ c.Surface, compute->GetOutput() }, paths);
+        ASSERT_TRUE(defaults.has_value());
+        vi::BifurcatedStentGraftParameters parameters;
+        parameters.ProximalPoint = (*defaults)[0];
+        parameters.DistalPoint1 = (*defaults)[1];
+        parameters.DistalPoint2 = (*defaults)[2];
+        const vi::BifurcatedStentGraftResult graft =
+          vi::PlaceBifurcatedStentGraft(vi::ToTriangleSurface(c.Surface), paths, parameters);
+        ASSERT_TRUE(graft.Error.empty()) << graft.Error;
+        const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(graft.Device);
+        std::cout << c.Name << ": PARTING " << parting.Device << " against " << parting.Centerline << " (rings "
+                  << parting.Rings[0] << "+" << parting.Rings[1] << ")\n";
+      }
       std::cout << c.Name << ": a graft, " << run.Output->GetNumberOfCells() << " triangles, " << deviceCells
                 << " device\n";
     }
