@@ -174,6 +174,38 @@ std::vector<Point3> LeaveSeptum(
   return path;
 }
 
+// A short limb's axis past the septum: `path` (from Pi3 on) moved as a
+// whole onto `start`, and turned there square to the septum's plane
+// (`normal`), the turn fading over `turned` (set here: a limb radius
+// `radius`, longer for a wider turn so that its curvature stays under
+// a third of the radius's inverse and the rings on its inner side keep
+// two thirds of their spacing); the move and what the turn leaves fade over the last
+// `bendLength`, the bend onto the child's circle. Unlike LeaveSeptum,
+// the limb takes its path's direction from where the turn ends, not
+// from where the move has faded.
+std::vector<Point3> FollowFromSeptum(std::vector<Point3> path, const Point3& start, const Point3& normal,
+  double radius, double bendLength, double& turned)
+{
+  const std::vector<double> arc = ArcLengths(path);
+  const double length = arc.back();
+  const Point3 tangent = (LocateAbscissa(path, arc, std::min(radius, 0.5 * length)).Point - path.front()).normalized();
+  const double angle = std::acos(std::clamp(tangent.dot(normal), -1.0, 1.0));
+  turned = std::max(radius, 4.5 * angle * radius);
+  const Point3 offset = start - path.front();
+  for (std::size_t k = 0; k < path.size(); ++k)
+  {
+    // H(w) = w - w^3 + w^4 / 2: H' = 1 at the septum (the axis leaves it
+    // along `normal`), 0 from w = 1 on, H'' = -6 w (1 - w).
+    const double w = std::min(1.0, arc[k] / turned);
+    const double turn = turned * (w - w * w * w + 0.5 * w * w * w * w);
+    const double u = std::clamp((arc[k] - (length - bendLength)) / bendLength, 0.0, 1.0);
+    const double kept = 1.0 - u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+    path[k] += kept * (offset + turn * (normal - tangent));
+  }
+  path.front() = start;
+  return path;
+}
+
 // A limb's path held at least `clear` off the plane between the limbs
 // (through `origin`, `outward` its normal towards this limb): where the
 // path's own distance h from it exceeds clear + width it is left as it is,
@@ -603,13 +635,13 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     const std::vector<double> restArc = ArcLengths(rest);
     const double restLength = restArc.back();
     const double turnLength = std::min(4.0 * r, restLength / 2.2);
-    const Path limb =
+    const double bendLength = std::min(4.0 * ends[i].Radius, source.Length() / 2.2);
+    Path limb =
       MakePath(LeaveSeptum(rest, start, septum.Tangent, hold ? turnLength : restLength / 1.1, turnLength));
-    const double length = limb.Length();
     // Free from where the path stands clear of the plane between the limbs
     // (and the turn at Pi3 has faded) to where the bend onto the child's
     // circle begins; without the hold, nowhere.
-    double held = hold ? 0.0 : length;
+    double held = hold ? 0.0 : limb.Length();
     for (std::size_t k = 0; hold && k < rest.size(); ++k)
     {
       if (outward.dot(rest[k] - septum.Center) < clear + holdWidth)
@@ -617,8 +649,29 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
         held = restArc[k];
       }
     }
-    result.LimbFreeStretch[i] = { std::max(held, turnLength),
-      std::max(held, length - std::min(4.0 * ends[i].Radius, source.Length() / 2.2)) };
+    result.LimbFreeStretch[i] = { std::max(held, turnLength), std::max(held, limb.Length() - bendLength) };
+    if (hold && result.LimbFreeStretch[i][1] - result.LimbFreeStretch[i][0] < 2.0 * r)
+    {
+      // Too short for the hold to leave the limbs a stretch at their
+      // path's angle: the limb follows its path (as given, smoothed over
+      // half its own radius only, so that a Y's corner at the septum stays
+      // one) moved as a whole onto its place beside the septum, turned
+      // there from square to the septum onto the path's direction within
+      // a limb radius or so, and brought back onto the child's circle by
+      // the bend at its end.
+      const std::vector<Point3> sharp = AlignedEnds(SmoothedAxis(result.Paths[i], edge, r), main.Center, mainNormal,
+        ends[i].Center, limbDirection[i], ends[i].Radius);
+      const double from = ClosestPointOnPolyline(sharp, full[i].At(septumAbscissa)).Abscissa;
+      const std::vector<Point3> own = PathBetween(sharp, from, ArcLengths(sharp).back());
+      const double ownLength = ArcLengths(own).back();
+      const double ownBend = std::min(4.0 * ends[i].Radius, ownLength / 2.2);
+      double turned = 0.0;
+      limb = MakePath(FollowFromSeptum(own, start, septum.Tangent, r, ownBend, turned));
+      // The bend onto the child's circle (four of its radii) reaches back
+      // into the turn: no stretch runs free of both.
+      result.LimbFreeStretch[i] = { limb.Length(), limb.Length() };
+    }
+    const double length = limb.Length();
     // The septum's edge for a ring past Pi3, the child contour's at its
     // end, the wall's between.
     auto countAt = [&](double s) {

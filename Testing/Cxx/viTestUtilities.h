@@ -151,10 +151,14 @@ LimbAngles MeasureLimbAngles(const vi::BisectionResult& device);
 // the septum, where short limbs (no free stretch) are measured too: each
 // limb's ring centres from `from` to `to` limb radii past Pi3 along its
 // axis fitted by a line, against the device centerline's limbs
-// (BisectionResult::Paths, as given, unsmoothed) fitted over the same
-// stretch (from where the first ring centre fitted projects onto them to
-// where the last does). Zero both when a stretch holds fewer than two rings.
-LimbAngles MeasureLimbPartingAngles(const vi::BisectionResult& device, double from = 1.0, double to = 2.0);
+// (BisectionResult::Paths, as given) fitted over the same stretch (from
+// where the first ring centre fitted projects onto them to where the last
+// does). Zero both when a stretch holds fewer than two rings. From two
+// radii on: a limb leaves Pi3 square to the septum (its first ring is the
+// septum's, and the next must not fold against it) and turns onto its
+// path no tighter than its rings allow, which for a 60-degree Y takes
+// about 2.4 limb radii.
+LimbAngles MeasureLimbPartingAngles(const vi::BisectionResult& device, double from = 2.0, double to = 3.0);
 
 // Records the error and warning messages an algorithm emits, instead of
 // printing them: the suite's own capture.

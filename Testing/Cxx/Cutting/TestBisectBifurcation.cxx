@@ -176,9 +176,10 @@ double MeanEdge(vtkPolyData* data, const std::vector<vtkIdType>& loop)
 // A capped result is also volume-meshed where `volumeMesh` says so (TetGen
 // takes tens of seconds here). `limbsRunFree`: the limbs are long enough
 // to run free of the septum and of the bend onto their children over a
-// few rings, where the limbs' angle is measured.
+// few rings, where the limbs' angle is measured. `limbsShort`: too short
+// for that, they are held at the Y's angle just past the septum instead.
 void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double position, bool volumeMesh = false,
-  bool limbsRunFree = false)
+  bool limbsRunFree = false, bool limbsShort = false)
 {
   SCOPED_TRACE(cut.Name + (centerline ? ", given centerline" : ", default Y") + ", position " +
     std::to_string(position));
@@ -418,7 +419,23 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
   {
     EXPECT_NEAR(limbs.Device, limbs.Centerline, 1.0);
   }
+  // Short limbs (no free stretch for the hold to leave) at the Y's angle
+  // just past the septum: each limb's ring centres from two to three limb
+  // radii past Pi3 fitted by a line (vitest::MeasureLimbPartingAngles),
+  // against the device centerline as given over the same stretch, within
+  // 2 degrees or a tenth of its angle (the limb follows its path smoothed
+  // over half its radius, which rounds a Y's corner at the septum that
+  // much). Before, the limbs left the septum side by side and parted at
+  // 0.04-0.4 degrees there against 38-40 (the septum at 0.7, the 40-degree
+  // Y) and 12.6 against 60. The real aorta's limbs (children within a limb
+  // radius of the clearance, built bending from the septum onto their
+  // children) are not held to it: 1.2-3.5 degrees against 41-87.
   const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(device);
+  if (limbsShort)
+  {
+    ASSERT_GE(std::min(parting.Rings[0], parting.Rings[1]), 2u) << "no rings two limb radii past the septum";
+    EXPECT_NEAR(parting.Device, parting.Centerline, std::max(2.0, 0.1 * parting.Centerline));
+  }
   std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
             << ": PARTING " << parting.Device << " against " << parting.Centerline << " (rings " << parting.Rings[0]
             << "+" << parting.Rings[1] << "), limbs " << device.LimbAbscissas[0].back() / device.LimbRingRadii[0][0]
@@ -452,7 +469,7 @@ TEST_P(BisectionOfPhantom, DefaultY)
 {
   const Bifurcation cut = this->Cut();
   CheckBisection(cut, nullptr, 0.5, true, true);
-  CheckBisection(cut, nullptr, 0.7);
+  CheckBisection(cut, nullptr, 0.7, false, false, cut.Circularized);
 }
 
 TEST_P(BisectionOfPhantom, PhantomCenterline)
@@ -541,7 +558,7 @@ TEST(BisectBifurcation, LimbsKeepTheAngleOfAGivenY)
     const double trunk = (branch - top).norm();
     const double limb = 0.5 * ((circles[1].Center - branch).norm() + (circles[2].Center - branch).norm());
     SCOPED_TRACE(std::to_string(degrees) + " degrees");
-    CheckBisection(cut, vi::MakeCenterlinePolyData(y), trunk / (trunk + limb), false, degrees < 30.0);
+    CheckBisection(cut, vi::MakeCenterlinePolyData(y), trunk / (trunk + limb), false, degrees < 30.0, degrees > 30.0);
   }
 }
 
