@@ -618,7 +618,10 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     // nearly as wide as their children are apart, a child that leaves
     // across the septum's plane), the whole limb bends from its place at
     // the septum to its child instead, and parts at a smaller angle than
-    // its path.
+    // its path: moved out beside the septum at the path's angle, it would
+    // fold in the bend back onto its child. Where the hold leaves no free
+    // stretch (short limbs), the limb is moved out whole instead (see
+    // below).
     const double clear = r + LimbClearance * septumEdge;
     const Point3 outward = side * septum.U;
     const Point3 start = septum.Center + clear * outward;
@@ -662,7 +665,20 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
       const std::vector<Point3> sharp = AlignedEnds(SmoothedAxis(result.Paths[i], edge, r), main.Center, mainNormal,
         ends[i].Center, limbDirection[i], ends[i].Radius);
       const double from = ClosestPointOnPolyline(sharp, full[i].At(septumAbscissa)).Abscissa;
-      const std::vector<Point3> own = PathBetween(sharp, from, ArcLengths(sharp).back());
+      std::vector<Point3> own = PathBetween(sharp, from, ArcLengths(sharp).back());
+      {
+        // The path's first limb radius straightened along its direction
+        // there: a Y's corner at or just past the septum, even smoothed,
+        // would otherwise turn the limb's first rings inward and then out
+        // again within an edge or two.
+        const Path bent = MakePath(own);
+        const double reach = std::min(r, 0.5 * bent.Length());
+        const Point3 joint = bent.At(reach), along = bent.TangentAt(reach);
+        for (std::size_t k = 0; k < own.size() && bent.Arc[k] < reach; ++k)
+        {
+          own[k] = joint - (reach - bent.Arc[k]) * along;
+        }
+      }
       const double ownLength = ArcLengths(own).back();
       const double ownBend = std::min(4.0 * ends[i].Radius, ownLength / 2.2);
       double turned = 0.0;

@@ -475,6 +475,21 @@ LimbAngles MeasureLimbPartingAngles(const vi::BisectionResult& device, double fr
   return AnglesOver(device, low, high);
 }
 
+LimbAngles MeasureLimbEndAngles(const vi::BisectionResult& device, double radii)
+{
+  std::array<double, 2> low{}, high{};
+  for (int i = 0; i < 2; ++i)
+  {
+    if (device.LimbAbscissas[i].empty())
+    {
+      return LimbAngles{};
+    }
+    high[i] = device.LimbAbscissas[i].back();
+    low[i] = high[i] - radii * device.LimbRingRadii[i].front();
+  }
+  return AnglesOver(device, low, high);
+}
+
 } // namespace vitest
 
 static_assert(vitest::NumberOfPhantomModels == vtkVesselPhantomSource::CORONARY_TREE + 1,

@@ -149,7 +149,8 @@ LimbAngles MeasureLimbAngles(const vi::BisectionResult& device);
 
 // The angle (degrees) at which a bisected device's limbs part just past
 // the septum, where short limbs (no free stretch) are measured too: each
-// limb's ring centres from `from` to `to` limb radii past Pi3 along its
+// limb's ring centres from `from` to `to` limb radii past Pi3 (a limb
+// radius and a half: two rings of a lofted mesh's) along its
 // axis fitted by a line, against the device centerline's limbs
 // (BisectionResult::Paths, as given) fitted over the same stretch (from
 // where the first ring centre fitted projects onto them to where the last
@@ -158,7 +159,11 @@ LimbAngles MeasureLimbAngles(const vi::BisectionResult& device);
 // septum's, and the next must not fold against it) and turns onto its
 // path no tighter than its rings allow, which for a 60-degree Y takes
 // about 2.4 limb radii.
-LimbAngles MeasureLimbPartingAngles(const vi::BisectionResult& device, double from = 2.0, double to = 3.0);
+LimbAngles MeasureLimbPartingAngles(const vi::BisectionResult& device, double from = 2.0, double to = 3.5);
+
+// The same over each limb's last `radii` limb radii before its child's
+// contour.
+LimbAngles MeasureLimbEndAngles(const vi::BisectionResult& device, double radii = 1.0);
 
 // Records the error and warning messages an algorithm emits, instead of
 // printing them: the suite's own capture.

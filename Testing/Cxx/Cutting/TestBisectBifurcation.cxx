@@ -178,8 +178,10 @@ double MeanEdge(vtkPolyData* data, const std::vector<vtkIdType>& loop)
 // to run free of the septum and of the bend onto their children over a
 // few rings, where the limbs' angle is measured. `limbsShort`: too short
 // for that, they are held at the Y's angle just past the septum instead.
+// `childrenNearTheSeptum`: each child's centre within a limb radius of the
+// limbs' clearance from the plane between them, where they are not.
 void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double position, bool volumeMesh = false,
-  bool limbsRunFree = false, bool limbsShort = false)
+  bool limbsRunFree = false, bool limbsShort = false, bool childrenNearTheSeptum = false)
 {
   SCOPED_TRACE(cut.Name + (centerline ? ", given centerline" : ", default Y") + ", position " +
     std::to_string(position));
@@ -420,25 +422,40 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
     EXPECT_NEAR(limbs.Device, limbs.Centerline, 1.0);
   }
   // Short limbs (no free stretch for the hold to leave) at the Y's angle
-  // just past the septum: each limb's ring centres from two to three limb
-  // radii past Pi3 fitted by a line (vitest::MeasureLimbPartingAngles),
+  // just past the septum: each limb's ring centres from two to three and a
+  // half limb radii past Pi3 fitted by a line (vitest::MeasureLimbPartingAngles),
   // against the device centerline as given over the same stretch, within
   // 2 degrees or a tenth of its angle (the limb follows its path smoothed
   // over half its radius, which rounds a Y's corner at the septum that
   // much). Before, the limbs left the septum side by side and parted at
   // 0.04-0.4 degrees there against 38-40 (the septum at 0.7, the 40-degree
-  // Y) and 12.6 against 60. The real aorta's limbs (children within a limb
-  // radius of the clearance, built bending from the septum onto their
-  // children) are not held to it: 1.2-3.5 degrees against 41-87.
+  // Y) and 12.6 against 60.
+  // Where a child's centre stands within a limb radius of the clearance
+  // (the real aorta cut two radii into the iliacs) the Y's angle cannot be
+  // kept: the limb starts a limb radius and a little off the plane between
+  // the limbs and ends less than two off it, four limb radii on, where the
+  // Y's limb climbs from the plane itself; moved out beside the septum at
+  // the Y's angle, the limb folds in the bend back onto its child (min
+  // angle 1.7 degrees, self-intersections). There each limb bends from the
+  // septum onto its child over its whole length, and what is kept is that
+  // the limbs part, at less than the Y's angle (14.6-20.5 degrees against
+  // 41-45).
   const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(device);
+  const vitest::LimbAngles ends = vitest::MeasureLimbEndAngles(device);
   if (limbsShort)
   {
     ASSERT_GE(std::min(parting.Rings[0], parting.Rings[1]), 2u) << "no rings two limb radii past the septum";
     EXPECT_NEAR(parting.Device, parting.Centerline, std::max(2.0, 0.1 * parting.Centerline));
   }
+  if (childrenNearTheSeptum)
+  {
+    ASSERT_GE(std::min(parting.Rings[0], parting.Rings[1]), 2u) << "no rings two limb radii past the septum";
+    EXPECT_GT(parting.Device, 5.0);
+    EXPECT_LT(parting.Device, parting.Centerline);
+  }
   std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
-            << ": PARTING " << parting.Device << " against " << parting.Centerline << " (rings " << parting.Rings[0]
-            << "+" << parting.Rings[1] << "), limbs " << device.LimbAbscissas[0].back() / device.LimbRingRadii[0][0]
+            << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at " << parting.Centerline << " (rings " << parting.Rings[0]
+            << "+" << parting.Rings[1] << "), at the children's contours " << ends.Device << " against " << ends.Centerline << ", limbs " << device.LimbAbscissas[0].back() / device.LimbRingRadii[0][0]
             << " and " << device.LimbAbscissas[1].back() / device.LimbRingRadii[1][0] << " radii long\n";
   std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
             << ": limbs part at " << limbs.Device << " degrees, the device centerline's at " << limbs.Centerline
@@ -507,8 +524,8 @@ TEST(BisectBifurcation, RealAbdominalAortaCutWhereTheGraftIsCut)
     // The septum halfway: the paths part about 0.75 of the way from the
     // upper cut, and a septum nearer the iliac cuts, two radii below the
     // crotch, leaves the limbs too short to turn in.
-    CheckBisection(cut, nullptr, 0.5);
-    CheckBisection(cut, cut.Centerline, 0.5);
+    CheckBisection(cut, nullptr, 0.5, false, false, false, true);
+    CheckBisection(cut, cut.Centerline, 0.5, false, false, false, true);
   }
 }
 

@@ -49,6 +49,11 @@ struct GraftCase
   // Unset (all zero): the filter takes the landmarks.
   vi::Point3 Proximal = vi::Point3::Zero(), Distal1 = vi::Point3::Zero(), Distal2 = vi::Point3::Zero();
   double LimbRadius1 = 0.0, LimbRadius2 = 0.0;
+  double BisectionPosition = 0.5;
+  // The limbs too short for a free stretch, held to the Y's angle just
+  // past the septum; or their children's centres within a limb radius of
+  // the limbs' clearance from the plane between them, where they are not.
+  bool ShortLimbs = false, ChildrenNearTheSeptum = false;
 };
 
 struct GraftRun
@@ -72,6 +77,7 @@ GraftRun RunFilter(const GraftCase& c)
   graft->SetDistalPoint2(c.Distal2.data());
   graft->SetLimbRadius1(c.LimbRadius1);
   graft->SetLimbRadius2(c.LimbRadius2);
+  graft->SetBisectionPosition(c.BisectionPosition);
   graft->Update();
   return { messages->Errors, vitest::Copy(graft->GetOutput()) };
 }
@@ -216,6 +222,7 @@ void ExpectEveryPromiseKept(const GraftCase& c)
   }
   parameters.LimbRadius1 = c.LimbRadius1;
   parameters.LimbRadius2 = c.LimbRadius2;
+  parameters.BisectionPosition = c.BisectionPosition;
   const vi::BifurcatedStentGraftResult graft =
     vi::PlaceBifurcatedStentGraft(vi::ToTriangleSurface(input), vi::ReadCenterlinePaths(centerlines), parameters);
   ASSERT_TRUE(graft.Error.empty()) << graft.Error;
@@ -297,11 +304,17 @@ void ExpectEveryPromiseKept(const GraftCase& c)
   }
   // The limbs at the device centerline's angle, measured as the
   // bisection's test measures it (vitest::MeasureLimbAngles), within a
-  // degree; on the phantom the limbs (about 80 long) run free over a few
-  // rings, on the real aorta (cut two radii into the iliacs) they bend from
-  // the septum straight onto their children.
+  // degree; on the phantom with the septum halfway the limbs (about 80
+  // long) run free over a few rings. Short limbs (the septum at 0.7) part
+  // at the Y's angle just past the septum instead, two to three and a half
+  // limb radii past it (vitest::MeasureLimbPartingAngles), within 2
+  // degrees or a tenth of it, as the bisection's test holds them. On the
+  // real aorta (cut two radii into the iliacs) the children stand within a
+  // limb radius of the limbs' clearance, the limbs bend from the septum
+  // straight onto their children, and they part, at less than the Y's
+  // angle (the bisection's test says why).
   const vitest::LimbAngles limbs = vitest::MeasureLimbAngles(graft.Device);
-  if (vi::ReadLandmark(input, "LesionPoint"))
+  if (vi::ReadLandmark(input, "LesionPoint") && !c.ShortLimbs)
   {
     EXPECT_GE(std::min(limbs.Rings[0], limbs.Rings[1]), 2u) << "no free stretch on a limb";
   }
@@ -310,8 +323,23 @@ void ExpectEveryPromiseKept(const GraftCase& c)
     EXPECT_NEAR(limbs.Device, limbs.Centerline, 1.0);
   }
   const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(graft.Device);
-  std::cout << c.Name << ": PARTING " << parting.Device << " against " << parting.Centerline << " (rings "
-            << parting.Rings[0] << "+" << parting.Rings[1] << ")\n";
+  const vitest::LimbAngles ends = vitest::MeasureLimbEndAngles(graft.Device);
+  if (c.ShortLimbs || c.ChildrenNearTheSeptum)
+  {
+    ASSERT_GE(std::min(parting.Rings[0], parting.Rings[1]), 2u) << "no rings two limb radii past the septum";
+  }
+  if (c.ShortLimbs)
+  {
+    EXPECT_NEAR(parting.Device, parting.Centerline, std::max(2.0, 0.1 * parting.Centerline));
+  }
+  if (c.ChildrenNearTheSeptum)
+  {
+    EXPECT_GT(parting.Device, 5.0);
+    EXPECT_LT(parting.Device, parting.Centerline);
+  }
+  std::cout << c.Name << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at " << parting.Centerline << " (rings "
+            << parting.Rings[0] << "+" << parting.Rings[1] << "), at the children's contours " << ends.Device << " against "
+            << ends.Centerline << "\n";
   std::cout << c.Name << ": limbs part at " << limbs.Device << " degrees, the device centerline's at "
             << limbs.Centerline << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1] << ")\n";
   std::cout << c.Name << ": " << output->GetNumberOfCells() << " triangles, " << deviceCells
@@ -368,6 +396,18 @@ INSTANTIATE_TEST_SUITE_P(AbdominalAneurysm, BifurcatedStentGraftOfPhantom,
     return vitest::TriangulationName(std::get<0>(info.param)) + (std::get<1>(info.param) ? "Capped" : "Open") +
       "Seed" + std::to_string(std::get<2>(info.param)) + (std::get<3>(info.param) == 1.0 ? "Mm" : "Cm");
   });
+
+TEST(VirtualBifurcatedStentGraft, ShortLimbsPartAtTheYsAngle)
+{
+  for (int triangulation = 0; triangulation < vitest::NumberOfPhantomTriangulations; ++triangulation)
+  {
+    GraftCase c = PhantomCase(triangulation, false, 0, 1.0);
+    c.Name += "Septum0.7";
+    c.BisectionPosition = 0.7;
+    c.ShortLimbs = true;
+    ExpectEveryPromiseKept(c);
+  }
+}
 
 TEST(VirtualBifurcatedStentGraft, ComputesACenterlineWhenNoneIsConnected)
 {
@@ -507,6 +547,7 @@ TEST(VirtualBifurcatedStentGraft, RealAbdominalAortaAboveAndBelowTheIliacBifurca
   c.Proximal = vi::LocateAbscissa(paths[0].Points, arcA, parting - 6.0 * radius).Point;
   c.Distal1 = vi::LocateAbscissa(paths[0].Points, arcA, parting + 2.0 * radius).Point;
   c.Distal2 = vi::LocateAbscissa(paths[1].Points, arcB, parting + 2.0 * radius).Point;
+  c.ChildrenNearTheSeptum = true;
   std::cout << "real: paths part at " << parting << " of " << arcA.back() << " and " << arcB.back() << ", radius "
             << radius << "\n";
   ExpectEveryPromiseKept(c);
@@ -589,8 +630,15 @@ TEST(VirtualBifurcatedStentGraft, DefaultsOnTheCoronaryStenosisGiveAGraftOrNameT
           vi::PlaceBifurcatedStentGraft(vi::ToTriangleSurface(c.Surface), paths, parameters);
         ASSERT_TRUE(graft.Error.empty()) << graft.Error;
         const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(graft.Device);
-        std::cout << c.Name << ": PARTING " << parting.Device << " against " << parting.Centerline << " (rings "
-                  << parting.Rings[0] << "+" << parting.Rings[1] << ")\n";
+        const vitest::LimbAngles ends = vitest::MeasureLimbEndAngles(graft.Device);
+        // The side branch's centre stands within a limb radius of the
+        // limbs' clearance, as the real aorta's: the limbs part, at less
+        // than the Y's angle (the bisection's test says why).
+        EXPECT_GT(parting.Device, 5.0);
+        EXPECT_LT(parting.Device, parting.Centerline);
+        std::cout << c.Name << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at " << parting.Centerline << " (rings "
+                  << parting.Rings[0] << "+" << parting.Rings[1] << "), at the children's contours " << ends.Device << " against "
+                  << ends.Centerline << "\n";
       }
       std::cout << c.Name << ": a graft, " << run.Output->GetNumberOfCells() << " triangles, " << deviceCells
                 << " device\n";
