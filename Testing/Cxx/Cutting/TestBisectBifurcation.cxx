@@ -10,10 +10,11 @@
 // contours and every input triangle bit for bit (caps with their
 // ModelFaceID), a TetGen volume mesh when capped; the body's
 // circles and the limbs' rings circular to 1 % of their radius; the septum
-// in one plane at BisectionPosition; new triangles at least 20 degrees,
-// their edges from half the finer contour's to twice the wall's next to
-// them or the coarser contour's; and one error sentence with an
-// empty output for bad input.
+// in one plane at BisectionPosition; the limbs at the Y's angle (where
+// they run free, or just past the septum where they are short); new
+// triangles at least 20 degrees, their edges from half the finer
+// contour's to twice the wall's next to them or the coarser contour's;
+// and one error sentence with an empty output for bad input.
 #include "viBisectBifurcation.h"
 #include "viBoundaryLoops.h"
 #include "viBridgeTube.h"
@@ -411,7 +412,7 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
   // followed it, they parted at two thirds of its angle or less (14.6
   // degrees against 23.2 with the default Y). Limbs too short for a free
   // stretch (the septum at 0.7 or more, the real aorta's) leave nothing to
-  // measure.
+  // measure here; they are measured just past the septum below.
   const vitest::LimbAngles limbs = vitest::MeasureLimbAngles(device);
   if (limbsRunFree)
   {
@@ -423,13 +424,16 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
   }
   // Short limbs (no free stretch for the hold to leave) at the Y's angle
   // just past the septum: each limb's ring centres from two to three and a
-  // half limb radii past Pi3 fitted by a line (vitest::MeasureLimbPartingAngles),
+  // half limb radii past Pi3 fitted by a line (vitest::MeasureLimbPartingAngles;
+  // before two radii the limb is still turning from square to the septum),
   // against the device centerline as given over the same stretch, within
-  // 2 degrees or a tenth of its angle (the limb follows its path smoothed
-  // over half its radius, which rounds a Y's corner at the septum that
-  // much). Before, the limbs left the septum side by side and parted at
-  // 0.04-0.4 degrees there against 38-40 (the septum at 0.7, the 40-degree
-  // Y) and 12.6 against 60.
+  // 2 degrees or a tenth of its angle: on the 60-degree Y's limbs, 5.6
+  // radii long, the bend onto children whose contours face 37 degrees
+  // apart reaches back into that stretch (62.6 there). Before, the limbs
+  // left the septum side by side, held parallel until the Y's limbs stood
+  // clear, and parted there at 12.7-17.7 degrees against 38.2-40.1 (the
+  // septum at 0.7), 16.5 against 40.0 (the 40-degree Y), 58.8 against 60.0;
+  // now at the Y's angle to 1e-4 but for the 60-degree Y.
   // Where a child's centre stands within a limb radius of the clearance
   // (the real aorta cut two radii into the iliacs) the Y's angle cannot be
   // kept: the limb starts a limb radius and a little off the plane between
@@ -454,12 +458,16 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
     EXPECT_LT(parting.Device, parting.Centerline);
   }
   std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
-            << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at " << parting.Centerline << " (rings " << parting.Rings[0]
-            << "+" << parting.Rings[1] << "), at the children's contours " << ends.Device << " against " << ends.Centerline << ", limbs " << device.LimbAbscissas[0].back() / device.LimbRingRadii[0][0]
-            << " and " << device.LimbAbscissas[1].back() / device.LimbRingRadii[1][0] << " radii long\n";
-  std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
-            << ": limbs part at " << limbs.Device << " degrees, the device centerline's at " << limbs.Centerline
-            << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1] << ")\n";
+            << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at " << parting.Centerline
+            << " (rings " << parting.Rings[0] << "+" << parting.Rings[1] << "), at the children's contours "
+            << ends.Device << " against " << ends.Centerline << ", limbs "
+            << device.LimbAbscissas[0].back() / device.LimbRingRadii[0][0] << " and "
+            << device.LimbAbscissas[1].back() / device.LimbRingRadii[1][0] << " radii long\n";
+  std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y")
+            << ", position " << position << ": limbs part at " << limbs.Device
+            << " degrees, the device centerline's at " << limbs.Centerline
+            << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1]
+            << ")\n";
   std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position << ": "
             << deviceCells << " device triangles, " << device.BodyHalves.size() << " body rings, "
             << device.LimbRings[0].size() << "+" << device.LimbRings[1].size() << " limb rings, septum "
@@ -536,7 +544,8 @@ TEST(BisectBifurcation, LimbsKeepTheAngleOfAGivenY)
   // children's centres part at 20, 40 and 60 degrees; the septum at the
   // branch point. At 40 and 60 degrees the limbs (about 47 and 32 long,
   // 8.5 and 6 limb radii) leave each other's side and bend onto their
-  // children with no free stretch between.
+  // children with no free stretch between; they are held to the Y's angle
+  // just past the septum instead.
   const Bifurcation cut = CutBifurcation(vtkVesselPhantomSource::SEGMENTATION);
   const std::vector<std::vector<vtkIdType>> contours = CutContours(cut.Surface);
   ASSERT_EQ(contours.size(), 3u);

@@ -337,9 +337,9 @@ void ExpectEveryPromiseKept(const GraftCase& c)
     EXPECT_GT(parting.Device, 5.0);
     EXPECT_LT(parting.Device, parting.Centerline);
   }
-  std::cout << c.Name << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at " << parting.Centerline << " (rings "
-            << parting.Rings[0] << "+" << parting.Rings[1] << "), at the children's contours " << ends.Device << " against "
-            << ends.Centerline << "\n";
+  std::cout << c.Name << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at "
+            << parting.Centerline << " (rings " << parting.Rings[0] << "+" << parting.Rings[1]
+            << "), at the children's contours " << ends.Device << " against " << ends.Centerline << "\n";
   std::cout << c.Name << ": limbs part at " << limbs.Device << " degrees, the device centerline's at "
             << limbs.Centerline << " (rings fitted " << limbs.Rings[0] << "+" << limbs.Rings[1] << ")\n";
   std::cout << c.Name << ": " << output->GetNumberOfCells() << " triangles, " << deviceCells
@@ -636,9 +636,9 @@ TEST(VirtualBifurcatedStentGraft, DefaultsOnTheCoronaryStenosisGiveAGraftOrNameT
         // than the Y's angle (the bisection's test says why).
         EXPECT_GT(parting.Device, 5.0);
         EXPECT_LT(parting.Device, parting.Centerline);
-        std::cout << c.Name << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at " << parting.Centerline << " (rings "
-                  << parting.Rings[0] << "+" << parting.Rings[1] << "), at the children's contours " << ends.Device << " against "
-                  << ends.Centerline << "\n";
+        std::cout << c.Name << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at "
+                  << parting.Centerline << " (rings " << parting.Rings[0] << "+" << parting.Rings[1]
+                  << "), at the children's contours " << ends.Device << " against " << ends.Centerline << "\n";
       }
       std::cout << c.Name << ": a graft, " << run.Output->GetNumberOfCells() << " triangles, " << deviceCells
                 << " device\n";
