@@ -83,3 +83,6 @@ vi_add_tests(Devices
 vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx
   SLOW "*QuarterMillion*:*Fine*")
+vi_add_tests(Struts
+  SOURCES Struts/TestStrutPatternSource.cxx
+  REAL_DATA "*Real*")

@@ -1,0 +1,117 @@
+#include "viStrutMapping.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace vi
+{
+
+StentAxis MakeStentAxis(const std::vector<CenterlinePath>& paths, const std::vector<Point3>& regionPoints,
+  const Point3& referenceNormal, int pathId)
+{
+  StentAxis axis;
+  if (!HasDirectedPath(paths) || regionPoints.empty())
+  {
+    return axis;
+  }
+  // A few hundred vertices decide the path and the stretch: projecting
+  // every vertex onto whole paths would cost more than the refinement.
+  const std::size_t stride = std::max<std::size_t>(1, regionPoints.size() / 512);
+  std::vector<Point3> samples;
+  for (std::size_t k = 0; k < regionPoints.size(); k += stride)
+  {
+    samples.push_back(regionPoints[k]);
+  }
+  samples.push_back(regionPoints.back());
+  if (pathId >= 0 && static_cast<std::size_t>(pathId) < paths.size() && paths[pathId].Points.size() >= 2)
+  {
+    axis.Path = static_cast<std::size_t>(pathId);
+  }
+  else
+  {
+    std::map<std::size_t, std::size_t> votes;
+    for (const Point3& p : samples)
+    {
+      const CenterlineLocation at = ProjectOntoCenterlines(paths, p);
+      if (paths[at.Path].Points.size() >= 2)
+      {
+        ++votes[at.Path];
+      }
+    }
+    std::size_t best = 0;
+    for (const auto& [path, count] : votes)
+    {
+      if (count > best)
+      {
+        best = count;
+        axis.Path = path;
+      }
+    }
+  }
+  const std::vector<Point3>& points = paths[axis.Path].Points;
+  double from = 1e300, to = -1e300, radius = 0.0;
+  for (const Point3& p : samples)
+  {
+    const PolylineLocation at = ClosestPointOnPolyline(points, p);
+    from = std::min(from, at.Abscissa);
+    to = std::max(to, at.Abscissa);
+    radius += at.Distance;
+  }
+  radius /= static_cast<double>(samples.size());
+  const std::vector<double> arc = ArcLengths(points);
+  const double margin = 2.0 * radius + 0.1 * (to - from);
+  from = std::max(0.0, from - margin);
+  to = std::min(arc.back(), to + margin);
+  CenterlinePath stretch;
+  stretch.Points = PathBetween(points, from, to);
+  stretch.Radii.assign(stretch.Points.size(), 0.0);
+  // An eighth of a radius between points: a chord's sagitta stays far
+  // below a pixel on any vessel whose bends are wider than it is.
+  const double spacing = radius > 0.0 ? radius / 8.0 : (to - from) / 64.0;
+  axis.Points = spacing > 0.0 ? ResamplePath(stretch, spacing).Points : stretch.Points;
+  axis.Frames = ParallelTransportFrames(axis.Points, referenceNormal);
+  axis.AbscissaOffset = from;
+  axis.MeanRadius = radius;
+  return axis;
+}
+
+WallCoordinates LocateOnAxis(const StentAxis& axis, const Point3& p)
+{
+  WallCoordinates result;
+  const PolylineLocation at = ClosestPointOnPolyline(axis.Points, p);
+  result.AxisPoint = at.Point;
+  result.Radius = at.Distance;
+  result.Abscissa = axis.AbscissaOffset + at.Abscissa;
+  const std::size_t s = std::min(at.Segment, axis.Frames.size() - 1);
+  const std::size_t e = std::min(at.Segment + 1, axis.Frames.size() - 1);
+  const Point3 tangent = ((1.0 - at.T) * axis.Frames[s].Tangent + at.T * axis.Frames[e].Tangent).normalized();
+  Point3 normal = (1.0 - at.T) * axis.Frames[s].Normal + at.T * axis.Frames[e].Normal;
+  normal = (normal - normal.dot(tangent) * tangent).normalized();
+  const Point3 binormal = tangent.cross(normal);
+  const Point3 d = p - at.Point;
+  double phi = std::atan2(d.dot(binormal), d.dot(normal));
+  if (phi < 0.0)
+  {
+    phi += 2.0 * Pi;
+  }
+  result.Phi = phi >= 2.0 * Pi ? 0.0 : phi;
+  return result;
+}
+
+Eigen::Vector2d StrutMapping::PatternPoint(const WallCoordinates& at) const
+{
+  double turn = (at.Phi + this->Phase) / (2.0 * Pi);
+  turn -= std::floor(turn);
+  const double along = this->Length > 0.0 ? (at.Abscissa - this->Start) / this->Length : 0.0;
+  return { turn * this->RepeatsAround * this->Width, along * this->RepeatsAlong * this->Height };
+}
+
+double StrutMapping::PixelSize() const
+{
+  const double around = 2.0 * Pi * this->Axis.MeanRadius / (this->RepeatsAround * this->Width);
+  const double along = this->Length / (this->RepeatsAlong * this->Height);
+  return std::min(around, along);
+}
+
+} // namespace vi

@@ -1,0 +1,275 @@
+#include "viStrutRefinement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace vi
+{
+
+namespace
+{
+using Point2 = Eigen::Vector2d;
+
+std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
+{
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
+  return (hi << 32) | lo;
+}
+
+// Per row of the image, how many strut pixels lie before each column, so
+// that a run of columns is tested in constant time.
+class StrutRows
+{
+public:
+  explicit StrutRows(const StrutPattern& pattern)
+    : Width(pattern.Width)
+    , Height(pattern.Height)
+    , Before(static_cast<std::size_t>(pattern.Height) * (pattern.Width + 1), 0)
+  {
+    for (int j = 0; j < this->Height; ++j)
+    {
+      int* row = &this->Before[static_cast<std::size_t>(j) * (this->Width + 1)];
+      for (int i = 0; i < this->Width; ++i)
+      {
+        row[i + 1] = row[i] + (pattern.At(i, j) != 0.0 ? 1 : 0);
+      }
+    }
+  }
+
+  // Whether row j (any integer) has a strut pixel in columns first..last.
+  bool AnyIn(long long j, long long first, long long last) const
+  {
+    const long long jj = ((j % this->Height) + this->Height) % this->Height;
+    const int* row = &this->Before[static_cast<std::size_t>(jj) * (this->Width + 1)];
+    if (last - first + 1 >= this->Width)
+    {
+      return row[this->Width] > 0;
+    }
+    const long long i0 = ((first % this->Width) + this->Width) % this->Width;
+    const long long i1 = i0 + (last - first);
+    if (i1 < this->Width)
+    {
+      return row[i1 + 1] - row[i0] > 0;
+    }
+    return row[this->Width] - row[i0] + row[i1 - this->Width + 1] > 0;
+  }
+
+private:
+  int Width, Height;
+  std::vector<int> Before;
+};
+
+bool MeetsStrutRows(const StrutRows& rows, const Point2& a, const Point2& b, const Point2& c)
+{
+  const Point2 corners[3] = { a, b, c };
+  const double ymin = std::min({ a.y(), b.y(), c.y() }), ymax = std::max({ a.y(), b.y(), c.y() });
+  for (long long j = static_cast<long long>(std::floor(ymin)); j <= static_cast<long long>(std::floor(ymax)); ++j)
+  {
+    // The triangle's slice through the row's band is convex: a pixel of
+    // the row meets the triangle exactly when its columns meet the slice's
+    // x extent, found at the corners inside the band and where the edges
+    // cross its two lines.
+    const double lo = std::max(static_cast<double>(j), ymin), hi = std::min(static_cast<double>(j + 1), ymax);
+    double xmin = 1e300, xmax = -1e300;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Point2& p = corners[k];
+      const Point2& q = corners[(k + 1) % 3];
+      if (p.y() >= lo && p.y() <= hi)
+      {
+        xmin = std::min(xmin, p.x());
+        xmax = std::max(xmax, p.x());
+      }
+      if (p.y() == q.y())
+      {
+        continue;
+      }
+      for (double line : { lo, hi })
+      {
+        const double t = (line - p.y()) / (q.y() - p.y());
+        if (t >= 0.0 && t <= 1.0)
+        {
+          const double x = p.x() + t * (q.x() - p.x());
+          xmin = std::min(xmin, x);
+          xmax = std::max(xmax, x);
+        }
+      }
+    }
+    if (xmin <= xmax &&
+      rows.AnyIn(j, static_cast<long long>(std::floor(xmin)), static_cast<long long>(std::floor(xmax))))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+double Orientation2(const Point3& a, const Point3& b, const Point3& c, const Point3& reference)
+{
+  return TriangleNormal(a, b, c).dot(reference);
+}
+
+} // namespace
+
+bool MeetsStrut(const StrutPattern& pattern, const Point2& a, const Point2& b, const Point2& c)
+{
+  return !pattern.Empty() && MeetsStrutRows(StrutRows(pattern), a, b, c);
+}
+
+std::array<Point2, 3> TriangleInPattern(
+  const StrutMapping& mapping, const WallCoordinates& a, const WallCoordinates& b, const WallCoordinates& c)
+{
+  std::array<Point2, 3> corners = { mapping.PatternPoint(a), mapping.PatternPoint(b), mapping.PatternPoint(c) };
+  const double period = mapping.PeriodAround();
+  const double xmax = std::max({ corners[0].x(), corners[1].x(), corners[2].x() });
+  const double xmin = std::min({ corners[0].x(), corners[1].x(), corners[2].x() });
+  if (xmax - xmin > 0.5 * period)
+  {
+    for (Point2& p : corners)
+    {
+      if (p.x() < 0.5 * period)
+      {
+        p.x() += period;
+      }
+    }
+  }
+  return corners;
+}
+
+StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<char>& stented,
+  std::vector<WallCoordinates>& coordinates, const StrutMapping& mapping, const StrutPattern& pattern,
+  const StrutRefinementParameters& parameters, const ProgressCallback& progress)
+{
+  StrutRefinementResult result;
+  if (pattern.Empty())
+  {
+    return result;
+  }
+  const StrutRows rows(pattern);
+  const double shortestParentEdge = std::sqrt(3.0) * parameters.MinimumEdgeLength;
+  surface.MakeSourcesExplicit();
+  if (surface.CellDataFrom.empty())
+  {
+    surface.CellDataFrom = surface.SourceTriangle;
+  }
+  for (int step = 0; step < parameters.Steps; ++step)
+  {
+    const std::size_t triangleCount = surface.Triangles.size();
+    std::vector<vtkIdType> centroid(triangleCount, -1);
+    vtkIdType refined = 0;
+    for (std::size_t t = 0; t < triangleCount; ++t)
+    {
+      if (!stented[t])
+      {
+        continue;
+      }
+      const Triangle& tri = surface.Triangles[t];
+      const Point3 &a = surface.Points[tri[0]], &b = surface.Points[tri[1]], &c = surface.Points[tri[2]];
+      const double meanEdge = ((b - a).norm() + (c - b).norm() + (a - c).norm()) / 3.0;
+      if (meanEdge < shortestParentEdge)
+      {
+        continue;
+      }
+      const std::array<Point2, 3> image =
+        TriangleInPattern(mapping, coordinates[tri[0]], coordinates[tri[1]], coordinates[tri[2]]);
+      if (MeetsStrutRows(rows, image[0], image[1], image[2]))
+      {
+        centroid[t] = 0;
+        ++refined;
+      }
+    }
+    result.RefinedPerStep.push_back(refined);
+    if (refined == 0)
+    {
+      result.FlippedPerStep.push_back(0);
+      break;
+    }
+
+    // One centroid per selected triangle, three triangles in its place
+    // (the first where it was); each old edge's triangle is recorded to
+    // find the pairs to flip.
+    std::unordered_map<std::uint64_t, std::array<vtkIdType, 2>> edgeTriangles;
+    edgeTriangles.reserve(3 * static_cast<std::size_t>(refined));
+    for (std::size_t t = 0; t < triangleCount; ++t)
+    {
+      if (centroid[t] < 0)
+      {
+        continue;
+      }
+      const Triangle tri = surface.Triangles[t];
+      const Point3 mean = (surface.Points[tri[0]] + surface.Points[tri[1]] + surface.Points[tri[2]]) / 3.0;
+      const WallCoordinates at = LocateOnAxis(mapping.Axis, mean);
+      const double radius =
+        (coordinates[tri[0]].Radius + coordinates[tri[1]].Radius + coordinates[tri[2]].Radius) / 3.0;
+      const Point3 out = mean - at.AxisPoint;
+      const Point3 m = out.norm() > 0.0 ? Point3(at.AxisPoint + radius * out.normalized()) : mean;
+      const vtkIdType id = static_cast<vtkIdType>(surface.Points.size());
+      surface.Points.push_back(m);
+      surface.Inserted.push_back({ { tri[0], tri[1], tri[2] }, { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 } });
+      coordinates.push_back(LocateOnAxis(mapping.Axis, m));
+      centroid[t] = id;
+      const vtkIdType dataFrom = surface.CellDataFrom[t];
+      const vtkIdType pieces[3] = { static_cast<vtkIdType>(t), static_cast<vtkIdType>(surface.Triangles.size()),
+        static_cast<vtkIdType>(surface.Triangles.size() + 1) };
+      for (int k = 0; k < 3; ++k)
+      {
+        const Triangle piece = { tri[k], tri[(k + 1) % 3], id };
+        if (k == 0)
+        {
+          surface.Triangles[t] = piece;
+          surface.SourceTriangle[t] = -1;
+        }
+        else
+        {
+          surface.Triangles.push_back(piece);
+          surface.SourceTriangle.push_back(-1);
+          surface.CellDataFrom.push_back(dataFrom);
+          stented.push_back(1);
+        }
+        auto [slot, fresh] = edgeTriangles.try_emplace(EdgeKey(tri[k], tri[(k + 1) % 3]), std::array<vtkIdType, 2>{ pieces[k], -1 });
+        if (!fresh)
+        {
+          slot->second[1] = pieces[k];
+        }
+      }
+    }
+
+    // Flip the old edges with a refined triangle on both sides. Piece
+    // (a, b, m) and its neighbour (b, a, m') become (a, m', m) and
+    // (m', b, m), unless the quad a m' b m is not convex on the wall (a
+    // centroid beyond the edge's end, next to an obtuse corner): a flip
+    // there would fold the two triangles over each other.
+    vtkIdType flipped = 0;
+    for (const auto& [key, pair] : edgeTriangles)
+    {
+      if (pair[1] < 0)
+      {
+        continue;
+      }
+      Triangle& first = surface.Triangles[pair[0]];
+      Triangle& second = surface.Triangles[pair[1]];
+      const vtkIdType a = first[0], b = first[1], m = first[2], m2 = second[2];
+      if (second[0] != b || second[1] != a)
+      {
+        continue; // the two disagree in orientation: leave their edge
+      }
+      const Point3 reference =
+        TriangleNormal(surface.Points[a], surface.Points[b], surface.Points[m]) +
+        TriangleNormal(surface.Points[b], surface.Points[a], surface.Points[m2]);
+      if (Orientation2(surface.Points[a], surface.Points[m2], surface.Points[m], reference) <= 0.0 ||
+        Orientation2(surface.Points[m2], surface.Points[b], surface.Points[m], reference) <= 0.0)
+      {
+        continue;
+      }
+      first = { a, m2, m };
+      second = { m2, b, m };
+      ++flipped;
+    }
+    result.FlippedPerStep.push_back(flipped);
+    ReportProgress(progress, static_cast<double>(step + 1) / parameters.Steps);
+  }
+  return result;
+}
+
+} // namespace vi
