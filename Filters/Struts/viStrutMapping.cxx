@@ -71,26 +71,79 @@ StentAxis MakeStentAxis(const std::vector<CenterlinePath>& paths, const std::vec
   const double spacing = radius > 0.0 ? radius / 8.0 : (to - from) / 64.0;
   axis.Points = spacing > 0.0 ? ResamplePath(stretch, spacing).Points : stretch.Points;
   axis.Frames = ParallelTransportFrames(axis.Points, referenceNormal);
+  axis.Arc = ArcLengths(axis.Points);
   axis.AbscissaOffset = from;
   axis.MeanRadius = radius;
   return axis;
 }
 
+namespace
+{
+
+// Where on segment s of the axis the plane through `p` square to the
+// (linearly interpolated) tangent crosses it: the root in [0, 1] of
+// (p - a - t d) . ((1 - t) Ta + t Tb) = 0. Unlike the foot of the
+// perpendicular on the chord, it does not slide along a bend's outer wall
+// by r / R of the chord (a sawtooth in z of up to half a chord).
+double NormalPlaneParameter(const StentAxis& axis, std::size_t s, const Point3& p)
+{
+  const Point3 q = p - axis.Points[s];
+  const Point3 d = axis.Points[s + 1] - axis.Points[s];
+  const Point3& ta = axis.Frames[s].Tangent;
+  const Point3 dt = axis.Frames[s + 1].Tangent - ta;
+  const double c0 = q.dot(ta), c1 = q.dot(dt) - d.dot(ta), c2 = -d.dot(dt);
+  if (std::abs(c2) < 1e-12 * std::abs(c1))
+  {
+    return c1 != 0.0 ? -c0 / c1 : 0.0;
+  }
+  const double discriminant = c1 * c1 - 4.0 * c2 * c0;
+  if (discriminant < 0.0)
+  {
+    return c1 != 0.0 ? -c0 / c1 : 0.0;
+  }
+  const double root = std::sqrt(discriminant);
+  // The root nearer the linear one (the other lies beyond the bend's centre).
+  const double t1 = (-c1 + root) / (2.0 * c2), t2 = (-c1 - root) / (2.0 * c2);
+  const double linear = c1 != 0.0 ? -c0 / c1 : 0.5;
+  return std::abs(t1 - linear) < std::abs(t2 - linear) ? t1 : t2;
+}
+
+} // namespace
+
 WallCoordinates LocateOnAxis(const StentAxis& axis, const Point3& p)
 {
   WallCoordinates result;
-  const PolylineLocation at = ClosestPointOnPolyline(axis.Points, p);
-  result.AxisPoint = at.Point;
-  result.Radius = at.Distance;
-  result.Abscissa = axis.AbscissaOffset + at.Abscissa;
-  const std::size_t s = std::min(at.Segment, axis.Frames.size() - 1);
-  const std::size_t e = std::min(at.Segment + 1, axis.Frames.size() - 1);
-  const Point3 tangent = ((1.0 - at.T) * axis.Frames[s].Tangent + at.T * axis.Frames[e].Tangent).normalized();
-  Point3 normal = (1.0 - at.T) * axis.Frames[s].Normal + at.T * axis.Frames[e].Normal;
+  const PolylineLocation closest = ClosestPointOnPolyline(axis.Points, p);
+  std::size_t s = std::min(closest.Segment, axis.Points.size() - 2);
+  double t = NormalPlaneParameter(axis, s, p);
+  for (int move = 0; move < 4 && (t < 0.0 || t > 1.0); ++move)
+  {
+    if (t < 0.0 && s > 0)
+    {
+      --s;
+    }
+    else if (t > 1.0 && s + 2 < axis.Points.size())
+    {
+      ++s;
+    }
+    else
+    {
+      break;
+    }
+    t = NormalPlaneParameter(axis, s, p);
+  }
+  t = std::clamp(t, 0.0, 1.0);
+  const Point3 d = axis.Points[s + 1] - axis.Points[s];
+  result.AxisPoint = axis.Points[s] + t * d;
+  result.Radius = (p - result.AxisPoint).norm();
+  result.Abscissa = axis.AbscissaOffset + axis.Arc[s] + t * d.norm();
+  const std::size_t e = s + 1;
+  const Point3 tangent = ((1.0 - t) * axis.Frames[s].Tangent + t * axis.Frames[e].Tangent).normalized();
+  Point3 normal = (1.0 - t) * axis.Frames[s].Normal + t * axis.Frames[e].Normal;
   normal = (normal - normal.dot(tangent) * tangent).normalized();
   const Point3 binormal = tangent.cross(normal);
-  const Point3 d = p - at.Point;
-  double phi = std::atan2(d.dot(binormal), d.dot(normal));
+  const Point3 offset = p - result.AxisPoint;
+  double phi = std::atan2(offset.dot(binormal), offset.dot(normal));
   if (phi < 0.0)
   {
     phi += 2.0 * Pi;

@@ -27,6 +27,7 @@ struct StentAxis
   std::size_t Path = 0;          // which input path
   std::vector<Point3> Points;    // the stretch
   std::vector<Frame> Frames;     // at each point
+  std::vector<double> Arc;       // arc length at each point
   double AbscissaOffset = 0.0;   // the input path's abscissa at Points[0]
   double MeanRadius = 0.0;       // of the region's vertices about the axis
 };
@@ -46,6 +47,8 @@ struct WallCoordinates
 VIRTUALINTERVENTIONFILTERS_EXPORT StentAxis MakeStentAxis(const std::vector<CenterlinePath>& paths,
   const std::vector<Point3>& regionPoints, const Point3& referenceNormal = Point3::Zero(), int pathId = -1);
 
+// The axis point is where the plane through `p` square to the axis meets
+// it (the closest point of a smooth axis, not of its chords).
 VIRTUALINTERVENTIONFILTERS_EXPORT WallCoordinates LocateOnAxis(const StentAxis& axis, const Point3& p);
 
 // The inverse mapping of one stent: the axis, the region's abscissa range,

@@ -11,6 +11,11 @@ namespace
 {
 using Point2 = Eigen::Vector2d;
 
+std::uint64_t DirectedKey(vtkIdType a, vtkIdType b)
+{
+  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+}
+
 std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
 {
   const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
@@ -153,21 +158,48 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
   {
     surface.CellDataFrom = surface.SourceTriangle;
   }
+  // A piece whose old edge (its first) was not flipped, because the
+  // triangle across it was not refined with it, is "pending" (Kobbelt's
+  // odd state): the edge is flipped when that neighbour is refined, and
+  // the piece is refined only together with it, so that no piece is cut
+  // again and again along a long edge into slivers.
+  std::vector<char> pending(surface.Triangles.size(), 0);
   for (int step = 0; step < parameters.Steps; ++step)
   {
     const std::size_t triangleCount = surface.Triangles.size();
-    std::vector<vtkIdType> centroid(triangleCount, -1);
-    vtkIdType refined = 0;
+    std::unordered_map<std::uint64_t, vtkIdType> across; // directed edge -> stented triangle
+    across.reserve(3 * triangleCount);
     for (std::size_t t = 0; t < triangleCount; ++t)
     {
-      if (!stented[t])
+      if (stented[t])
       {
-        continue;
+        const Triangle& tri = surface.Triangles[t];
+        for (int k = 0; k < 3; ++k)
+        {
+          across[DirectedKey(tri[k], tri[(k + 1) % 3])] = static_cast<vtkIdType>(t);
+        }
+      }
+    }
+    auto pendingNeighbour = [&](std::size_t t) -> vtkIdType {
+      const Triangle& tri = surface.Triangles[t];
+      const auto found = across.find(DirectedKey(tri[1], tri[0]));
+      return found == across.end() ? -1 : found->second;
+    };
+
+    std::vector<char> selected(triangleCount, 0);
+    std::vector<vtkIdType> queue;
+    for (std::size_t t = 0; t < triangleCount; ++t)
+    {
+      if (!stented[t] || (pending[t] && pendingNeighbour(t) < 0))
+      {
+        continue; // a pending piece at the region's rim cannot be refined with its neighbour
       }
       const Triangle& tri = surface.Triangles[t];
       const Point3 &a = surface.Points[tri[0]], &b = surface.Points[tri[1]], &c = surface.Points[tri[2]];
-      const double meanEdge = ((b - a).norm() + (c - b).norm() + (a - c).norm()) / 3.0;
-      if (meanEdge < shortestParentEdge)
+      // The edge of an equilateral triangle of the same area: a sliver
+      // counts as small, so that refinement ends.
+      const double size = std::sqrt(2.0 * TriangleNormal(a, b, c).norm() / std::sqrt(3.0));
+      if (size < shortestParentEdge)
       {
         continue;
       }
@@ -175,10 +207,33 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
         TriangleInPattern(mapping, coordinates[tri[0]], coordinates[tri[1]], coordinates[tri[2]]);
       if (MeetsStrutRows(rows, image[0], image[1], image[2]))
       {
-        centroid[t] = 0;
-        ++refined;
+        selected[t] = 1;
+        queue.push_back(static_cast<vtkIdType>(t));
       }
     }
+    while (!queue.empty())
+    {
+      const vtkIdType t = queue.back();
+      queue.pop_back();
+      if (pending[t])
+      {
+        const vtkIdType neighbour = pendingNeighbour(static_cast<std::size_t>(t));
+        if (neighbour >= 0 && !selected[neighbour])
+        {
+          selected[neighbour] = 1;
+          queue.push_back(neighbour);
+        }
+      }
+    }
+    std::unordered_map<std::uint64_t, vtkIdType> pendingEdges; // directed first edge -> unselected pending piece
+    for (std::size_t t = 0; t < triangleCount; ++t)
+    {
+      if (pending[t] && !selected[t])
+      {
+        pendingEdges[DirectedKey(surface.Triangles[t][0], surface.Triangles[t][1])] = static_cast<vtkIdType>(t);
+      }
+    }
+    const vtkIdType refined = static_cast<vtkIdType>(std::count(selected.begin(), selected.end(), 1));
     result.RefinedPerStep.push_back(refined);
     if (refined == 0)
     {
@@ -187,13 +242,13 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
     }
 
     // One centroid per selected triangle, three triangles in its place
-    // (the first where it was); each old edge's triangle is recorded to
-    // find the pairs to flip.
+    // (the first where it was); each old edge's piece is recorded to find
+    // the pairs to flip.
     std::unordered_map<std::uint64_t, std::array<vtkIdType, 2>> edgeTriangles;
     edgeTriangles.reserve(3 * static_cast<std::size_t>(refined));
     for (std::size_t t = 0; t < triangleCount; ++t)
     {
-      if (centroid[t] < 0)
+      if (!selected[t])
       {
         continue;
       }
@@ -208,7 +263,6 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
       surface.Points.push_back(m);
       surface.Inserted.push_back({ { tri[0], tri[1], tri[2] }, { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 } });
       coordinates.push_back(LocateOnAxis(mapping.Axis, m));
-      centroid[t] = id;
       const vtkIdType dataFrom = surface.CellDataFrom[t];
       const vtkIdType pieces[3] = { static_cast<vtkIdType>(t), static_cast<vtkIdType>(surface.Triangles.size()),
         static_cast<vtkIdType>(surface.Triangles.size() + 1) };
@@ -219,6 +273,7 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
         {
           surface.Triangles[t] = piece;
           surface.SourceTriangle[t] = -1;
+          pending[t] = 1;
         }
         else
         {
@@ -226,8 +281,10 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
           surface.SourceTriangle.push_back(-1);
           surface.CellDataFrom.push_back(dataFrom);
           stented.push_back(1);
+          pending.push_back(1);
         }
-        auto [slot, fresh] = edgeTriangles.try_emplace(EdgeKey(tri[k], tri[(k + 1) % 3]), std::array<vtkIdType, 2>{ pieces[k], -1 });
+        auto [slot, fresh] =
+          edgeTriangles.try_emplace(EdgeKey(tri[k], tri[(k + 1) % 3]), std::array<vtkIdType, 2>{ pieces[k], -1 });
         if (!fresh)
         {
           slot->second[1] = pieces[k];
@@ -235,7 +292,8 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
       }
     }
 
-    // Flip the old edges with a refined triangle on both sides. Piece
+    // Flip the old edges with a centroid on both sides: two pieces of this
+    // step, or a piece and a pending piece of an earlier one. Piece
     // (a, b, m) and its neighbour (b, a, m') become (a, m', m) and
     // (m', b, m), unless the quad a m' b m is not convex on the wall (a
     // centroid beyond the edge's end, next to an obtuse corner): a flip
@@ -243,19 +301,25 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
     vtkIdType flipped = 0;
     for (const auto& [key, pair] : edgeTriangles)
     {
-      if (pair[1] < 0)
+      vtkIdType other = pair[1];
+      if (other < 0)
       {
-        continue;
+        const Triangle& piece = surface.Triangles[pair[0]];
+        const auto found = pendingEdges.find(DirectedKey(piece[1], piece[0]));
+        if (found == pendingEdges.end())
+        {
+          continue;
+        }
+        other = found->second;
       }
       Triangle& first = surface.Triangles[pair[0]];
-      Triangle& second = surface.Triangles[pair[1]];
+      Triangle& second = surface.Triangles[other];
       const vtkIdType a = first[0], b = first[1], m = first[2], m2 = second[2];
       if (second[0] != b || second[1] != a)
       {
         continue; // the two disagree in orientation: leave their edge
       }
-      const Point3 reference =
-        TriangleNormal(surface.Points[a], surface.Points[b], surface.Points[m]) +
+      const Point3 reference = TriangleNormal(surface.Points[a], surface.Points[b], surface.Points[m]) +
         TriangleNormal(surface.Points[b], surface.Points[a], surface.Points[m2]);
       if (Orientation2(surface.Points[a], surface.Points[m2], surface.Points[m], reference) <= 0.0 ||
         Orientation2(surface.Points[m2], surface.Points[b], surface.Points[m], reference) <= 0.0)
@@ -264,6 +328,8 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
       }
       first = { a, m2, m };
       second = { m2, b, m };
+      pending[pair[0]] = 0;
+      pending[other] = 0;
       ++flipped;
     }
     result.FlippedPerStep.push_back(flipped);

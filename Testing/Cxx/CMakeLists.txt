@@ -84,5 +84,5 @@ vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx
   SLOW "*QuarterMillion*:*Fine*")
 vi_add_tests(Struts
-  SOURCES Struts/TestStrutPatternSource.cxx
+  SOURCES Struts/TestStrutPatternSource.cxx Struts/TestStrutMapping.cxx Struts/TestStrutRefinement.cxx
   REAL_DATA "*Real*")
