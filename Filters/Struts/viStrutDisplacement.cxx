@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace vi
 {
@@ -93,12 +92,13 @@ void FairPoints(TriangleSurface& surface, const std::vector<char>& movable, int 
   {
     return;
   }
+  using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
   for (int iteration = 0; iteration < iterations; ++iteration)
   {
-    // Each movable vertex's neighbours with their weights, from the
-    // triangles around it (an edge's two opposite corners each add their
-    // cotangent).
-    std::vector<std::map<vtkIdType, double>> weights(static_cast<std::size_t>(count));
+    // The weights of each movable vertex's neighbours, over all points
+    // (an edge's two opposite corners each add their cotangent; the
+    // triplets of one edge are summed).
+    std::vector<Eigen::Triplet<double>> weightEntries;
     for (const Triangle& tri : surface.Triangles)
     {
       for (int k = 0; k < 3; ++k)
@@ -113,14 +113,16 @@ void FairPoints(TriangleSurface& surface, const std::vector<char>& movable, int 
           : std::max(0.0, 0.5 * Cotangent(surface.Points[apex], surface.Points[p], surface.Points[q]));
         if (unknown[p] >= 0)
         {
-          weights[unknown[p]][q] += w;
+          weightEntries.emplace_back(unknown[p], q, w);
         }
         if (unknown[q] >= 0)
         {
-          weights[unknown[q]][p] += w;
+          weightEntries.emplace_back(unknown[q], p, w);
         }
       }
     }
+    RowMatrix weights(count, static_cast<Eigen::Index>(pointCount));
+    weights.setFromTriplets(weightEntries.begin(), weightEntries.end());
     std::vector<Eigen::Triplet<double>> entries;
     Eigen::MatrixXd right(count, 3);
     for (std::size_t v = 0; v < pointCount; ++v)
@@ -131,11 +133,7 @@ void FairPoints(TriangleSurface& surface, const std::vector<char>& movable, int 
         continue;
       }
       right.row(row) = surface.Points[v].transpose();
-      double total = 0.0;
-      for (const auto& [neighbour, w] : weights[row])
-      {
-        total += w;
-      }
+      const double total = weights.row(row).sum();
       entries.emplace_back(row, row, 1.0);
       if (!(total > 0.0))
       {
@@ -143,9 +141,10 @@ void FairPoints(TriangleSurface& surface, const std::vector<char>& movable, int 
       }
       // (1 + dt) x_v - dt sum w_vj / sum w x_j = x_v with dt = 1.
       entries.emplace_back(row, row, 1.0);
-      for (const auto& [neighbour, w] : weights[row])
+      for (RowMatrix::InnerIterator it(weights, row); it; ++it)
       {
-        const double a = w / total;
+        const double a = it.value() / total;
+        const vtkIdType neighbour = static_cast<vtkIdType>(it.col());
         if (unknown[neighbour] >= 0)
         {
           entries.emplace_back(row, unknown[neighbour], -a);
