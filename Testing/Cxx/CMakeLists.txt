@@ -85,5 +85,5 @@ vi_add_tests(Sources
   SLOW "*QuarterMillion*:*Fine*")
 vi_add_tests(Struts
   SOURCES Struts/TestStrutPatternSource.cxx Struts/TestStrutMapping.cxx Struts/TestStrutRefinement.cxx
-          Struts/TestStrutDisplacement.cxx
+          Struts/TestStrutDisplacement.cxx Struts/TestStrutMap.cxx
   REAL_DATA "*Real*")
