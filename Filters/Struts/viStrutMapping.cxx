@@ -108,13 +108,48 @@ double NormalPlaneParameter(const StentAxis& axis, std::size_t s, const Point3& 
   return std::abs(t1 - linear) < std::abs(t2 - linear) ? t1 : t2;
 }
 
+double SquaredDistanceToSegment(const StentAxis& axis, std::size_t s, const Point3& p)
+{
+  const Point3 d = axis.Points[s + 1] - axis.Points[s];
+  const double length2 = d.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - axis.Points[s]).dot(d) / length2, 0.0, 1.0) : 0.0;
+  return (p - axis.Points[s] - t * d).squaredNorm();
+}
+
 } // namespace
 
-WallCoordinates LocateOnAxis(const StentAxis& axis, const Point3& p)
+WallCoordinates LocateOnAxis(const StentAxis& axis, const Point3& p, long long near)
 {
   WallCoordinates result;
-  const PolylineLocation closest = ClosestPointOnPolyline(axis.Points, p);
-  std::size_t s = std::min(closest.Segment, axis.Points.size() - 2);
+  const std::size_t last = axis.Points.size() - 2;
+  std::size_t s = 0;
+  if (near < 0)
+  {
+    s = std::min(ClosestPointOnPolyline(axis.Points, p).Segment, last);
+  }
+  else
+  {
+    s = std::min(static_cast<std::size_t>(near), last);
+    double best = SquaredDistanceToSegment(axis, s, p);
+    for (bool moved = true; moved;)
+    {
+      moved = false;
+      for (const std::size_t next : { s - 1, s + 1 })
+      {
+        if (next <= last && (next != s - 1 || s > 0))
+        {
+          const double distance = SquaredDistanceToSegment(axis, next, p);
+          if (distance < best)
+          {
+            best = distance;
+            s = next;
+            moved = true;
+            break;
+          }
+        }
+      }
+    }
+  }
   double t = NormalPlaneParameter(axis, s, p);
   for (int move = 0; move < 4 && (t < 0.0 || t > 1.0); ++move)
   {
@@ -133,6 +168,7 @@ WallCoordinates LocateOnAxis(const StentAxis& axis, const Point3& p)
     t = NormalPlaneParameter(axis, s, p);
   }
   t = std::clamp(t, 0.0, 1.0);
+  result.Segment = s;
   const Point3 d = axis.Points[s + 1] - axis.Points[s];
   result.AxisPoint = axis.Points[s] + t * d;
   result.Radius = (p - result.AxisPoint).norm();

@@ -38,6 +38,7 @@ struct WallCoordinates
   double Radius = 0.0;               // distance to it
   double Phi = 0.0;                  // azimuth in [0, 2 pi) from the frame's normal
   double Abscissa = 0.0;             // along the input path
+  std::size_t Segment = 0;           // of the axis, where AxisPoint is
 };
 
 // The axis for the vertices `regionPoints`: the path most of them project
@@ -49,7 +50,12 @@ VIRTUALINTERVENTIONFILTERS_EXPORT StentAxis MakeStentAxis(const std::vector<Cent
 
 // The axis point is where the plane through `p` square to the axis meets
 // it (the closest point of a smooth axis, not of its chords).
-VIRTUALINTERVENTIONFILTERS_EXPORT WallCoordinates LocateOnAxis(const StentAxis& axis, const Point3& p);
+// `near` (a segment, e.g. of a neighbouring vertex) starts a local search
+// instead of a scan of the whole axis: for a point closer to the axis than
+// the axis's bends are tight, the distance falls towards the closest
+// segment.
+VIRTUALINTERVENTIONFILTERS_EXPORT WallCoordinates LocateOnAxis(
+  const StentAxis& axis, const Point3& p, long long near = -1);
 
 // The inverse mapping of one stent: the axis, the region's abscissa range,
 // the image and how it tiles.

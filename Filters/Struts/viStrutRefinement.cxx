@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace vi
 {
@@ -10,17 +9,6 @@ namespace vi
 namespace
 {
 using Point2 = Eigen::Vector2d;
-
-std::uint64_t DirectedKey(vtkIdType a, vtkIdType b)
-{
-  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
-}
-
-std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
-{
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (hi << 32) | lo;
-}
 
 // Per row of the image, how many strut pixels lie before each column, so
 // that a run of columns is tested in constant time.
@@ -167,34 +155,36 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
   for (int step = 0; step < parameters.Steps; ++step)
   {
     const std::size_t triangleCount = surface.Triangles.size();
-    std::unordered_map<std::uint64_t, vtkIdType> across; // directed edge -> stented triangle
-    across.reserve(3 * triangleCount);
-    for (std::size_t t = 0; t < triangleCount; ++t)
-    {
-      if (stented[t])
+    // The mesh as the step found it: whom each old edge joins.
+    const std::vector<Triangle> old = surface.Triangles;
+    const std::vector<char> wasPending = pending;
+    const VertexStars stars = BuildVertexStars(surface.Points.size(), old);
+    // The stented triangle with the directed edge a -> b, and that edge's
+    // place in it (-1: none).
+    auto withEdge = [&](vtkIdType a, vtkIdType b) -> std::pair<vtkIdType, int> {
+      for (vtkIdType k = stars.Offsets[a]; k < stars.Offsets[a + 1]; ++k)
       {
-        const Triangle& tri = surface.Triangles[t];
-        for (int k = 0; k < 3; ++k)
+        const vtkIdType t = stars.Triangles[k];
+        for (int e = 0; e < 3; ++e)
         {
-          across[DirectedKey(tri[k], tri[(k + 1) % 3])] = static_cast<vtkIdType>(t);
+          if (stented[t] && old[t][e] == a && old[t][(e + 1) % 3] == b)
+          {
+            return { t, e };
+          }
         }
       }
-    }
-    auto pendingNeighbour = [&](std::size_t t) -> vtkIdType {
-      const Triangle& tri = surface.Triangles[t];
-      const auto found = across.find(DirectedKey(tri[1], tri[0]));
-      return found == across.end() ? -1 : found->second;
+      return { -1, -1 };
     };
 
     std::vector<char> selected(triangleCount, 0);
     std::vector<vtkIdType> queue;
     for (std::size_t t = 0; t < triangleCount; ++t)
     {
-      if (!stented[t] || (pending[t] && pendingNeighbour(t) < 0))
+      if (!stented[t] || (pending[t] && withEdge(old[t][1], old[t][0]).first < 0))
       {
         continue; // a pending piece at the region's rim cannot be refined with its neighbour
       }
-      const Triangle& tri = surface.Triangles[t];
+      const Triangle& tri = old[t];
       const Point3 &a = surface.Points[tri[0]], &b = surface.Points[tri[1]], &c = surface.Points[tri[2]];
       // The edge of an equilateral triangle of the same area: a sliver
       // counts as small, so that refinement ends.
@@ -217,20 +207,12 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
       queue.pop_back();
       if (pending[t])
       {
-        const vtkIdType neighbour = pendingNeighbour(static_cast<std::size_t>(t));
+        const vtkIdType neighbour = withEdge(old[t][1], old[t][0]).first;
         if (neighbour >= 0 && !selected[neighbour])
         {
           selected[neighbour] = 1;
           queue.push_back(neighbour);
         }
-      }
-    }
-    std::unordered_map<std::uint64_t, vtkIdType> pendingEdges; // directed first edge -> unselected pending piece
-    for (std::size_t t = 0; t < triangleCount; ++t)
-    {
-      if (pending[t] && !selected[t])
-      {
-        pendingEdges[DirectedKey(surface.Triangles[t][0], surface.Triangles[t][1])] = static_cast<vtkIdType>(t);
       }
     }
     const vtkIdType refined = static_cast<vtkIdType>(std::count(selected.begin(), selected.end(), 1));
@@ -241,20 +223,20 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
       break;
     }
 
-    // One centroid per selected triangle, three triangles in its place
-    // (the first where it was); each old edge's piece is recorded to find
-    // the pairs to flip.
-    std::unordered_map<std::uint64_t, std::array<vtkIdType, 2>> edgeTriangles;
-    edgeTriangles.reserve(3 * static_cast<std::size_t>(refined));
+    // One centroid per selected triangle, three triangles in its place:
+    // piece k has old edge k first, piece 0 where the triangle was, pieces
+    // 1 and 2 at firstPiece[t] and after.
+    std::vector<vtkIdType> firstPiece(triangleCount, -1);
     for (std::size_t t = 0; t < triangleCount; ++t)
     {
       if (!selected[t])
       {
         continue;
       }
-      const Triangle tri = surface.Triangles[t];
+      const Triangle& tri = old[t];
       const Point3 mean = (surface.Points[tri[0]] + surface.Points[tri[1]] + surface.Points[tri[2]]) / 3.0;
-      const WallCoordinates at = LocateOnAxis(mapping.Axis, mean);
+      const auto near = static_cast<long long>(coordinates[tri[0]].Segment);
+      const WallCoordinates at = LocateOnAxis(mapping.Axis, mean, near);
       const double radius =
         (coordinates[tri[0]].Radius + coordinates[tri[1]].Radius + coordinates[tri[2]].Radius) / 3.0;
       const Point3 out = mean - at.AxisPoint;
@@ -262,75 +244,73 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
       const vtkIdType id = static_cast<vtkIdType>(surface.Points.size());
       surface.Points.push_back(m);
       surface.Inserted.push_back({ { tri[0], tri[1], tri[2] }, { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 } });
-      coordinates.push_back(LocateOnAxis(mapping.Axis, m));
+      coordinates.push_back(LocateOnAxis(mapping.Axis, m, static_cast<long long>(at.Segment)));
       const vtkIdType dataFrom = surface.CellDataFrom[t];
-      const vtkIdType pieces[3] = { static_cast<vtkIdType>(t), static_cast<vtkIdType>(surface.Triangles.size()),
-        static_cast<vtkIdType>(surface.Triangles.size() + 1) };
-      for (int k = 0; k < 3; ++k)
+      firstPiece[t] = static_cast<vtkIdType>(surface.Triangles.size());
+      surface.Triangles[t] = { tri[0], tri[1], id };
+      surface.SourceTriangle[t] = -1;
+      pending[t] = 1;
+      for (int k = 1; k < 3; ++k)
       {
-        const Triangle piece = { tri[k], tri[(k + 1) % 3], id };
-        if (k == 0)
-        {
-          surface.Triangles[t] = piece;
-          surface.SourceTriangle[t] = -1;
-          pending[t] = 1;
-        }
-        else
-        {
-          surface.Triangles.push_back(piece);
-          surface.SourceTriangle.push_back(-1);
-          surface.CellDataFrom.push_back(dataFrom);
-          stented.push_back(1);
-          pending.push_back(1);
-        }
-        auto [slot, fresh] =
-          edgeTriangles.try_emplace(EdgeKey(tri[k], tri[(k + 1) % 3]), std::array<vtkIdType, 2>{ pieces[k], -1 });
-        if (!fresh)
-        {
-          slot->second[1] = pieces[k];
-        }
+        surface.Triangles.push_back({ tri[k], tri[(k + 1) % 3], id });
+        surface.SourceTriangle.push_back(-1);
+        surface.CellDataFrom.push_back(dataFrom);
+        stented.push_back(1);
+        pending.push_back(1);
       }
     }
+    auto piece = [&](vtkIdType t, int k) { return k == 0 ? t : firstPiece[t] + k - 1; };
 
     // Flip the old edges with a centroid on both sides: two pieces of this
-    // step, or a piece and a pending piece of an earlier one. Piece
-    // (a, b, m) and its neighbour (b, a, m') become (a, m', m) and
-    // (m', b, m), unless the quad a m' b m is not convex on the wall (a
+    // step, or a piece and a pending piece of an earlier one left as it
+    // was. Piece (a, b, m) and its neighbour (b, a, m') become (a, m', m)
+    // and (m', b, m), unless the quad a m' b m is not convex on the wall (a
     // centroid beyond the edge's end, next to an obtuse corner): a flip
     // there would fold the two triangles over each other.
     vtkIdType flipped = 0;
-    for (const auto& [key, pair] : edgeTriangles)
+    for (std::size_t t = 0; t < triangleCount; ++t)
     {
-      vtkIdType other = pair[1];
-      if (other < 0)
-      {
-        const Triangle& piece = surface.Triangles[pair[0]];
-        const auto found = pendingEdges.find(DirectedKey(piece[1], piece[0]));
-        if (found == pendingEdges.end())
-        {
-          continue;
-        }
-        other = found->second;
-      }
-      Triangle& first = surface.Triangles[pair[0]];
-      Triangle& second = surface.Triangles[other];
-      const vtkIdType a = first[0], b = first[1], m = first[2], m2 = second[2];
-      if (second[0] != b || second[1] != a)
-      {
-        continue; // the two disagree in orientation: leave their edge
-      }
-      const Point3 reference = TriangleNormal(surface.Points[a], surface.Points[b], surface.Points[m]) +
-        TriangleNormal(surface.Points[b], surface.Points[a], surface.Points[m2]);
-      if (Orientation2(surface.Points[a], surface.Points[m2], surface.Points[m], reference) <= 0.0 ||
-        Orientation2(surface.Points[m2], surface.Points[b], surface.Points[m], reference) <= 0.0)
+      if (!selected[t])
       {
         continue;
       }
-      first = { a, m2, m };
-      second = { m2, b, m };
-      pending[pair[0]] = 0;
-      pending[other] = 0;
-      ++flipped;
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto [neighbour, e] = withEdge(old[t][(k + 1) % 3], old[t][k]);
+        vtkIdType other = -1;
+        if (neighbour >= 0 && selected[neighbour])
+        {
+          if (static_cast<std::size_t>(neighbour) < t)
+          {
+            continue; // flipped from its side
+          }
+          other = piece(neighbour, e);
+        }
+        else if (neighbour >= 0 && wasPending[neighbour] && e == 0)
+        {
+          other = neighbour;
+        }
+        else
+        {
+          continue;
+        }
+        const vtkIdType mine = piece(static_cast<vtkIdType>(t), k);
+        Triangle& first = surface.Triangles[mine];
+        Triangle& second = surface.Triangles[other];
+        const vtkIdType a = first[0], b = first[1], m = first[2], m2 = second[2];
+        const Point3 reference = TriangleNormal(surface.Points[a], surface.Points[b], surface.Points[m]) +
+          TriangleNormal(surface.Points[b], surface.Points[a], surface.Points[m2]);
+        if (Orientation2(surface.Points[a], surface.Points[m2], surface.Points[m], reference) <= 0.0 ||
+          Orientation2(surface.Points[m2], surface.Points[b], surface.Points[m], reference) <= 0.0)
+        {
+          continue;
+        }
+        first = { a, m2, m };
+        second = { m2, b, m };
+        pending[mine] = 0;
+        pending[other] = 0;
+        ++flipped;
+      }
     }
     result.FlippedPerStep.push_back(flipped);
     ReportProgress(progress, static_cast<double>(step + 1) / parameters.Steps);

@@ -16,7 +16,8 @@ add_executable(viBenchmarks
   Devices/BenchVirtualBypassGraft.cxx
   Devices/BenchVirtualSideBranchStent.cxx
   Devices/BenchVirtualStent.cxx
-  Sources/BenchVesselPhantomSource.cxx)
+  Sources/BenchVesselPhantomSource.cxx
+  Struts/BenchStrutMap.cxx)
 target_link_libraries(viBenchmarks PRIVATE
   VirtualIntervention::Filters benchmark::benchmark benchmark::benchmark_main CGAL::CGAL Eigen3::Eigen
   VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOXML)
