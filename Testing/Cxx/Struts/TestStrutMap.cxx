@@ -403,3 +403,14 @@ TEST(StrutMap, BadInputGetsOneErrorAndAnEmptyOutput)
     }
   }
 }
+
+TEST(StrutMap, StrutsOfPhantomAreVolumeMeshedByTetGen)
+{
+  // Closed at its openings, the result is meshed by tetgen -pq1.414
+  // without complaint: struts pressed in make no facet TetGen refuses.
+  const Stented stented = StentPhantom(vtkVesselPhantomSource::THORACIC_ANEURYSM, vtkVesselPhantomSource::LOFTED);
+  vtkSmartPointer<vtkImageData> pattern = DiamondPattern();
+  const MapRun run = MapStruts(stented.Surface, stented.Centerlines, pattern, 0.2, 1);
+  ASSERT_TRUE(run.Errors.empty());
+  EXPECT_TRUE(vitest::TetGenMeshes(run.Output, "StrutsThoracicAneurysmLofted"));
+}
