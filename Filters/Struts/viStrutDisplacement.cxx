@@ -52,7 +52,10 @@ std::vector<double> DisplaceStruts(TriangleSurface& surface, const std::vector<c
       continue;
     }
     const Eigen::Vector2d xy = mapping.PatternPoint(coordinates[v]);
-    const double d = strutDepth * pattern.Interpolate(xy.x(), xy.y());
+    // At most half the way to the axis: a vertex that near it lies where
+    // the mapping means little (a bifurcated graft's crotch, seen from the
+    // other limb's axis), and a full depth could push it through.
+    const double d = std::min(strutDepth * pattern.Interpolate(xy.x(), xy.y()), 0.5 * coordinates[v].Radius);
     if (d == 0.0 || coordinates[v].Radius <= 0.0)
     {
       continue;

@@ -18,7 +18,8 @@ namespace vi
 {
 
 // Moves the vertices of stented triangles that no other triangle uses (the
-// region's rim stays, so that the wall beside it is untouched) and returns
+// region's rim stays, so that the wall beside it is untouched), by at most
+// half their distance to the axis, and returns
 // every point's depth (0 off the struts, on the rim and outside).
 // `coordinates` as RefineAlongStruts leaves them.
 VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<double> DisplaceStruts(TriangleSurface& surface,

@@ -39,7 +39,8 @@ struct StrutMapResult : TriangleSurface
   std::vector<char> Stented;          // per output triangle
   std::vector<double> Depth;          // per output point, before smoothing
   std::vector<Point3> RefinedPoints;  // the points before displacement
-  StrutMapping Mapping;
+  StrutMapping Mapping;               // of the first part
+  std::vector<StrutMapping> Parts;    // one per path the region lies along
   std::vector<vtkIdType> RefinedPerStep;
   double StrutDepthUsed = 0.0, MinimumEdgeLengthUsed = 0.0;
   std::string Error;
@@ -51,6 +52,8 @@ VIRTUALINTERVENTIONFILTERS_EXPORT std::vector<char> TrianglesInAbscissaRange(
   const TriangleSurface& surface, const std::vector<CenterlinePath>& paths, double from, double to);
 
 // `stented` marks the region's triangles (read unless UseAbscissaRange).
+// A region along several paths (a bifurcated graft's trunk and limbs) is
+// mapped part by part, each along its own path from its own start.
 VIRTUALINTERVENTIONFILTERS_EXPORT StrutMapResult MapStruts(const TriangleSurface& surface,
   const std::vector<char>& stented, const std::vector<CenterlinePath>& paths, const StrutPattern& pattern,
   const StrutMapParameters& parameters, const ProgressCallback& progress = {});

@@ -18,12 +18,17 @@
  * frames, abscissa from the region's start) and so a place in the image:
  * x = phi / 2 pi W PatternRepeats[0], y = z / L H PatternRepeats[1],
  * the image repeating PatternRepeats times around and along, turned by
- * PatternPhase degrees. Triangles whose image meets a strut pixel are
+ * PatternPhase degrees. A region along several centerline paths (a
+ * bifurcated graft's trunk and limbs) is mapped part by part, each part
+ * along its own path from its own start (section 9.4); triangles whose
+ * corners lie along different paths (the crotch) stay as they are.
+ * Triangles whose image meets a strut pixel are
  * refined by adaptive sqrt(3) subdivision, RefinementSteps times, while
  * their edges stay above MinimumEdgeLength; the mesh stays conforming.
  * Then every vertex inside the region (its rim stays, so the wall beside
  * it is untouched) moves towards its closest centerline point by the
- * interpolated intensity times StrutDepth, and SmoothingIterations steps
+ * interpolated intensity times StrutDepth (at most half its distance
+ * to the axis), and SmoothingIterations steps
  * of implicit curvature flow fair the moved vertices (0: none).
  *
  * The output keeps the input's point data (interpolated on new points)

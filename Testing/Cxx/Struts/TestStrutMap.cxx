@@ -3,14 +3,18 @@
 // thoracic aorta. One clean manifold with the input's openings; every
 // vertex and cell outside the device as it was; refined cells keep their
 // parent's cell data; depth and strut share as the pattern says; a
-// computed centerline when none is connected; UseAbscissaRange on a bare
-// vessel; bad input gets one error and an empty output.
+// computed centerline when none is connected; a bifurcated graft mapped
+// limb by limb; UseAbscissaRange on a bare vessel; TetGen meshes the
+// result; bad input gets one error and an empty output.
 #include "viConventions.h"
+#include "viStrutMap.h"
+#include "viTriangleSurface.h"
 #include "viTestUtilities.h"
 
 #include <vtkStrutMap.h>
 #include <vtkStrutPatternSource.h>
 #include <vtkVesselPhantomSource.h>
+#include <vtkVirtualBifurcatedStentGraft.h>
 #include <vtkVirtualStent.h>
 
 #include <vtkCellData.h>
@@ -73,6 +77,19 @@ vtkSmartPointer<vtkImageData> DiamondPattern()
   source->Update();
   vtkSmartPointer<vtkImageData> image = source->GetOutput();
   return image;
+}
+
+vi::StrutPattern DiamondPatternCore()
+{
+  vtkSmartPointer<vtkImageData> image = DiamondPattern();
+  vi::StrutPattern pattern;
+  pattern.Width = 480;
+  pattern.Height = 480;
+  for (vtkIdType k = 0; k < 480 * 480; ++k)
+  {
+    pattern.Intensity.push_back(image->GetPointData()->GetScalars()->GetComponent(k, 0));
+  }
+  return pattern;
 }
 
 double PatternShare(vtkImageData* image)
@@ -402,6 +419,80 @@ TEST(StrutMap, BadInputGetsOneErrorAndAnEmptyOutput)
       std::cout << c.What << ": " << vitest::MessageCapture::Sentence(run.Errors[0]) << "\n";
     }
   }
+}
+
+TEST(StrutMap, BifurcatedGraftIsMappedPartByPart)
+{
+  // The AbdominalAneurysm's bifurcated graft at its landmarks: trunk and
+  // first limb along path 0, the second limb along path 1, each its own
+  // part (section 9.4). Every strut vertex moves towards its own limb's
+  // axis: its distance to the nearest path shrinks by its depth.
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::ABDOMINAL_ANEURYSM);
+  vtkNew<vtkVirtualBifurcatedStentGraft> graft;
+  graft->SetInputData(phantom.Surface);
+  graft->SetCenterlineData(phantom.Centerlines);
+  graft->Update();
+  vtkSmartPointer<vtkPolyData> grafted = vitest::Copy(graft->GetOutput());
+  ASSERT_GT(grafted->GetNumberOfCells(), 0);
+  vtkSmartPointer<vtkImageData> pattern = DiamondPattern();
+  const MapRun run = MapStruts(grafted, phantom.Centerlines, pattern, 0.2, 0);
+  const double share = ExpectEveryPromiseKept(grafted, run, 0.2);
+  // The crotch's triangles, whose corners lie along both limbs, stay
+  // plain: a little less strut than the image, within the 5 %.
+  EXPECT_NEAR(share, PatternShare(pattern), 0.05 * PatternShare(pattern));
+  std::cout << "bifurcated graft: " << grafted->GetNumberOfCells() << " -> " << run.Output->GetNumberOfCells()
+            << " triangles; strut share " << share << " (image " << PatternShare(pattern) << ")\n";
+
+  const std::vector<vi::CenterlinePath> paths = vi::ReadCenterlinePaths(phantom.Centerlines);
+  ASSERT_EQ(paths.size(), 2u);
+  const vi::TriangleSurface surface = vi::ToTriangleSurface(grafted);
+  vtkDataArray* region = grafted->GetCellData()->GetArray(vi::InterventionRegionArray);
+  std::vector<char> stented(surface.Triangles.size(), 0);
+  for (std::size_t t = 0; t < stented.size(); ++t)
+  {
+    stented[t] = region->GetTuple1(static_cast<vtkIdType>(t)) == 2.0;
+  }
+  vi::StrutMapParameters parameters;
+  parameters.StrutDepth = 0.2;
+  parameters.SmoothingIterations = 0;
+  const vi::StrutMapResult result = vi::MapStruts(surface, stented, paths, DiamondPatternCore(), parameters);
+  ASSERT_TRUE(result.Error.empty()) << result.Error;
+  EXPECT_EQ(result.Parts.size(), 2u);
+  std::array<int, 2> strutVertices{};
+  double worst = 0.0;
+  const double parting = vitest::PartingAbscissa(paths);
+  int measured = 0;
+  for (std::size_t v = 0; v < result.Points.size(); ++v)
+  {
+    if (result.Depth[v] < 0.5 * 0.2)
+    {
+      continue;
+    }
+    const vi::CenterlineLocation before = vi::ProjectOntoCenterlines(paths, result.RefinedPoints[v]);
+    const double after = vi::ClosestPointOnPolyline(paths[before.Path].Points, result.Points[v]).Distance;
+    // Around the crotch the limbs' axes are not what a vertex's nearest
+    // path says (the mapping's limit the paper names): measured where the
+    // wall is as far from the path as the vessel's radius says.
+    const double radius = vi::InterpolateAt(paths[before.Path].Radii, before.Location);
+    if (std::abs(before.Location.Abscissa - parting) > 2.0 * radius && before.Location.Distance > 0.75 * radius)
+    {
+      worst = std::max(worst, std::abs(before.Location.Distance - after - result.Depth[v]) / result.Depth[v]);
+      ++measured;
+    }
+    // Which limb: beyond where the paths part, by the nearer path.
+    const double fromPath0 = vi::ClosestPointOnPolyline(paths[0].Points, result.RefinedPoints[v]).Distance;
+    const double fromPath1 = vi::ClosestPointOnPolyline(paths[1].Points, result.RefinedPoints[v]).Distance;
+    if (std::abs(fromPath0 - fromPath1) > 0.5 * std::min(fromPath0, fromPath1))
+    {
+      ++strutVertices[fromPath0 < fromPath1 ? 0 : 1];
+    }
+  }
+  EXPECT_LE(worst, 0.05);
+  EXPECT_GT(measured, 10000);
+  EXPECT_GT(strutVertices[0], 1000);
+  EXPECT_GT(strutVertices[1], 1000);
+  std::cout << "strut vertices along each limb alone: " << strutVertices[0] << ", " << strutVertices[1]
+            << "; worst depth error towards the own axis " << worst << " over " << measured << "\n";
 }
 
 TEST(StrutMap, StrutsOfPhantomAreVolumeMeshedByTetGen)
