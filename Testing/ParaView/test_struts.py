@@ -6,7 +6,7 @@ pattern as a second source on Strut Map's third port.
 import sys
 
 from paraview import servermanager
-from paraview.simple import LoadPlugin
+from paraview.simple import LoadPlugin, OutputPort
 
 plugin_path = sys.argv[1]
 LoadPlugin(plugin_path, remote=False, ns=globals())
@@ -29,8 +29,8 @@ image = servermanager.Fetch(pattern)
 check(image.GetDimensions() == (480, 480, 1), "pattern dimensions")
 
 phantom = VesselPhantomSource(Model="ThoracicAneurysm")
-stent = VirtualStent(Input=phantom, Centerline=servermanager.OutputPort(phantom, 1))
-struts = StrutMap(Input=stent, Centerline=servermanager.OutputPort(phantom, 1), Pattern=pattern,
+stent = VirtualStent(Input=phantom, Centerline=OutputPort(phantom, 1))
+struts = StrutMap(Input=stent, Centerline=OutputPort(phantom, 1), Pattern=pattern,
                   StrutDepth=0.2, SmoothingIterations=1)
 integrity = SurfaceIntegrity(Input=struts)
 integrity.UpdatePipeline()
