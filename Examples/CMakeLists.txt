@@ -24,3 +24,7 @@ vi_target_warnings(JoinBranch)
 add_executable(BypassGraft Cxx/BypassGraft.cxx)
 target_link_libraries(BypassGraft PRIVATE VirtualIntervention::Filters VTK::IOXML)
 vi_target_warnings(BypassGraft)
+
+add_executable(StrutPattern Cxx/StrutPattern.cxx)
+target_link_libraries(StrutPattern PRIVATE VirtualIntervention::Filters VTK::IOXML)
+vi_target_warnings(StrutPattern)
