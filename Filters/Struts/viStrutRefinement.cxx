@@ -98,7 +98,9 @@ bool MeetsStrutRows(const StrutRows& rows, const Point2& a, const Point2& b, con
   return false;
 }
 
-double Orientation2(const Point3& a, const Point3& b, const Point3& c, const Point3& reference)
+// How much triangle (a, b, c) faces along `reference` (twice its area
+// times the cosine).
+double FacingAlong(const Point3& a, const Point3& b, const Point3& c, const Point3& reference)
 {
   return TriangleNormal(a, b, c).dot(reference);
 }
@@ -300,8 +302,8 @@ StrutRefinementResult RefineAlongStruts(TriangleSurface& surface, std::vector<ch
         const vtkIdType a = first[0], b = first[1], m = first[2], m2 = second[2];
         const Point3 reference = TriangleNormal(surface.Points[a], surface.Points[b], surface.Points[m]) +
           TriangleNormal(surface.Points[b], surface.Points[a], surface.Points[m2]);
-        if (Orientation2(surface.Points[a], surface.Points[m2], surface.Points[m], reference) <= 0.0 ||
-          Orientation2(surface.Points[m2], surface.Points[b], surface.Points[m], reference) <= 0.0)
+        if (FacingAlong(surface.Points[a], surface.Points[m2], surface.Points[m], reference) <= 0.0 ||
+          FacingAlong(surface.Points[m2], surface.Points[b], surface.Points[m], reference) <= 0.0)
         {
           continue;
         }

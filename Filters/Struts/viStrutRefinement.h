@@ -2,8 +2,12 @@
 // stented wall where struts run. A selected triangle gets a vertex at its
 // centroid (three triangles in place of one), and every old edge between
 // two triangles refined in the same step is flipped to join their
-// centroids. Centroid insertion never splits an edge, so the mesh stays
-// conforming beside unrefined triangles (no T-junctions, no cracks).
+// centroids. An old edge beside an unrefined triangle waits (Kobbelt's
+// odd state): it is flipped when that neighbour is refined, and the piece
+// beside it is refined only together with the neighbour, so that pieces
+// are not cut again and again along a long edge into slivers. Centroid
+// insertion never splits an edge, so the mesh stays conforming beside
+// unrefined triangles (no T-junctions, no cracks).
 #ifndef viStrutRefinement_h
 #define viStrutRefinement_h
 
@@ -28,8 +32,9 @@ VIRTUALINTERVENTIONFILTERS_EXPORT bool MeetsStrut(const StrutPattern& pattern, c
 struct StrutRefinementParameters
 {
   int Steps = 3;
-  // A triangle is refined only while the edges it would get (its mean edge
-  // over sqrt 3) are at least this long.
+  // A triangle is refined only while the edges it would get (the edge of
+  // an equilateral triangle of its area, over sqrt 3) are at least this
+  // long; measured by area, a sliver counts as small.
   double MinimumEdgeLength = 0.0;
 };
 

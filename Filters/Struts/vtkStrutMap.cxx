@@ -16,8 +16,7 @@
 #include <vtkPolyData.h>
 
 #include <cmath>
-#include <limits>
-#include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkStrutMap);
 

@@ -235,10 +235,8 @@ double ExpectEveryPromiseKept(vtkPolyData* input, const MapRun& run, double dept
     {
       d[k] = depths->GetTuple1(corners[k]);
       deepest = std::max(deepest, d[k]);
-      // Back on the wall (where the vertex was mapped): the depth is
-      // measured towards the axis, so undo it along the vertex's own
-      // direction is not known here; the displaced area differs from the
-      // wall's by depth / radius, a few percent of a percent.
+      // The output's points, displaced: their area differs from the
+      // wall's by about depth / radius (a percent at most here).
       p[k] = PointOf(output, corners[k]);
     }
     area += 0.5 * vi::TriangleNormal(p[0], p[1], p[2]).norm();

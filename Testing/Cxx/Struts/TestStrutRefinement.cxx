@@ -226,7 +226,7 @@ TEST(StrutRefinement, RefinesAcrossThePhiSeamAndNowhereElse)
   vtkIdType seamTriangles = 0;
   for (std::size_t t = 0; t < r.Input.Triangles.size(); ++t)
   {
-    if (!r.Tube.Stented[t] && t < r.Input.Triangles.size())
+    if (!r.Tube.Stented[t])
     {
       continue;
     }
