@@ -83,3 +83,8 @@ vi_add_tests(Devices
 vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx
   SLOW "*QuarterMillion*:*Fine*")
+vi_add_tests(Struts
+  SOURCES Struts/TestStrutPatternSource.cxx Struts/TestStrutMapping.cxx Struts/TestStrutRefinement.cxx
+          Struts/TestStrutDisplacement.cxx Struts/TestStrutMap.cxx
+  SLOW "*TetGen*"
+  REAL_DATA "*Real*")
