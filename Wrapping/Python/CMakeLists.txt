@@ -12,3 +12,10 @@ vtk_module_wrap_python(
 configure_file(__init__.py
   "${CMAKE_BINARY_DIR}/${VI_PYTHON_DESTINATION}/virtualintervention/__init__.py" COPYONLY)
 install(FILES __init__.py DESTINATION "${VI_PYTHON_DESTINATION}/virtualintervention")
+
+# Batch planning on Dask (pure Python, next to __init__.py).
+foreach(vi_plan_module plan.py plan_cases.py)
+  configure_file(${vi_plan_module}
+    "${CMAKE_BINARY_DIR}/${VI_PYTHON_DESTINATION}/virtualintervention/${vi_plan_module}" COPYONLY)
+  install(FILES ${vi_plan_module} DESTINATION "${VI_PYTHON_DESTINATION}/virtualintervention")
+endforeach()

@@ -1,0 +1,500 @@
+"""The cases of a batch plan: reading and checking PLAN.json, expanding each
+case's sweep into variants, and running one variant (the function the Dask
+workers call).
+
+A variant travels to a worker as a plain dict of strings and numbers: the
+surface as its file's absolute path, never as a pickled VTK object, and
+the worker writes its .vtp and picture into OUTDIR itself (see README,
+Batch planning)."""
+import collections
+import itertools
+import json
+import math
+import os
+import re
+import time
+
+import vtk
+
+import virtualintervention as vi
+
+# Intervention name in a plan -> the filter class that does it.
+INTERVENTIONS = {
+    "none": None,
+    "stent": "vtkVirtualStent",
+    "bifurcated": "vtkVirtualBifurcatedStentGraft",
+    "side_branch": "vtkVirtualSideBranchStent",
+    "bypass": "vtkVirtualBypassGraft",
+    "struts": "vtkStrutMap",
+}
+SURFACE_EXTENSIONS = (".vtp", ".stl", ".vtk")
+CASE_KEYS = {"name", "surface", "centerline", "intervention", "parameters", "sweep", "flow", "picture"}
+FLOW_CLASS = "vtkCenterlineHemodynamics"
+
+# results.csv: the columns before the variant's parameters and after them.
+LEADING_COLUMNS = ["case", "variant", "intervention"]
+TRAILING_COLUMNS = [
+    "status", "error", "triangles", "non_manifold_edges", "self_intersections", "boundary_loops",
+    "minimum_angle", "components", "pressure_drop_before", "pressure_drop_after", "min_ffr_before",
+    "min_ffr_after", "filter_seconds", "seconds"]
+
+
+class PlanError(Exception):
+    """Every problem of a plan, one sentence each, found before any work."""
+
+    def __init__(self, problems):
+        super().__init__("\n".join(problems))
+        self.problems = list(problems)
+
+
+Variant = collections.namedtuple("Variant", "case variant task")
+
+
+def load_plan(plan):
+    """The plan's cases (a list of dicts) and the folder its paths are
+    relative to; `plan` is a PLAN.json path or the list itself (paths then
+    relative to the current folder)."""
+    if isinstance(plan, (str, os.PathLike)):
+        path = os.path.abspath(os.fspath(plan))
+        try:
+            with open(path) as stream:
+                cases = json.load(stream)
+        except OSError as error:
+            raise PlanError(["The plan %s cannot be read (%s); give the path of an existing PLAN.json." % (
+                path, error.strerror)])
+        except ValueError as error:
+            raise PlanError(["The plan %s is not valid JSON (%s); fix it there." % (path, error)])
+        return cases, os.path.dirname(path)
+    return plan, os.getcwd()
+
+
+def filter_class(intervention):
+    name = INTERVENTIONS.get(intervention)
+    return getattr(vi, name, None) if name else None
+
+
+def _setter_of(cls, parameter, value):
+    """The call that sets `parameter` to `value` on an instance of cls, or
+    None when cls has no such parameter. A string value of an enumerated
+    parameter names its option: "BooleanMethod": "Nef" calls
+    SetBooleanMethodToNef()."""
+    # Only the filter's own parameters: not the pipeline's SetInputData & co.
+    if not re.fullmatch(r"[A-Z][A-Za-z0-9]*", parameter) or hasattr(vtk.vtkPolyDataAlgorithm, "Set" + parameter):
+        return None
+    if not hasattr(cls, "Set" + parameter):
+        return None
+    if isinstance(value, str) and hasattr(cls, "Set%sTo%s" % (parameter, value)):
+        return lambda instance: getattr(instance, "Set%sTo%s" % (parameter, value))()
+    return lambda instance: getattr(instance, "Set" + parameter)(value)
+
+
+def _check_value(cls, scratch, parameter, value):
+    """One sentence when the value does not fit the parameter, else None."""
+    setter = _setter_of(cls, parameter, value)
+    if setter is None:
+        return "not a parameter of %s" % cls.__name__
+    if isinstance(value, bool) and not hasattr(cls, parameter + "On"):
+        # Python takes True for 1.0; a flag given to a number is a slip.
+        return "a true/false value for a number"
+    try:
+        setter(scratch)
+    except (TypeError, ValueError) as error:
+        return "a value of the wrong type (%s)" % str(error).split("\n")[0]
+    return None
+
+
+def _variant_name(values):
+    """A file name from the swept values ("StentRadius-4.5_TransitionLength-10"),
+    or "base" for a case without a sweep."""
+    if not values:
+        return "base"
+    parts = []
+    for name, value in values.items():
+        if isinstance(value, (list, tuple)):
+            value = ",".join("%g" % v if isinstance(v, float) else str(v) for v in value)
+        elif isinstance(value, float):
+            value = "%g" % value
+        parts.append("%s-%s" % (name, value))
+    return re.sub(r"[^A-Za-z0-9_.,+-]", "_", "_".join(parts))
+
+
+def check_plan(cases, base_dir):
+    """The plan's variants (case order, then the sweep's product in the order
+    its lists are given); raises PlanError with every problem found."""
+    problems = []
+    if not isinstance(cases, list) or not cases:
+        raise PlanError(["The plan is not a list of cases; write PLAN.json as [ {\"name\": ..., \"surface\": ...}, ... ]."])
+    variants = []
+    names = set()
+    for index, case in enumerate(cases):
+        where = "case %d" % (index + 1)
+        if not isinstance(case, dict):
+            problems.append("The plan's %s is not an object; give each case as {\"name\": ..., \"surface\": ...}." % where)
+            continue
+        name = case.get("name")
+        if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9_.+-]+", name):
+            problems.append("The plan's %s has no usable name (%r); give it a name of letters, digits, '_', '-' or '.'." % (
+                where, name))
+            name = where
+        elif name in names:
+            problems.append("Case name %s is given twice; give each case its own name." % name)
+        names.add(name)
+        for key in sorted(set(case) - CASE_KEYS):
+            problems.append("Case %s has an unknown key %r; use only %s." % (name, key, ", ".join(sorted(CASE_KEYS))))
+
+        paths = {}
+        for key in ("surface", "centerline"):
+            if case.get(key) is None:
+                if key == "surface":
+                    problems.append("Case %s has no surface; give the path of a .vtp, .stl or .vtk file." % name)
+                continue
+            path = os.path.normpath(os.path.join(base_dir, str(case[key])))
+            if os.path.splitext(path)[1].lower() not in SURFACE_EXTENSIONS:
+                problems.append("Case %s: the %s %s is not a .vtp, .stl or .vtk file; convert it to one of those." % (
+                    name, key, case[key]))
+            elif not os.path.isfile(path):
+                problems.append("Case %s: the %s file %s does not exist; correct the path (relative to the plan)." % (
+                    name, key, path))
+            paths[key] = path
+
+        intervention = case.get("intervention", "none")
+        parameters = case.get("parameters", {}) or {}
+        sweep = case.get("sweep", {}) or {}
+        cls = None
+        if intervention not in INTERVENTIONS:
+            problems.append("Case %s: unknown intervention %r; use one of %s." % (
+                name, intervention, ", ".join(INTERVENTIONS)))
+        elif intervention != "none":
+            cls = filter_class(intervention)
+            if cls is None:
+                problems.append("Case %s: the intervention %s needs vi.%s, which this build does not have; "
+                                "use another intervention or a build with it." % (name, intervention, INTERVENTIONS[intervention]))
+        if not isinstance(parameters, dict):
+            problems.append("Case %s: parameters is not an object; give {\"Name\": value, ...}." % name)
+            parameters = {}
+        if not isinstance(sweep, dict):
+            problems.append("Case %s: sweep is not an object; give {\"Name\": [value, ...], ...}." % name)
+            sweep = {}
+        if intervention == "none" and (parameters or sweep):
+            problems.append("Case %s: the intervention none takes no parameters; remove them or name an intervention." % name)
+        for key in ("flow", "picture"):
+            if key in case and not isinstance(case[key], bool):
+                problems.append("Case %s: %s is %r; give true or false." % (name, key, case[key]))
+
+        if cls is not None:
+            scratch = cls()
+            for parameter, value in parameters.items():
+                why = _check_value(cls, scratch, parameter, value)
+                if why:
+                    problems.append("Case %s: parameter %s is %s; correct it against %s's Set methods." % (
+                        name, parameter, why, cls.__name__))
+            for parameter, values in sweep.items():
+                if parameter in parameters:
+                    problems.append("Case %s: %s is both a parameter and swept; keep it in one of them." % (name, parameter))
+                if not isinstance(values, list) or not values:
+                    problems.append("Case %s: the sweep of %s is not a non-empty list; give [value, ...]." % (name, parameter))
+                    continue
+                for value in values:
+                    why = _check_value(cls, scratch, parameter, value)
+                    if why:
+                        problems.append("Case %s: swept parameter %s (value %r) is %s; correct it against %s's Set methods." % (
+                            name, parameter, value, why, cls.__name__))
+                        break
+
+        if problems:
+            continue
+        swept = list(sweep.items())
+        for combination in itertools.product(*[values for _, values in swept]):
+            values = collections.OrderedDict((parameter, value) for (parameter, _), value in zip(swept, combination))
+            variant = _variant_name(values)
+            full = dict(parameters)
+            full.update(values)
+            task = {
+                "case": name,
+                "variant": variant,
+                "intervention": intervention,
+                "surface": paths.get("surface"),
+                "centerline": paths.get("centerline"),
+                "parameters": full,
+                "flow": bool(case.get("flow", False)),
+                "picture": bool(case.get("picture", True)),
+            }
+            variants.append(Variant(name, variant, task))
+    if problems:
+        raise PlanError(problems)
+    seen = set()
+    for variant in variants:
+        if (variant.case, variant.variant) in seen:
+            raise PlanError(["Case %s has two variants named %s; make the swept values differ." % variant[:2]])
+        seen.add((variant.case, variant.variant))
+    return variants
+
+
+def parameter_columns(variants):
+    """Every parameter name of the plan, in the order they first appear."""
+    columns = []
+    for variant in variants:
+        for parameter in variant.task["parameters"]:
+            if parameter not in columns:
+                columns.append(parameter)
+    return columns
+
+
+# ---- on the worker ---------------------------------------------------------
+
+class _Errors:
+    """The first error sentence VTK objects report (without VTK's "ERROR: In
+    file, line" header); observing them also keeps them off the console."""
+
+    def __init__(self):
+        self.sentences = []
+
+    def watch(self, obj):
+        @vtk.calldata_type(vtk.VTK_STRING)
+        def on_error(caller, event, text):
+            self.sentences.append(_sentence_of(text))
+
+        obj.AddObserver("ErrorEvent", on_error)
+        obj.AddObserver("WarningEvent", lambda *args: None)
+        return obj
+
+    def first(self):
+        return self.sentences[0] if self.sentences else None
+
+
+def _sentence_of(message):
+    text = message.strip()
+    match = re.match(r"ERROR: In .*?, line \d+\s*\n\S+ \(0x[0-9a-fA-F]+\): (.*)", text, re.S)
+    return " ".join((match.group(1) if match else text).split())
+
+
+class VariantError(Exception):
+    pass
+
+
+def _read(path):
+    extension = os.path.splitext(path)[1].lower()
+    reader = {".vtp": vtk.vtkXMLPolyDataReader, ".stl": vtk.vtkSTLReader, ".vtk": vtk.vtkPolyDataReader}[extension]()
+    errors = _Errors()
+    errors.watch(reader)
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    if errors.first() or data is None or data.GetNumberOfPoints() == 0:
+        raise VariantError("%s could not be read (%s); check the file." % (path, errors.first() or "no points"))
+    return data
+
+
+# Per worker process: the inputs read and the filters made, per case, so that
+# the variants of one case read its surface once and the filter's own
+# centerline cache serves them all. Every variant of a case sets the same
+# parameter names, so a kept filter carries nothing from one variant over to
+# the next. Bounded, since one worker may see many cases.
+_CACHE = collections.OrderedDict()
+_CACHE_CASES = 4
+
+
+def _case_inputs(task):
+    files = [task["surface"], task["centerline"]]
+    key = (task["case"], task["intervention"], tuple(sorted(task["parameters"])),
+           tuple((f, os.stat(f).st_mtime_ns, os.stat(f).st_size) if f else None for f in files))
+    entry = _CACHE.get(key)
+    if entry is None:
+        entry = {
+            "surface": _read(task["surface"]),
+            "centerline": _read(task["centerline"]) if task["centerline"] else None,
+            "filter": None,
+            "flow_before": None,
+        }
+        _CACHE[key] = entry
+        while len(_CACHE) > _CACHE_CASES:
+            _CACHE.popitem(last=False)
+    _CACHE.move_to_end(key)
+    return entry
+
+
+def apply_parameters(instance, parameters):
+    for parameter, value in parameters.items():
+        _setter_of(type(instance), parameter, value)(instance)
+
+
+def run_intervention(intervention, surface, centerline, parameters, errors=None):
+    """The edited surface (a new filter, as running it directly): the helper
+    tests compare the runner against."""
+    cls = filter_class(intervention)
+    edit = cls()
+    if errors is not None:
+        errors.watch(edit)
+    edit.SetInputData(surface)
+    if centerline is not None:
+        edit.SetCenterlineData(centerline)
+    apply_parameters(edit, parameters)
+    edit.Update()
+    return edit.GetOutput()
+
+
+def _integrity(surface, row):
+    integrity = vi.vtkSurfaceIntegrity()
+    integrity.SetInputData(surface)
+    integrity.Update()
+    row.update(
+        non_manifold_edges=integrity.GetNumberOfNonManifoldEdges(),
+        self_intersections=integrity.GetNumberOfSelfIntersections(),
+        boundary_loops=integrity.GetNumberOfBoundaryLoops(),
+        minimum_angle=integrity.GetMinimumAngle(),
+        components=integrity.GetNumberOfConnectedComponents())
+
+
+def _flow(surface, centerline):
+    """(largest pressure drop of any path in Pa, smallest FFR) by the
+    reduced-order model; raises VariantError with its sentence."""
+    cls = getattr(vi, FLOW_CLASS, None)
+    if cls is None:
+        raise VariantError("The flow model (vi.%s) is not available in this build; set flow to false "
+                           "or use a build that has it." % FLOW_CLASS)
+    errors = _Errors()
+    model = errors.watch(cls())
+    model.SetInputData(surface)
+    if centerline is not None:
+        model.SetCenterlineData(centerline)
+    model.Update()
+    if errors.first() or model.GetOutput().GetNumberOfPoints() == 0:
+        raise VariantError("The flow model failed: %s" % (errors.first() or "it gave no centerline."))
+    if hasattr(model, "GetMaximumPressureDrop"):
+        return model.GetMaximumPressureDrop(), model.GetMinimumFFR()
+    fields = model.GetOutput().GetFieldData()
+    drops, ffrs = fields.GetArray("TotalPressureDrop"), fields.GetArray("MinimumFFR")
+    return (max(drops.GetTuple1(i) for i in range(drops.GetNumberOfTuples())),
+            min(ffrs.GetTuple1(i) for i in range(ffrs.GetNumberOfTuples())))
+
+
+def write_surface(surface, path):
+    writer = vtk.vtkXMLPolyDataWriter()
+    writer.SetInputData(surface)
+    writer.SetFileName(path)
+    if not writer.Write():
+        raise VariantError("%s could not be written; check that OUTDIR is writable from every worker." % path)
+
+
+def _picture(surface, path, caption):
+    """An off-screen picture coloured by InterventionRegion; skipped (False)
+    without an X display, where VTK's X window would abort the worker."""
+    if not os.environ.get("DISPLAY"):
+        return False
+    regions = ((0.85, 0.35, 0.3), (0.95, 0.65, 0.2), (0.6, 0.6, 0.65), (0.45, 0.7, 0.45), (0.25, 0.45, 0.85))
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputData(surface)
+    mapper.ScalarVisibilityOff()
+    if surface.GetCellData().GetArray("InterventionRegion") is not None:
+        colours = vtk.vtkLookupTable()
+        colours.SetNumberOfTableValues(len(regions))
+        for value, colour in enumerate(regions):
+            colours.SetTableValue(value, *colour, 1.0)
+        colours.SetTableRange(0, len(regions) - 1)
+        colours.Build()
+        mapper.SetScalarModeToUseCellFieldData()
+        mapper.SelectColorArray("InterventionRegion")
+        mapper.SetLookupTable(colours)
+        mapper.SetScalarRange(0, len(regions) - 1)
+        mapper.SetColorModeToMapScalars()  # the unsigned chars are values, not colours
+        mapper.ScalarVisibilityOn()
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(regions[0])
+    renderer = vtk.vtkRenderer()
+    renderer.SetBackground(1.0, 1.0, 1.0)
+    renderer.AddActor(actor)
+    text = vtk.vtkTextActor()
+    text.SetInput(caption)
+    text.GetTextProperty().SetFontSize(16)
+    text.GetTextProperty().SetColor(0.1, 0.1, 0.1)
+    text.SetPosition(10, 10)
+    renderer.AddActor2D(text)
+    window = vtk.vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.AddRenderer(renderer)
+    window.SetSize(600, 600)
+    renderer.ResetCamera()
+    renderer.GetActiveCamera().Elevation(-60)
+    renderer.ResetCameraClippingRange()
+    window.Render()
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    writer = vtk.vtkPNGWriter()
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.SetFileName(path)
+    writer.Write()
+    window.Finalize()
+    return True
+
+
+def empty_row(task):
+    row = {column: "" for column in LEADING_COLUMNS + TRAILING_COLUMNS}
+    row.update(case=task["case"], variant=task["variant"], intervention=task["intervention"])
+    row.update(task["parameters"])
+    return row
+
+
+def run_variant(task, out_dir):
+    """One variant, start to end, on a worker: a row of results.csv (a dict).
+    Nothing it does raises: a failure is the row's status and sentence."""
+    start = time.perf_counter()
+    row = empty_row(task)
+    try:
+        entry = _case_inputs(task)
+        surface, centerline = entry["surface"], entry["centerline"]
+        errors = _Errors()
+        filter_start = time.perf_counter()
+        if task["intervention"] == "none":
+            result = surface
+        else:
+            if entry["filter"] is None:
+                entry["filter"] = errors.watch(filter_class(task["intervention"])())
+                entry["filter"].SetInputData(surface)
+                if centerline is not None:
+                    entry["filter"].SetCenterlineData(centerline)
+            edit = entry["filter"]
+            edit.RemoveObservers("ErrorEvent")
+            edit.RemoveObservers("WarningEvent")
+            errors.watch(edit)
+            apply_parameters(edit, task["parameters"])
+            edit.Update()
+            result = vtk.vtkPolyData()
+            result.ShallowCopy(edit.GetOutput())
+            if errors.first() or result.GetNumberOfCells() == 0:
+                raise VariantError(errors.first() or "%s gave an empty surface." % type(edit).__name__)
+        row["filter_seconds"] = time.perf_counter() - filter_start
+        row["triangles"] = result.GetNumberOfCells()
+        _integrity(result, row)
+        case_dir = os.path.join(out_dir, task["case"])
+        os.makedirs(case_dir, exist_ok=True)
+        write_surface(result, os.path.join(case_dir, task["variant"] + ".vtp"))
+        if task["picture"]:
+            _picture(result, os.path.join(case_dir, task["variant"] + ".png"),
+                     "%s %s" % (task["case"], task["variant"]))
+        if task["flow"]:
+            if entry["flow_before"] is None:
+                entry["flow_before"] = _flow(surface, centerline)
+            row["pressure_drop_before"], row["min_ffr_before"] = entry["flow_before"]
+            # A device runs along the vessel's centerline, which stays in the
+            # new lumen; a bypass adds a path, so its centerline is computed.
+            after_line = None if task["intervention"] == "bypass" else centerline
+            row["pressure_drop_after"], row["min_ffr_after"] = _flow(result, after_line)
+        row["status"] = "ok"
+    except VariantError as error:
+        row["status"], row["error"] = "error", str(error)
+    except Exception as error:  # a bug or a broken file must still give a row
+        row["status"], row["error"] = "error", "%s: %s" % (type(error).__name__, error)
+    row["seconds"] = time.perf_counter() - start
+    return row
+
+
+def format_value(value):
+    if isinstance(value, bool):
+        return "1" if value else "0"
+    if isinstance(value, float):
+        return "" if math.isnan(value) else repr(value)
+    if isinstance(value, (list, tuple)):
+        return " ".join(format_value(v) for v in value)
+    return str(value)
