@@ -1,18 +1,17 @@
 """The batch runner's cost: 100 stent variants (10 radii x 10 transition
-lengths) on the ThoracicAneurysm phantom at about 200k triangles, run
+lengths) on the ThoracicAneurysm phantom at about 200k triangles.
 
-  - directly, in this process: vtkVirtualStent, vtkSurfaceIntegrity and
-    the .vtp written, per variant (the work a plan asks for);
-  - by virtualintervention.plan on a LocalCluster of 1 worker and of 2
-    workers (started before the clock, their start timed apart).
+  1. Per variant, in this process and in turn: the work done directly
+     (vtkVirtualStent, vtkSurfaceIntegrity, the .vtp written) and the same
+     variant through plan_cases.run_variant, the function the workers run.
+     Taken in pairs, so that the shared machine's changing load falls on
+     both alike: the difference is the runner's cost inside the worker.
+  2. virtualintervention.plan on a LocalCluster of 1 worker (started before
+     the clock): its wall time less the workers' time in run_variant is
+     Dask's dispatch and results.csv.
+  3. The same on 2 workers: the speed-up.
 
-Runner overhead per variant = (runner's wall time with 1 worker - the
-direct loop's time) / 100, set beside the filter's own time. On a shared
-machine that difference carries the load's changes too, so the direct loop
-runs before and after the runners (their mean is the reference), and the
-part of the overhead outside run_variant (Dask's dispatch, results.csv:
-wall time less the workers' time in run_variant) is printed apart; it is
-what the load does not blur.
+Overhead = 1 + 2 per variant, beside vtkVirtualStent's own time.
 
     PYTHONPATH=$(cat build/python-path.txt) /usr/bin/python3 Testing/Benchmarks/plan_bench.py [work dir] [--variants 100]
 """
@@ -64,26 +63,31 @@ def make_plan(folder, variants):
     return path, plan_cases.check_plan(cases, folder)
 
 
-def direct(folder, variants, out_dir):
-    """Seconds of the whole loop, and each variant's filter seconds."""
-    os.makedirs(out_dir, exist_ok=True)
-    start = time.perf_counter()
+def paired(folder, variants, out_dir):
+    """Per variant: (direct seconds, run_variant seconds, filter seconds)."""
+    os.makedirs(os.path.join(out_dir, "direct"), exist_ok=True)
     surface = plan_cases._read(os.path.join(folder, "aorta.vtp"))
     centerline = plan_cases._read(os.path.join(folder, "aorta_centerline.vtp"))
-    filter_seconds = []
+    plan_cases._case_inputs(variants[0].task)  # the runner's one read of the inputs, not counted
+    pairs = []
     for variant in variants:
+        start = time.perf_counter()
         edit = vi.vtkVirtualStent()
         edit.SetInputData(surface)
         edit.SetCenterlineData(centerline)
         plan_cases.apply_parameters(edit, variant.task["parameters"])
-        t = time.perf_counter()
         edit.Update()
-        filter_seconds.append(time.perf_counter() - t)
+        filter_seconds = time.perf_counter() - start
         integrity = vi.vtkSurfaceIntegrity()
         integrity.SetInputData(edit.GetOutput())
         integrity.Update()
-        write(edit.GetOutput(), os.path.join(out_dir, variant.variant + ".vtp"))
-    return time.perf_counter() - start, filter_seconds
+        write(edit.GetOutput(), os.path.join(out_dir, "direct", variant.variant + ".vtp"))
+        direct_seconds = time.perf_counter() - start
+        start = time.perf_counter()
+        row = plan_cases.run_variant(variant.task, out_dir)
+        assert row["status"] == "ok", row["error"]
+        pairs.append((direct_seconds, time.perf_counter() - start, filter_seconds))
+    return pairs
 
 
 def runner(plan, out_dir, workers):
@@ -114,13 +118,16 @@ def main():
     n = len(variants)
     print("%d stent variants on ThoracicAneurysm, %d triangles; load average %.1f" % (n, triangles, os.getloadavg()[0]))
 
-    def direct_once(when):
-        wall, filter_seconds = direct(folder, variants, os.path.join(folder, "direct"))
-        print("direct loop %s: %.1f s (%.0f ms a variant; vtkVirtualStent alone %.0f ms); load average %.1f" % (
-            when, wall, 1000 * wall / n, 1000 * statistics.mean(filter_seconds), os.getloadavg()[0]))
-        return wall, filter_seconds
-
-    first_wall, first_filter = direct_once("before")
+    pairs = paired(folder, variants, os.path.join(folder, "paired"))
+    direct_mean = statistics.mean(p[0] for p in pairs)
+    wrapped_mean = statistics.mean(p[1] for p in pairs)
+    filter_mean = statistics.mean(p[2] for p in pairs)
+    inside = statistics.mean(p[1] - p[0] for p in pairs)
+    spread = statistics.stdev(p[1] - p[0] for p in pairs) / len(pairs) ** 0.5
+    print("in turn, per variant: direct %.0f ms (vtkVirtualStent %.0f ms), run_variant %.0f ms: "
+          "%+.1f ms +- %.1f ms (standard error); load average %.1f" % (
+              1000 * direct_mean, 1000 * filter_mean, 1000 * wrapped_mean, 1000 * inside, 1000 * spread,
+              os.getloadavg()[0]))
 
     walls = {}
     for workers in (1, 2):
@@ -133,15 +140,12 @@ def main():
                   worker_seconds, 1000 * statistics.mean(float(row["filter_seconds"]) for row in rows),
                   os.getloadavg()[0]))
         if workers == 1:
-            last_wall, last_filter = direct_once("after")
-            direct_wall = 0.5 * (first_wall + last_wall)
-            filter_mean = statistics.mean(first_filter + last_filter)
-            overhead = (wall - direct_wall) / n
             dispatch = (wall - worker_seconds) / n
-            print("  overhead a variant: %.1f ms = %.1f %% of vtkVirtualStent's %.0f ms (%.1f %% of the direct work); "
-                  "of it outside run_variant (Dask, results.csv): %.1f ms" % (
-                      1000 * overhead, 100 * overhead / filter_mean, 1000 * filter_mean,
-                      100 * overhead * n / direct_wall, 1000 * dispatch))
+            overhead = inside + dispatch
+            print("  outside run_variant (Dask, results.csv): %.1f ms a variant" % (1000 * dispatch))
+            print("overhead a variant: %.1f ms = %.1f %% of vtkVirtualStent's %.0f ms (%.1f %% of the variant's "
+                  "%.0f ms of work)" % (1000 * overhead, 100 * overhead / filter_mean, 1000 * filter_mean,
+                                        100 * overhead / direct_mean, 1000 * direct_mean))
     print("speed-up, 2 workers over 1: %.2f" % (walls[1] / walls[2]))
 
 

@@ -376,56 +376,79 @@ def write_surface(surface, path):
         raise VariantError("%s could not be written; check that OUTDIR is writable from every worker." % path)
 
 
+REGION_COLOURS = ((0.85, 0.35, 0.3), (0.95, 0.65, 0.2), (0.6, 0.6, 0.65), (0.45, 0.7, 0.45), (0.25, 0.45, 0.85))
+
+
+class _PictureWindow:
+    """One off-screen window per worker process, kept: a window made and
+    finalized per variant costs a second of GL set-up each, and under Xvfb
+    the third or so failed to connect and aborted the process."""
+
+    def __init__(self):
+        colours = vtk.vtkLookupTable()
+        colours.SetNumberOfTableValues(len(REGION_COLOURS))
+        for value, colour in enumerate(REGION_COLOURS):
+            colours.SetTableValue(value, *colour, 1.0)
+        colours.SetTableRange(0, len(REGION_COLOURS) - 1)
+        colours.Build()
+        self.mapper = vtk.vtkPolyDataMapper()
+        self.mapper.SetScalarModeToUseCellFieldData()
+        self.mapper.SelectColorArray("InterventionRegion")
+        self.mapper.SetLookupTable(colours)
+        self.mapper.SetScalarRange(0, len(REGION_COLOURS) - 1)
+        self.mapper.SetColorModeToMapScalars()  # the unsigned chars are values, not colours
+        actor = vtk.vtkActor()
+        actor.SetMapper(self.mapper)
+        actor.GetProperty().SetColor(REGION_COLOURS[0])
+        self.caption = vtk.vtkTextActor()
+        self.caption.GetTextProperty().SetFontSize(16)
+        self.caption.GetTextProperty().SetColor(0.1, 0.1, 0.1)
+        self.caption.SetPosition(10, 10)
+        self.renderer = vtk.vtkRenderer()
+        self.renderer.SetBackground(1.0, 1.0, 1.0)
+        self.renderer.AddActor(actor)
+        self.renderer.AddActor2D(self.caption)
+        self.window = vtk.vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.AddRenderer(self.renderer)
+        self.window.SetSize(600, 600)
+        self.grab = vtk.vtkWindowToImageFilter()
+        self.grab.SetInput(self.window)
+        self.grab.ReadFrontBufferOff()
+        self.writer = vtk.vtkPNGWriter()
+        self.writer.SetInputConnection(self.grab.GetOutputPort())
+
+    def draw(self, surface, path, caption):
+        self.mapper.SetInputData(surface)
+        self.mapper.SetScalarVisibility(surface.GetCellData().GetArray("InterventionRegion") is not None)
+        self.caption.SetInput(caption)
+        camera = self.renderer.GetActiveCamera()
+        camera.SetPosition(0.0, 0.0, 1.0)
+        camera.SetFocalPoint(0.0, 0.0, 0.0)
+        camera.SetViewUp(0.0, 1.0, 0.0)
+        self.renderer.ResetCamera()
+        camera.Elevation(-60)
+        camera.OrthogonalizeViewUp()
+        self.renderer.ResetCameraClippingRange()
+        self.window.Render()
+        self.grab.Modified()
+        self.writer.SetFileName(path)
+        self.writer.Write()
+        self.mapper.SetInputData(None)  # the kept window holds no surface
+
+
+_WINDOW = None
+
+
 def _picture(surface, path, caption):
     """An off-screen picture coloured by InterventionRegion; skipped (False)
     without an X display, where VTK's X window would abort the worker."""
+    global _WINDOW
     if not os.environ.get("DISPLAY"):
         return False
-    regions = ((0.85, 0.35, 0.3), (0.95, 0.65, 0.2), (0.6, 0.6, 0.65), (0.45, 0.7, 0.45), (0.25, 0.45, 0.85))
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputData(surface)
-    mapper.ScalarVisibilityOff()
-    if surface.GetCellData().GetArray("InterventionRegion") is not None:
-        colours = vtk.vtkLookupTable()
-        colours.SetNumberOfTableValues(len(regions))
-        for value, colour in enumerate(regions):
-            colours.SetTableValue(value, *colour, 1.0)
-        colours.SetTableRange(0, len(regions) - 1)
-        colours.Build()
-        mapper.SetScalarModeToUseCellFieldData()
-        mapper.SelectColorArray("InterventionRegion")
-        mapper.SetLookupTable(colours)
-        mapper.SetScalarRange(0, len(regions) - 1)
-        mapper.SetColorModeToMapScalars()  # the unsigned chars are values, not colours
-        mapper.ScalarVisibilityOn()
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(regions[0])
-    renderer = vtk.vtkRenderer()
-    renderer.SetBackground(1.0, 1.0, 1.0)
-    renderer.AddActor(actor)
-    text = vtk.vtkTextActor()
-    text.SetInput(caption)
-    text.GetTextProperty().SetFontSize(16)
-    text.GetTextProperty().SetColor(0.1, 0.1, 0.1)
-    text.SetPosition(10, 10)
-    renderer.AddActor2D(text)
-    window = vtk.vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.AddRenderer(renderer)
-    window.SetSize(600, 600)
-    renderer.ResetCamera()
-    renderer.GetActiveCamera().Elevation(-60)
-    renderer.ResetCameraClippingRange()
-    window.Render()
-    grab = vtk.vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    writer = vtk.vtkPNGWriter()
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.SetFileName(path)
-    writer.Write()
-    window.Finalize()
+    if _WINDOW is None:
+        _WINDOW = _PictureWindow()
+    _WINDOW.draw(surface, path, caption)
     return True
 
 
