@@ -33,11 +33,13 @@ def test_import_names_every_public_class():
     for name in ("vtkVesselPhantomSource", "vtkSurfaceIntegrity", "vtkVesselCenterline", "vtkSplitByPlane",
                  "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent",
                  "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkVirtualSideBranchStent", "vtkVirtualBypassGraft",
-                 "vtkInterventionArrays", "vtkVesselEditAlgorithm"):
+                 "vtkInterventionArrays", "vtkVesselEditAlgorithm", "vtkStrutMap", "vtkStrutPatternSource"):
         assert hasattr(vi, name), name
     assert isinstance(vi.vtkVesselPhantomSource(), vtk.vtkPolyDataAlgorithm)
+    assert isinstance(vi.vtkStrutPatternSource(), vtk.vtkImageAlgorithm)
     for name in ("vtkSplitByPlane", "vtkMorphTransition", "vtkBridgeTube", "vtkBisectBifurcation", "vtkVirtualStent",
-                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkVirtualSideBranchStent", "vtkVirtualBypassGraft"):
+                 "vtkVirtualBifurcatedStentGraft", "vtkJoinBranch", "vtkVirtualSideBranchStent", "vtkVirtualBypassGraft",
+                 "vtkStrutMap"):
         assert isinstance(getattr(vi, name)(), vi.vtkVesselEditAlgorithm), name
 
 
