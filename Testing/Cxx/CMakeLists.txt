@@ -86,5 +86,5 @@ vi_add_tests(Sources
 vi_add_tests(Struts
   SOURCES Struts/TestStrutPatternSource.cxx Struts/TestStrutMapping.cxx Struts/TestStrutRefinement.cxx
           Struts/TestStrutDisplacement.cxx Struts/TestStrutMap.cxx
-  SLOW "*TetGen*"
+  SLOW "*TetGen*:*PapersScale*"
   REAL_DATA "*Real*")

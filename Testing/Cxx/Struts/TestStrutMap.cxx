@@ -43,9 +43,9 @@ struct Stented
   vtkSmartPointer<vtkPolyData> Centerlines;
 };
 
-Stented StentPhantom(int model, int triangulation)
+Stented StentPhantom(int model, int triangulation, double voxelFactor = 1.0)
 {
-  const vitest::Phantom phantom = vitest::MakePhantom(model, 1.0, 0, 1.0, { triangulation });
+  const vitest::Phantom phantom = vitest::MakePhantom(model, voxelFactor, 0, 1.0, { triangulation });
   vtkNew<vtkVirtualStent> stent;
   stent->SetInputData(phantom.Surface);
   stent->SetCenterlineData(phantom.Centerlines);
@@ -502,4 +502,32 @@ TEST(StrutMap, StrutsOfPhantomAreVolumeMeshedByTetGen)
   const MapRun run = MapStruts(stented.Surface, stented.Centerlines, pattern, 0.2, 1);
   ASSERT_TRUE(run.Errors.empty());
   EXPECT_TRUE(vitest::TetGenMeshes(run.Output, "StrutsThoracicAneurysmLofted"));
+}
+
+TEST(StrutMap, AtThePapersScale)
+{
+  // Table 1 of the paper: a thoracic stent graft of about 52k triangles
+  // goes to about 360k with struts. The ThoracicAneurysm phantom at 0.72
+  // of its voxel size, stented at its landmarks, with 8 x 6 diamonds 14
+  // pixels wide and four refinement steps (the benchmark's case).
+  const Stented stented =
+    StentPhantom(vtkVesselPhantomSource::THORACIC_ANEURYSM, vtkVesselPhantomSource::SEGMENTATION, 0.72);
+  ASSERT_GT(stented.Surface->GetNumberOfPoints(), 0);
+  vtkNew<vtkStrutPatternSource> source;
+  source->SetDimensions(480, 480);
+  source->SetCellsAround(8);
+  source->SetCellsAlong(6);
+  source->SetStrutWidth(14.0);
+  source->Update();
+  const MapRun run = MapStruts(stented.Surface, stented.Centerlines, source->GetOutput(), 0.2, 1,
+    [](vtkStrutMap* map) { map->SetRefinementSteps(4); });
+  const double share = ExpectEveryPromiseKept(stented.Surface, run, 0.2);
+  const vtkIdType before = stented.Surface->GetNumberOfCells(), after = run.Output->GetNumberOfCells();
+  std::cout << "paper's scale: " << before << " -> " << after << " triangles, strut share " << share << " (image "
+            << PatternShare(source->GetOutput()) << ")\n";
+  EXPECT_GT(before, 45000);
+  EXPECT_LT(before, 60000);
+  EXPECT_GT(after, 300000);
+  EXPECT_LT(after, 420000);
+  EXPECT_NEAR(share, PatternShare(source->GetOutput()), 0.05 * PatternShare(source->GetOutput()));
 }
