@@ -3,7 +3,7 @@
 # installed flat, so that users include <vtkSplitByPlane.h>; geometry cores
 # (vi*) are free functions that know nothing of the pipeline, tested on
 # their own (Testing/Cxx), not wrapped, not installed.
-set(vi_domains Core Booleans Centerlines Cutting Devices Sources)
+set(vi_domains Core Booleans Centerlines Cutting Devices Flow Sources)
 
 set(Core_classes vtkInterventionArrays vtkSurfaceIntegrity vtkVesselEditAlgorithm)
 set(Core_cores
@@ -32,6 +32,10 @@ set(Cutting_headers)
 set(Devices_classes vtkVirtualBifurcatedStentGraft vtkVirtualBypassGraft vtkVirtualSideBranchStent vtkVirtualStent)
 set(Devices_cores viBifurcatedStentGraft viBypassGraft viSideBranchStent viTubularStent)
 set(Devices_headers)
+
+set(Flow_classes vtkCenterlineHemodynamics)
+set(Flow_cores viCenterlineHemodynamics)
+set(Flow_headers)
 
 set(Sources_classes vtkVesselPhantomSource)
 set(Sources_cores viBranchLoft viLoftedSurface viPhantomSurface viVesselPhantom)

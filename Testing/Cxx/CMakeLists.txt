@@ -80,6 +80,8 @@ vi_add_tests(Devices
           Devices/TestVirtualSideBranchStent.cxx Devices/TestBypassGraft.cxx
   SLOW "*StentOfPhantom*:*OpensTheCoarctation*:*StentPlacementSearch*:*BifurcatedStentGraftOfPhantom*Capped*:*SideBranchPhantom*Capped*:*SideBranchTreeAtTheDefaults*Capped*:*RealThoracicAortaCappedAtTheDefaults*:*BypassOfCoronaryStenosis*Capped*"
   REAL_DATA "*Real*")
+vi_add_tests(Flow
+  SOURCES Flow/TestCenterlineHemodynamics.cxx)
 vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx
   SLOW "*QuarterMillion*:*Fine*")
