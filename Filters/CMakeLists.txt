@@ -33,8 +33,8 @@ set(Devices_classes vtkVirtualBifurcatedStentGraft vtkVirtualBypassGraft vtkVirt
 set(Devices_cores viBifurcatedStentGraft viBypassGraft viSideBranchStent viTubularStent)
 set(Devices_headers)
 
-set(Flow_classes vtkCenterlineHemodynamics)
-set(Flow_cores viCenterlineHemodynamics)
+set(Flow_classes vtkCenterlineHemodynamics vtkFlowDomain)
+set(Flow_cores viCenterlineHemodynamics viFlowDomain viTetGenMesh)
 set(Flow_headers)
 
 set(Sources_classes vtkVesselPhantomSource)

@@ -81,7 +81,8 @@ vi_add_tests(Devices
   SLOW "*StentOfPhantom*:*OpensTheCoarctation*:*StentPlacementSearch*:*BifurcatedStentGraftOfPhantom*Capped*:*SideBranchPhantom*Capped*:*SideBranchTreeAtTheDefaults*Capped*:*RealThoracicAortaCappedAtTheDefaults*:*BypassOfCoronaryStenosis*Capped*"
   REAL_DATA "*Real*")
 vi_add_tests(Flow
-  SOURCES Flow/TestCenterlineHemodynamics.cxx)
+  SOURCES Flow/TestCenterlineHemodynamics.cxx Flow/TestFlowDomain.cxx
+  SLOW "*TetGenVolumeMesh*")
 vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx
   SLOW "*QuarterMillion*:*Fine*")
