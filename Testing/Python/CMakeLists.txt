@@ -14,3 +14,12 @@ add_test(NAME Python.install
     -DPYTHON=${Python3_EXECUTABLE} -DPACKAGE_DIR=${vi_install_prefix}/${VI_PYTHON_DESTINATION}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/InstallAndImport.cmake")
 set_tests_properties(Python.install PROPERTIES TIMEOUT 300 LABELS fast)
+
+# simpleFoam on the Tube phantom (Testing/Python/test_flow.py), when
+# OpenFOAM is installed: a few minutes.
+add_test(NAME Python.openfoam
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_flow.py" -k simplefoam)
+set_tests_properties(Python.openfoam PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${vi_python_path};VI_SLOW_TESTS=1"
+  TIMEOUT 900 LABELS slow)

@@ -12,3 +12,9 @@ vtk_module_wrap_python(
 configure_file(__init__.py
   "${CMAKE_BINARY_DIR}/${VI_PYTHON_DESTINATION}/virtualintervention/__init__.py" COPYONLY)
 install(FILES __init__.py DESTINATION "${VI_PYTHON_DESTINATION}/virtualintervention")
+
+# Pure-Python helpers of the package, next to the wrapped module.
+foreach(helper IN ITEMS openfoam.py)
+  configure_file(${helper} "${CMAKE_BINARY_DIR}/${VI_PYTHON_DESTINATION}/virtualintervention/${helper}" COPYONLY)
+  install(FILES ${helper} DESTINATION "${VI_PYTHON_DESTINATION}/virtualintervention")
+endforeach()

@@ -1,0 +1,105 @@
+"""The flow classes from Python, and the real solver run that checks them:
+vtkCenterlineHemodynamics and vtkFlowDomain in a pipeline, the Gmsh file
+written for OpenFOAM, and (slow: VI_SLOW_TESTS=1, with OpenFOAM installed)
+simpleFoam on the Tube phantom against Poiseuille's drop."""
+import math
+import os
+import re
+
+import pytest
+import vtk
+
+import virtualintervention as vi
+from virtualintervention import openfoam
+
+VISCOSITY = 0.0035
+
+
+def tube(voxel_factor=1.0):
+    phantom = vi.vtkVesselPhantomSource()
+    phantom.SetModelToTube()
+    phantom.Update()
+    if voxel_factor != 1.0:
+        phantom.SetVoxelSize(voxel_factor * phantom.GetVoxelSizeUsed())
+        phantom.Update()
+    return phantom
+
+
+def poiseuille(phantom, inflow):
+    """8 mu L Q / (pi r^4) for the Tube phantom (r = 4 mm), in Pa."""
+    length = phantom.GetOutput(1).GetPointData().GetArray("Abscissa").GetRange()[1] * 1e-3
+    return 8.0 * VISCOSITY * length * inflow / (math.pi * 4e-3 ** 4)
+
+
+def one_d_drop(phantom, inflow):
+    model = vi.vtkCenterlineHemodynamics()
+    model.SetInputConnection(phantom.GetOutputPort(0))
+    model.SetCenterlineConnection(phantom.GetOutputPort(1))
+    model.SetInflowRate(inflow)
+    model.Update()
+    return model.GetMaximumPressureDrop()
+
+
+def volume_mesh(phantom, largest_volume=0.0):
+    domain = vi.vtkFlowDomain()
+    domain.SetInputConnection(phantom.GetOutputPort())
+    domain.GenerateVolumeMeshOn()
+    domain.SetMaximumTetrahedronVolume(largest_volume)
+    domain.Update()
+    return domain.GetVolumeMesh()
+
+
+def test_hemodynamics_in_a_pipeline():
+    phantom = tube()
+    drop = one_d_drop(phantom, 5e-6)
+    assert drop == pytest.approx(poiseuille(phantom, 5e-6), rel=0.02)
+
+
+def test_gmsh_file_has_every_labelled_face(tmp_path):
+    mesh = volume_mesh(tube(2.0))
+    path = str(tmp_path / "mesh.msh")
+    assert openfoam.write_gmsh(mesh, path) == ["wall", "inlet", "outlet3"]
+    text = open(path).read()
+    names = re.search(r"\$PhysicalNames\n(\d+)\n(.*?)\$EndPhysicalNames", text, re.S)
+    assert int(names.group(1)) == 4
+    elements = text[text.index("$Elements"):].split("\n")
+    kinds = {}
+    for line in elements[2:-2]:
+        fields = line.split()
+        kinds[(fields[1], fields[3])] = kinds.get((fields[1], fields[3]), 0) + 1
+    triangles = sum(1 for c in range(mesh.GetNumberOfCells()) if mesh.GetCellType(c) == vtk.VTK_TRIANGLE)
+    assert sum(n for (kind, _), n in kinds.items() if kind == "2") == triangles
+    assert {tag for kind, tag in kinds if kind == "2"} == {"1", "2", "3"}
+    assert sum(n for (kind, _), n in kinds.items() if kind == "4") == mesh.GetNumberOfCells() - triangles
+    # In metres: the tube is 4 mm in radius.
+    nodes = text[text.index("$Nodes"):text.index("$EndNodes")].split("\n")[2:-1]
+    largest = max(abs(float(v)) for line in nodes for v in line.split()[1:])
+    assert 0.05 < largest < 0.2
+
+
+@pytest.mark.skipif(not os.environ.get("VI_SLOW_TESTS") or openfoam.find_bashrc() is None,
+                    reason="slow: set VI_SLOW_TESTS=1, with OpenFOAM installed")
+def test_simplefoam_gives_poiseuilles_drop(tmp_path):
+    # A coarse surface (twice the default voxel) with tetrahedra bounded
+    # to about its edge length inside, turned into polyhedra: some 90
+    # thousand cells, 10 across the tube.
+    inflow = 1e-6  # Reynolds number 48: no entrance or Dean effect to speak of
+    phantom = tube(2.0)
+    mesh = volume_mesh(phantom, 0.05)
+    result = openfoam.simulate(mesh, str(tmp_path / "case"), inflow)
+    drop = result.pressure_drop["outlet3"]
+    expected = poiseuille(phantom, inflow)
+    one_d = one_d_drop(phantom, inflow)
+    print("simpleFoam %.4f Pa in %d iterations, Poiseuille %.4f Pa (%+.1f %%), 1D %.4f Pa (%+.1f %%)"
+          % (drop, result.iterations, expected, 100 * (drop / expected - 1), one_d, 100 * (drop / one_d - 1)))
+    assert drop == pytest.approx(expected, rel=0.05)
+    assert drop == pytest.approx(one_d, rel=0.05)
+    assert result.iterations < 400  # converged, not stopped
+    # The wall's pressure back in VTK, in the mesh's unit: from the drop
+    # at the inlet's end to 0 at the outlet's.
+    wall = result.wall
+    assert wall.GetNumberOfCells() > 1000
+    low, high = wall.GetCellData().GetArray("Pressure").GetRange()
+    assert low == pytest.approx(0.0, abs=0.05 * drop)
+    assert high == pytest.approx(drop, rel=0.05)
+    assert wall.GetBounds()[1] == pytest.approx(mesh.GetBounds()[1], rel=1e-6)
