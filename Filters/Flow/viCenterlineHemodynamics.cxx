@@ -42,8 +42,10 @@ constexpr double NarrowingAreaRatio = 0.75;
 // diameters of the path's typical (median) section.
 constexpr double ReferenceWindowDiameters = 3.0;
 // A lesion ends on each side where the area is back to this fraction of
-// that side's healthy area.
+// the healthy area, or where it stops growing, to within the noise of a
+// segmentation's sections.
 constexpr double ShoulderAreaRatio = 0.95;
+constexpr double GrowthTolerance = 0.005;
 
 // Whole-surface scans: a vessel has some 10^4..10^5 vertices and a path a
 // few hundred sections.
@@ -220,11 +222,17 @@ std::vector<Narrowing> FindNarrowings(const std::vector<double>& abscissa, const
       continue;
     }
     std::size_t a = i, b = i;
-    while (a > 0 && abscissa[a - 1] >= s - window && area[a] < ShoulderAreaRatio * proximal)
+    // Each shoulder where the area is back near the healthy one, or stops
+    // growing (a tapering vessel does not come back to the area it had
+    // before the lesion).
+    auto widens = [&](std::size_t from, std::size_t to) {
+      return area[from] < ShoulderAreaRatio * reference && area[to] > (1.0 - GrowthTolerance) * area[from];
+    };
+    while (a > 0 && abscissa[a - 1] >= s - window && widens(a, a - 1))
     {
       --a;
     }
-    while (b + 1 < n && abscissa[b + 1] <= s + window && area[b] < ShoulderAreaRatio * distal)
+    while (b + 1 < n && abscissa[b + 1] <= s + window && widens(b, b + 1))
     {
       ++b;
     }

@@ -5,5 +5,5 @@ paraview_add_plugin(VirtualIntervention
   VERSION            "${PROJECT_VERSION}"
   MODULES            VirtualIntervention::Filters
   MODULE_FILES       "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
-  SERVER_MANAGER_XML Sources.xml Core.xml Centerlines.xml Cutting.xml Devices.xml Booleans.xml
+  SERVER_MANAGER_XML Sources.xml Core.xml Centerlines.xml Cutting.xml Devices.xml Booleans.xml Flow.xml
   XML_DOCUMENTATION  OFF)
