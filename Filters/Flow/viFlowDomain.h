@@ -44,9 +44,10 @@ constexpr int InletFaceId = 2;
 
 struct FlowDomain
 {
-  // Closed and outward: the input's points and wall triangles first (in
-  // their order), then the extensions and the new caps (inserted points
-  // interpolate the rims they grew from).
+  // Closed and outward: the input's points, then its triangles in their
+  // order (but caps an extension moves to its far end), then the
+  // extensions and the new caps (inserted points interpolate the rims they
+  // grew from).
   TriangleSurface Surface;
   std::vector<int> FaceIds; // ModelFaceID of each triangle
   std::vector<FlowCap> Caps; // by label: Caps[k].FaceId == k + 2
