@@ -80,6 +80,9 @@ vi_add_tests(Devices
           Devices/TestVirtualSideBranchStent.cxx Devices/TestBypassGraft.cxx
   SLOW "*StentOfPhantom*:*OpensTheCoarctation*:*StentPlacementSearch*:*BifurcatedStentGraftOfPhantom*Capped*:*SideBranchPhantom*Capped*:*SideBranchTreeAtTheDefaults*Capped*:*RealThoracicAortaCappedAtTheDefaults*:*BypassOfCoronaryStenosis*Capped*:*BypassAtDefaults*Capped*"
   REAL_DATA "*Real*")
+vi_add_tests(Flow
+  SOURCES Flow/TestCenterlineHemodynamics.cxx Flow/TestFlowDomain.cxx
+  SLOW "*TetGenVolumeMesh*")
 vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx
   SLOW "*QuarterMillion*:*Fine*")

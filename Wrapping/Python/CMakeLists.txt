@@ -13,9 +13,9 @@ configure_file(__init__.py
   "${CMAKE_BINARY_DIR}/${VI_PYTHON_DESTINATION}/virtualintervention/__init__.py" COPYONLY)
 install(FILES __init__.py DESTINATION "${VI_PYTHON_DESTINATION}/virtualintervention")
 
-# Batch planning on Dask (pure Python, next to __init__.py).
-foreach(vi_plan_module plan.py plan_cases.py)
-  configure_file(${vi_plan_module}
-    "${CMAKE_BINARY_DIR}/${VI_PYTHON_DESTINATION}/virtualintervention/${vi_plan_module}" COPYONLY)
-  install(FILES ${vi_plan_module} DESTINATION "${VI_PYTHON_DESTINATION}/virtualintervention")
+# Pure-Python modules of the package, next to the wrapped module: the
+# batch planner on Dask and the OpenFOAM hand-off.
+foreach(helper IN ITEMS plan.py plan_cases.py openfoam.py)
+  configure_file(${helper} "${CMAKE_BINARY_DIR}/${VI_PYTHON_DESTINATION}/virtualintervention/${helper}" COPYONLY)
+  install(FILES ${helper} DESTINATION "${VI_PYTHON_DESTINATION}/virtualintervention")
 endforeach()
