@@ -15,6 +15,7 @@
 #include <vtkStrutPatternSource.h>
 #include <vtkVesselPhantomSource.h>
 #include <vtkVirtualBifurcatedStentGraft.h>
+#include <vtkVirtualSideBranchStent.h>
 #include <vtkVirtualStent.h>
 
 #include <vtkCellData.h>
@@ -530,4 +531,25 @@ TEST(StrutMap, AtThePapersScale)
   EXPECT_GT(after, 300000);
   EXPECT_LT(after, 420000);
   EXPECT_NEAR(share, PatternShare(source->GetOutput()), 0.05 * PatternShare(source->GetOutput()));
+}
+
+TEST(StrutMap, SideBranchStentIsMappedVesselByVessel)
+{
+  // A side branch at an arbitrary angle (section 9.4): the CoronaryStenosis
+  // phantom's side-branch stent at its defaults, the main stent along the
+  // main path and the side stent along the side branch's, the junction
+  // (region 4) left plain.
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::CORONARY_STENOSIS);
+  vtkNew<vtkVirtualSideBranchStent> stent;
+  stent->SetInputData(phantom.Surface);
+  stent->SetCenterlineData(phantom.Centerlines);
+  stent->Update();
+  vtkSmartPointer<vtkPolyData> stented = vitest::Copy(stent->GetOutput());
+  ASSERT_GT(stented->GetNumberOfCells(), 0);
+  vtkSmartPointer<vtkImageData> pattern = DiamondPattern();
+  const MapRun run = MapStruts(stented, phantom.Centerlines, pattern, 0.03, 1);
+  const double share = ExpectEveryPromiseKept(stented, run, 0.03);
+  std::cout << "side-branch stent: " << stented->GetNumberOfCells() << " -> " << run.Output->GetNumberOfCells()
+            << " triangles; strut share " << share << " (image " << PatternShare(pattern) << ")\n";
+  EXPECT_NEAR(share, PatternShare(pattern), 0.05 * PatternShare(pattern));
 }
