@@ -66,7 +66,9 @@ def main():
     write(phantom.GetOutput(0), os.path.join(inputs, "coarctation.vtp"))
     write(phantom.GetOutput(1), os.path.join(inputs, "coarctation_centerline.vtp"))
     plan = [{"name": "coarctation", "surface": "coarctation.vtp", "centerline": "coarctation_centerline.vtp",
-             "intervention": "stent", "flow": True, "sweep": {"StentRadius": RADII}}]
+             "intervention": "stent", "sweep": {"StentRadius": RADII},
+             # A resting cardiac output through the aorta, 5 l/min.
+             "flow": {"InflowRate": 5e-3 / 60.0}}]
     plan_path = os.path.join(inputs, "plan.json")
     with open(plan_path, "w") as stream:
         json.dump(plan, stream, indent=1)

@@ -203,6 +203,25 @@ def test_flow_gives_numbers_or_says_the_model_is_missing(phantom_dir, tmp_path):
         assert row["pressure_drop_before"] == "" and row["triangles"] > 0
 
 
+def test_flow_takes_the_model_s_parameters(phantom_dir, tmp_path):
+    if not hasattr(vi, plan_cases.FLOW_CLASS):
+        pytest.skip("no flow model in this build")
+    case = dict(name="Coarctation", surface="Coarctation.vtp", centerline="Coarctation_centerline.vtp",
+                intervention="stent", parameters={"StentRadius": 9.0}, picture=False)
+    with pytest.raises(plan_cases.PlanError) as error:
+        plan_cases.check_plan([dict(case, flow={"InflowRat": 1e-4})], str(phantom_dir))
+    assert "flow parameter InflowRat" in str(error.value)
+    rows = []
+    for inflow in (1e-5, 1e-4):
+        (variant,) = plan_cases.check_plan([dict(case, flow={"InflowRate": inflow})], str(phantom_dir))
+        rows.append(plan_cases.run_variant(variant.task, str(tmp_path / str(inflow))))
+    assert all(row["status"] == "ok" for row in rows), [row["error"] for row in rows]
+    # Ten times the flow: more than ten times the drop (Poiseuille's loss is
+    # linear in it, the stenosis's expansion loss quadratic).
+    assert rows[1]["pressure_drop_before"] > 10 * rows[0]["pressure_drop_before"]
+    assert rows[1]["pressure_drop_after"] > 10 * rows[0]["pressure_drop_after"] * 0.999
+
+
 # ---- slow: Dask ------------------------------------------------------------
 
 @pytest.mark.slow

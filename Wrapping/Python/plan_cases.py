@@ -177,9 +177,25 @@ def check_plan(cases, base_dir):
             sweep = {}
         if intervention == "none" and (parameters or sweep):
             problems.append("Case %s: the intervention none takes no parameters; remove them or name an intervention." % name)
-        for key in ("flow", "picture"):
-            if key in case and not isinstance(case[key], bool):
-                problems.append("Case %s: %s is %r; give true or false." % (name, key, case[key]))
+        if "picture" in case and not isinstance(case["picture"], bool):
+            problems.append("Case %s: picture is %r; give true or false." % (name, case["picture"]))
+        # flow: true, or the flow model's own parameters (InflowRate, ...).
+        flow = case.get("flow", False)
+        flow_parameters = flow if isinstance(flow, dict) else {}
+        if not isinstance(flow, (bool, dict)):
+            problems.append("Case %s: flow is %r; give true, false or {\"InflowRate\": value, ...}." % (name, flow))
+        elif flow_parameters:
+            flow_cls = getattr(vi, FLOW_CLASS, None)
+            if flow_cls is None:
+                problems.append("Case %s: flow has parameters but this build has no vi.%s; set flow to false "
+                                "or use a build that has it." % (name, FLOW_CLASS))
+            else:
+                flow_scratch = flow_cls()
+                for parameter, value in flow_parameters.items():
+                    why = _check_value(flow_cls, flow_scratch, parameter, value)
+                    if why:
+                        problems.append("Case %s: flow parameter %s is %s; correct it against %s's Set methods." % (
+                            name, parameter, why, FLOW_CLASS))
 
         if cls is not None:
             scratch = cls()
@@ -216,7 +232,8 @@ def check_plan(cases, base_dir):
                 "surface": paths.get("surface"),
                 "centerline": paths.get("centerline"),
                 "parameters": full,
-                "flow": bool(case.get("flow", False)),
+                "flow": flow is True or bool(flow_parameters),
+                "flow_parameters": dict(flow_parameters),
                 "picture": bool(case.get("picture", True)),
             }
             variants.append(Variant(name, variant, task))
@@ -297,6 +314,7 @@ _CACHE_CASES = 4
 def _case_inputs(task):
     files = [task["surface"], task["centerline"]]
     key = (task["case"], task["intervention"], tuple(sorted(task["parameters"])),
+           tuple(sorted(task.get("flow_parameters", {}).items())),
            tuple((f, os.stat(f).st_mtime_ns, os.stat(f).st_size) if f else None for f in files))
     entry = _CACHE.get(key)
     if entry is None:
@@ -345,15 +363,17 @@ def _integrity(surface, row):
         components=integrity.GetNumberOfConnectedComponents())
 
 
-def _flow(surface, centerline):
+def _flow(surface, centerline, parameters):
     """(largest pressure drop of any path in Pa, smallest FFR) by the
-    reduced-order model; raises VariantError with its sentence."""
+    reduced-order model with `parameters` (its Set names); raises
+    VariantError with its sentence."""
     cls = getattr(vi, FLOW_CLASS, None)
     if cls is None:
         raise VariantError("The flow model (vi.%s) is not available in this build; set flow to false "
                            "or use a build that has it." % FLOW_CLASS)
     errors = _Errors()
     model = errors.watch(cls())
+    apply_parameters(model, parameters)
     model.SetInputData(surface)
     if centerline is not None:
         model.SetCenterlineData(centerline)
@@ -498,12 +518,12 @@ def run_variant(task, out_dir):
                      "%s %s" % (task["case"], task["variant"]))
         if task["flow"]:
             if entry["flow_before"] is None:
-                entry["flow_before"] = _flow(surface, centerline)
+                entry["flow_before"] = _flow(surface, centerline, task["flow_parameters"])
             row["pressure_drop_before"], row["min_ffr_before"] = entry["flow_before"]
             # A device runs along the vessel's centerline, which stays in the
             # new lumen; a bypass adds a path, so its centerline is computed.
             after_line = None if task["intervention"] == "bypass" else centerline
-            row["pressure_drop_after"], row["min_ffr_after"] = _flow(result, after_line)
+            row["pressure_drop_after"], row["min_ffr_after"] = _flow(result, after_line, task["flow_parameters"])
         row["status"] = "ok"
     except VariantError as error:
         row["status"], row["error"] = "error", str(error)
