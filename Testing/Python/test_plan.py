@@ -186,6 +186,28 @@ def test_a_variant_run_in_process_is_the_filter_s_surface(phantom_dir, tmp_path)
     assert row["boundary_loops"] == 2 and row["self_intersections"] == 0
 
 
+def test_struts_on_a_stented_surface_are_the_filter_s_surface(phantom_dir, tmp_path):
+    if not hasattr(vi, "vtkStrutMap"):
+        pytest.skip("no vtkStrutMap in this build")
+    # A stented tube (the plan's stent variant, as a file), then its struts.
+    write(direct_stent(phantom_dir, "Tube", {"StentRadius": 4.2}), tmp_path / "stented.vtp")
+    case = dict(name="Struts", surface="stented.vtp", centerline=str(phantom_dir / "Tube_centerline.vtp"),
+                intervention="struts", parameters={"RefinementSteps": 2}, picture=False)
+    with pytest.raises(plan_cases.PlanError) as error:
+        plan_cases.check_plan([dict(case, pattern={"CellsAroundd": 6})], str(tmp_path))
+    assert "pattern parameter CellsAroundd" in str(error.value)
+    pattern = {"Pattern": "ZigzagRings", "CellsAround": 6}
+    (variant,) = plan_cases.check_plan([dict(case, pattern=pattern)], str(tmp_path))
+    row = plan_cases.run_variant(variant.task, str(tmp_path / "out"))
+    assert row["status"] == "ok", row["error"]
+    assert row["boundary_loops"] == 2 and row["self_intersections"] == 0
+    direct = plan_cases.run_intervention("struts", read(tmp_path / "stented.vtp"),
+                                         read(phantom_dir / "Tube_centerline.vtp"), {"RefinementSteps": 2},
+                                         pattern=pattern)
+    assert direct.GetNumberOfCells() > read(tmp_path / "stented.vtp").GetNumberOfCells()
+    assert_same_surface(read(tmp_path / "out" / "Struts" / "base.vtp"), direct)
+
+
 def test_flow_gives_numbers_or_says_the_model_is_missing(phantom_dir, tmp_path):
     (variant,) = plan_cases.check_plan([dict(name="Coarctation", surface="Coarctation.vtp",
                                              centerline="Coarctation_centerline.vtp", intervention="stent",

@@ -28,7 +28,10 @@ INTERVENTIONS = {
     "struts": "vtkStrutMap",
 }
 SURFACE_EXTENSIONS = (".vtp", ".stl", ".vtk")
-CASE_KEYS = {"name", "surface", "centerline", "intervention", "parameters", "sweep", "flow", "picture"}
+CASE_KEYS = {"name", "surface", "centerline", "intervention", "parameters", "sweep", "flow", "picture", "pattern"}
+# The struts intervention's pattern: vtkStrutPatternSource with the case's
+# "pattern" object (its own parameters, e.g. {"Pattern": "ZigzagRings"}).
+PATTERN_CLASS = "vtkStrutPatternSource"
 FLOW_CLASS = "vtkCenterlineHemodynamics"
 
 # results.csv: the columns before the variant's parameters and after them.
@@ -177,6 +180,20 @@ def check_plan(cases, base_dir):
             sweep = {}
         if intervention == "none" and (parameters or sweep):
             problems.append("Case %s: the intervention none takes no parameters; remove them or name an intervention." % name)
+        pattern = case.get("pattern", {})
+        if "pattern" in case and intervention != "struts":
+            problems.append("Case %s: pattern is for the struts intervention only; remove it." % name)
+        elif not isinstance(pattern, dict):
+            problems.append("Case %s: pattern is %r; give {\"CellsAround\": value, ...}." % (name, pattern))
+            pattern = {}
+        elif pattern and getattr(vi, PATTERN_CLASS, None) is not None:
+            pattern_cls = getattr(vi, PATTERN_CLASS)
+            pattern_scratch = pattern_cls()
+            for parameter, value in pattern.items():
+                why = _check_value(pattern_cls, pattern_scratch, parameter, value)
+                if why:
+                    problems.append("Case %s: pattern parameter %s is %s; correct it against %s's Set methods." % (
+                        name, parameter, why, PATTERN_CLASS))
         if "picture" in case and not isinstance(case["picture"], bool):
             problems.append("Case %s: picture is %r; give true or false." % (name, case["picture"]))
         # flow: true, or the flow model's own parameters (InflowRate, ...).
@@ -234,6 +251,7 @@ def check_plan(cases, base_dir):
                 "parameters": full,
                 "flow": flow is True or bool(flow_parameters),
                 "flow_parameters": dict(flow_parameters),
+                "pattern": dict(pattern) if intervention == "struts" else {},
                 "picture": bool(case.get("picture", True)),
             }
             variants.append(Variant(name, variant, task))
@@ -314,7 +332,7 @@ _CACHE_CASES = 4
 def _case_inputs(task):
     files = [task["surface"], task["centerline"]]
     key = (task["case"], task["intervention"], tuple(sorted(task["parameters"])),
-           tuple(sorted(task.get("flow_parameters", {}).items())),
+           tuple(sorted(task.get("flow_parameters", {}).items())), tuple(sorted(task.get("pattern", {}).items())),
            tuple((f, os.stat(f).st_mtime_ns, os.stat(f).st_size) if f else None for f in files))
     entry = _CACHE.get(key)
     if entry is None:
@@ -336,7 +354,18 @@ def apply_parameters(instance, parameters):
         _setter_of(type(instance), parameter, value)(instance)
 
 
-def run_intervention(intervention, surface, centerline, parameters, errors=None):
+def strut_pattern(parameters):
+    """The struts intervention's pattern image, made by vtkStrutPatternSource
+    with `parameters` (its Set names)."""
+    source = getattr(vi, PATTERN_CLASS)()
+    apply_parameters(source, parameters)
+    source.Update()
+    image = vtk.vtkImageData()
+    image.DeepCopy(source.GetOutput())
+    return image
+
+
+def run_intervention(intervention, surface, centerline, parameters, errors=None, pattern=None):
     """The edited surface (a new filter, as running it directly): the helper
     tests compare the runner against."""
     cls = filter_class(intervention)
@@ -346,6 +375,8 @@ def run_intervention(intervention, surface, centerline, parameters, errors=None)
     edit.SetInputData(surface)
     if centerline is not None:
         edit.SetCenterlineData(centerline)
+    if intervention == "struts":
+        edit.SetPatternData(strut_pattern(pattern or {}))
     apply_parameters(edit, parameters)
     edit.Update()
     return edit.GetOutput()
@@ -497,6 +528,8 @@ def run_variant(task, out_dir):
                 entry["filter"].SetInputData(surface)
                 if centerline is not None:
                     entry["filter"].SetCenterlineData(centerline)
+                if task["intervention"] == "struts":
+                    entry["filter"].SetPatternData(strut_pattern(task["pattern"]))
             edit = entry["filter"]
             edit.RemoveObservers("ErrorEvent")
             edit.RemoveObservers("WarningEvent")
