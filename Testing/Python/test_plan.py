@@ -247,6 +247,21 @@ def test_flow_takes_the_model_s_parameters(phantom_dir, tmp_path):
 # ---- slow: Dask ------------------------------------------------------------
 
 @pytest.mark.slow
+def test_pictures_without_a_display(phantom_dir, tmp_path, monkeypatch):
+    # The command's own LocalCluster starts an Xvfb for its workers when
+    # there is no X display, and stops it afterwards.
+    monkeypatch.delenv("DISPLAY", raising=False)
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps([dict(name="Tube", surface=str(phantom_dir / "Tube.vtp"),
+                                     centerline=str(phantom_dir / "Tube_centerline.vtp"), intervention="stent",
+                                     parameters={"StentRadius": 4.2})]))
+    summary = run_plan(str(plan), str(tmp_path / "out"), workers=1, progress=False)
+    assert summary["failed"] == 0
+    assert (tmp_path / "out" / "Tube" / "base.png").stat().st_size > 1000
+    assert "DISPLAY" not in os.environ
+
+
+@pytest.mark.slow
 def test_three_phantoms_times_four_stents_on_a_local_cluster_then_resume(phantom_dir, tmp_path):
     out_dir = tmp_path / "out"
     summary = run_plan(stent_plan(phantom_dir), out_dir, workers=2, progress=False)

@@ -23,6 +23,8 @@ import argparse
 import csv
 import logging
 import os
+import shutil
+import subprocess
 import sys
 import time
 import uuid
@@ -127,6 +129,32 @@ def start_client(workers=None, scheduler=None):
     return Client(cluster)
 
 
+def start_virtual_display():
+    """An Xvfb server for the pictures of a LocalCluster's workers when this
+    process has no X display (VTK's X window would abort them; they inherit
+    DISPLAY): the server, or None when there is a display or no Xvfb."""
+    if os.environ.get("DISPLAY") or not shutil.which("Xvfb"):
+        return None
+    read_end, write_end = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
+                              pass_fds=(write_end,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write_end)
+    with os.fdopen(read_end) as stream:
+        number = stream.readline().strip()  # Xvfb writes it once it listens
+    if not number:
+        server.kill()
+        return None
+    os.environ["DISPLAY"] = ":" + number
+    return server
+
+
+def stop_virtual_display(server):
+    if server is not None:
+        os.environ.pop("DISPLAY", None)
+        server.terminate()
+        server.wait(timeout=10)
+
+
 def stop_client(client):
     cluster = getattr(client, "cluster", None)
     client.close()
@@ -157,7 +185,10 @@ def run_plan(plan, out_dir, workers=None, scheduler=None, client=None, progress=
         _write_all(results_path, columns, done.values())
     bar = Progress(len(variants), len(variants) - len(todo), enabled=progress)
     own_client = client is None
+    display = None
     if own_client:
+        if not scheduler and any(v.task["picture"] for v in todo):
+            display = start_virtual_display()
         client = start_client(workers, scheduler)
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
@@ -195,6 +226,7 @@ def run_plan(plan, out_dir, workers=None, scheduler=None, client=None, progress=
         bar.close()
         if own_client:
             stop_client(client)
+        stop_virtual_display(display)
     order = {(v.case, v.variant): i for i, v in enumerate(variants)}
     rows = sorted(done.values(), key=lambda r: (order.get((r["case"], r["variant"]), len(order)), r["case"], r["variant"]))
     _write_all(results_path, columns, rows)
