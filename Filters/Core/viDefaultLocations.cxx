@@ -432,21 +432,29 @@ std::vector<std::array<Point3, 3>> DefaultSideBranchPlacements(
   });
   // Paths that share their trunk give the same placement once per pair;
   // each is tried once.
-  std::vector<std::array<Point3, 3>> placements;
-  std::vector<double> radii;
+  std::vector<const Candidate*> kept;
   for (const Candidate& candidate : candidates)
   {
-    const bool seen = std::any_of(placements.begin(), placements.end(), [&](const std::array<Point3, 3>& kept) {
-      const std::size_t k = static_cast<std::size_t>(&kept - placements.data());
-      const double near = 0.25 * std::min(radii[k], candidate.MainRadius);
-      return (kept[0] - candidate.Points[0]).norm() < near && (kept[1] - candidate.Points[1]).norm() < near &&
-        (kept[2] - candidate.Points[2]).norm() < near;
-    });
-    if (!seen)
+    auto same = [&](const Candidate* other) {
+      const double near = 0.25 * std::min(other->MainRadius, candidate.MainRadius);
+      for (int k = 0; k < 3; ++k)
+      {
+        if (!((other->Points[k] - candidate.Points[k]).norm() < near))
+        {
+          return false;
+        }
+      }
+      return true;
+    };
+    if (std::none_of(kept.begin(), kept.end(), same))
     {
-      placements.push_back(candidate.Points);
-      radii.push_back(candidate.MainRadius);
+      kept.push_back(&candidate);
     }
+  }
+  std::vector<std::array<Point3, 3>> placements;
+  for (const Candidate* candidate : kept)
+  {
+    placements.push_back(candidate->Points);
   }
   return placements;
 }
