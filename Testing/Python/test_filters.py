@@ -46,6 +46,18 @@ def test_import_names_every_public_class():
 ARRAYS = vi.vtkInterventionArrays
 
 
+def assert_one_clean_piece(surface, openings):
+    """One connected 2-manifold without self-intersections with `openings`
+    boundary loops."""
+    integrity = vi.vtkSurfaceIntegrity()
+    integrity.SetInputData(surface)
+    integrity.Update()
+    assert integrity.GetNumberOfBoundaryLoops() == openings
+    assert integrity.GetNumberOfNonManifoldEdges() == 0
+    assert integrity.GetNumberOfSelfIntersections() == 0
+    assert integrity.GetNumberOfConnectedComponents() == 1
+
+
 def test_the_shared_array_names_and_region_values_are_public():
     assert ARRAYS.CutContourArrayName() == "CutContour"
     assert ARRAYS.InterventionRegionArrayName() == "InterventionRegion"
@@ -265,13 +277,7 @@ def region_values(data):
 
 
 def check_watertight_stent(data, openings):
-    integrity = vi.vtkSurfaceIntegrity()
-    integrity.SetInputData(data)
-    integrity.Update()
-    assert integrity.GetNumberOfBoundaryLoops() == openings
-    assert integrity.GetNumberOfNonManifoldEdges() == 0
-    assert integrity.GetNumberOfSelfIntersections() == 0
-    assert integrity.GetNumberOfConnectedComponents() == 1
+    assert_one_clean_piece(data, openings)
     assert region_values(data) == {ARRAYS.UNTOUCHED, ARRAYS.TRANSITION, ARRAYS.DEVICE}
 
 
@@ -438,15 +444,9 @@ def test_side_branch_stent_at_the_phantoms_landmarks(messages, capped):
         assert getattr(stent, "GetDefault" + name)() == pytest.approx(landmark(surface, name)), name
     assert stent.GetBooleanMethodAsString() == "Corefinement"
     result = stent.GetOutput()
-    integrity = vi.vtkSurfaceIntegrity()
-    integrity.SetInputData(result)
-    integrity.Update()
     # Open, the main vessel's inlet and outlet and the side branch's outlet
     # stay; capped, the surface stays closed.
-    assert integrity.GetNumberOfBoundaryLoops() == (0 if capped else 3)
-    assert integrity.GetNumberOfNonManifoldEdges() == 0
-    assert integrity.GetNumberOfSelfIntersections() == 0
-    assert integrity.GetNumberOfConnectedComponents() == 1
+    assert_one_clean_piece(result, 0 if capped else 3)
     assert region_values(result) == {ARRAYS.UNTOUCHED, ARRAYS.TRANSITION, ARRAYS.DEVICE, ARRAYS.JUNCTION}
     regions = result.GetCellData().GetArray(ARRAYS.InterventionRegionArrayName())
     junction = sum(1 for i in range(regions.GetNumberOfTuples()) if regions.GetValue(i) == ARRAYS.JUNCTION)
@@ -486,15 +486,9 @@ def test_bypass_graft_at_its_defaults(messages, capped):
     assert graft.GetBooleanMethod() == vi.vtkVirtualBypassGraft.COREFINEMENT
     assert graft.GetAnastomosisAngle() == 45.0
     result = graft.GetOutput()
-    integrity = vi.vtkSurfaceIntegrity()
-    integrity.SetInputData(result)
-    integrity.Update()
     # Open, the main vessel's inlet and outlet and the side branch's outlet
     # stay; capped, the surface stays closed: the graft adds no opening.
-    assert integrity.GetNumberOfBoundaryLoops() == (0 if capped else 3)
-    assert integrity.GetNumberOfNonManifoldEdges() == 0
-    assert integrity.GetNumberOfSelfIntersections() == 0
-    assert integrity.GetNumberOfConnectedComponents() == 1
+    assert_one_clean_piece(result, 0 if capped else 3)
     assert region_values(result) == {ARRAYS.UNTOUCHED, ARRAYS.GRAFT, ARRAYS.JUNCTION}
     regions = result.GetCellData().GetArray(ARRAYS.InterventionRegionArrayName())
     junction = sum(1 for i in range(regions.GetNumberOfTuples()) if regions.GetValue(i) == ARRAYS.JUNCTION)
