@@ -18,20 +18,20 @@ namespace
 
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
-// Young & Tsai (J. Biomech. 1973), steady flow through a stenosis:
-//   dP = Kv mu U0 / D0 + Kt rho / 2 (A0 / As - 1)^2 U0 |U0|,
-// U0 and D0 the velocity and diameter of the unobstructed vessel (area
-// A0), As the throat's area, Kv = 32 (La / D0) (A0 / As)^2 with the
-// effective length La = 0.83 L + 1.64 Ds (L the lesion's length, Ds the
-// throat's diameter), and Kt = 1.52 from their model experiments. Their
-// model lesions were of one depth along their length; for a lesion that
-// narrows gradually L is taken as its length at half depth (where the
-// area is below halfway from the throat's to the healthy one's): over the
-// whole lesion the throat's area would count the viscous loss many times
-// over.
-constexpr double YoungTsaiTurbulence = 1.52;
-constexpr double YoungTsaiLengthFactor = 0.83;
-constexpr double YoungTsaiThroatFactor = 1.64;
+// The loss at a narrowing has two parts. The viscous one is Poiseuille's
+// along the measured profile, 8 pi mu Q / A^2 per unit length: Young and
+// Tsai's (J. Biomech. 1973) viscous term is the same loss for a throat of
+// one area over an effective length fitted to their model lesions, and on
+// a lesion that narrows gradually any one length counts the throat's
+// loss several times over (three times on the CoronaryStenosis phantom).
+// The other is the loss of the jet widening again past the throat,
+//   Kt rho / 2 (A0 / As - 1)^2 U0 |U0|
+// (A0 and U0 the healthy area and velocity, As the throat's area), with
+// Borda and Carnot's Kt = 1 of a sudden expansion rather than Young and
+// Tsai's 1.52, which made up for their viscous term's shortfall: against
+// simpleFoam on the CoronaryStenosis phantom (see README) Kt = 1 is
+// within a few percent from 0.25 to 1 ml/s, Kt = 1.52 some 30 % high.
+constexpr double ExpansionCoefficient = 1.0;
 
 // A narrowing is a local minimum of the area at most this fraction of the
 // healthy vessel's on both sides (a quarter less area, about 13 % less
@@ -237,11 +237,6 @@ std::vector<Narrowing> FindNarrowings(const std::vector<double>& abscissa, const
       ++b;
     }
     Narrowing narrowing;
-    const double halfDepth = 0.5 * (area[i] + reference);
-    for (std::size_t k = a; k < b; ++k)
-    {
-      narrowing.Length += 0.5 * (area[k] + area[k + 1]) < halfDepth ? abscissa[k + 1] - abscissa[k] : 0.0;
-    }
     narrowing.Start = abscissa[a];
     narrowing.Throat = s;
     narrowing.End = abscissa[b];
@@ -478,11 +473,9 @@ HemodynamicsResult ComputeCenterlineHemodynamics(const TriangleSurface& surface,
       const double q = 0.5 * (path.Flow[i] + path.Flow[i + 1]);
       loss[i] = 8.0 * Pi * mu * q * dL * 0.5 * (1.0 / (a0 * a0) + 1.0 / (a1 * a1));
     }
-    // At a narrowing, Young and Tsai's viscous term takes the place of
-    // Poiseuille's over the lesion (it is the Poiseuille loss of the throat
-    // over an effective length that adds the entrance and exit), shared
-    // out as Poiseuille's was; the expansion term is lost where the jet
-    // widens again, from the throat to the lesion's end.
+    // The expansion loss of each narrowing is taken where the jet widens
+    // again, from the throat to the lesion's end; its viscous loss is the
+    // Poiseuille loss already counted over the lesion.
     path.Narrowings = FindNarrowings(path.Abscissa, path.Area);
     for (Narrowing& narrowing : path.Narrowings)
     {
@@ -493,31 +486,21 @@ HemodynamicsResult ComputeCenterlineHemodynamics(const TriangleSurface& surface,
       }
       const double q = path.Flow[throat];
       const double a0 = narrowing.ReferenceArea * metre * metre, as = narrowing.ThroatArea * metre * metre;
-      const double d0 = 2.0 * std::sqrt(a0 / Pi), ds = 2.0 * std::sqrt(as / Pi);
       const double u0 = q / a0;
-      const double effectiveLength =
-        YoungTsaiLengthFactor * narrowing.Length * metre + YoungTsaiThroatFactor * ds;
-      const double kv = 32.0 * effectiveLength / d0 * (a0 / as) * (a0 / as);
-      narrowing.ViscousLoss = kv * mu * u0 / d0;
-      narrowing.ExpansionLoss = YoungTsaiTurbulence * 0.5 * rho * (a0 / as - 1.0) * (a0 / as - 1.0) * u0 * u0;
-      double poiseuille = 0.0, widening = 0.0;
+      narrowing.ExpansionLoss = ExpansionCoefficient * 0.5 * rho * (a0 / as - 1.0) * (a0 / as - 1.0) * u0 * u0;
+      double widening = 0.0;
       for (std::size_t i = 0; i + 1 < n; ++i)
       {
         const double mid = 0.5 * (path.Abscissa[i] + path.Abscissa[i + 1]);
-        poiseuille += mid >= narrowing.Start && mid <= narrowing.End ? loss[i] : 0.0;
+        narrowing.ViscousLoss += mid >= narrowing.Start && mid <= narrowing.End ? loss[i] : 0.0;
         widening += mid >= narrowing.Throat && mid <= narrowing.End ? path.Abscissa[i + 1] - path.Abscissa[i] : 0.0;
       }
       for (std::size_t i = 0; i + 1 < n; ++i)
       {
         const double mid = 0.5 * (path.Abscissa[i] + path.Abscissa[i + 1]);
-        const double dL = path.Abscissa[i + 1] - path.Abscissa[i];
-        if (mid >= narrowing.Start && mid <= narrowing.End && poiseuille > 0.0)
-        {
-          loss[i] *= narrowing.ViscousLoss / poiseuille;
-        }
         if (mid >= narrowing.Throat && mid <= narrowing.End && widening > 0.0)
         {
-          loss[i] += narrowing.ExpansionLoss * dL / widening;
+          loss[i] += narrowing.ExpansionLoss * (path.Abscissa[i + 1] - path.Abscissa[i]) / widening;
         }
       }
       if (!(widening > 0.0)) // a throat at the lesion's last point

@@ -32,12 +32,12 @@ struct HemodynamicsParameters
   std::vector<double> OutletFlowFractions;
 };
 
-// A narrowing the Young-Tsai loss was applied at, by abscissa along its
-// path (surface units).
+// A narrowing the expansion loss was applied at, by abscissa along its
+// path (surface units); its viscous loss is the Poiseuille loss over the
+// lesion.
 struct Narrowing
 {
   double Start = 0.0, Throat = 0.0, End = 0.0; // the lesion, shoulder to shoulder
-  double Length = 0.0; // where the area is below halfway from the throat's to the healthy one's
   double ThroatArea = 0.0, ReferenceArea = 0.0; // surface units squared
   double ViscousLoss = 0.0, ExpansionLoss = 0.0; // Pa
 };

@@ -239,16 +239,18 @@ TEST(CenterlineHemodynamics, NarrowingFoundAtTheLesion)
   const double lesionAbscissa = vi::ClosestPointOnPolyline(main.Path.Points, lesion).Abscissa;
   // 70 % of the diameter: 9 % of the area is left at the throat.
   std::cout << "throat at " << narrowing.Throat << " mm (lesion " << lesionAbscissa << "), area ratio "
-            << narrowing.ThroatArea / narrowing.ReferenceArea << ", length at half depth " << narrowing.Length
-            << " mm, viscous " << narrowing.ViscousLoss
+            << narrowing.ThroatArea / narrowing.ReferenceArea << ", viscous " << narrowing.ViscousLoss
             << " Pa, expansion " << narrowing.ExpansionLoss << " Pa\n";
   EXPECT_NEAR(narrowing.Throat, lesionAbscissa, 1.0);
   EXPECT_NEAR(narrowing.ThroatArea / narrowing.ReferenceArea, 0.09, 0.05);
   EXPECT_LT(narrowing.Start, lesionAbscissa - 1.0);
   EXPECT_GT(narrowing.End, lesionAbscissa + 1.0);
-  EXPECT_GT(narrowing.Length, 1.5);
-  EXPECT_LT(narrowing.Length, 6.0);
-  EXPECT_GT(narrowing.ExpansionLoss, 0.0);
+  // The lesion's two losses are most of the path's drop, the expansion
+  // the larger at this flow (a throat Reynolds number near 700).
+  EXPECT_GT(narrowing.ViscousLoss, 0.0);
+  EXPECT_GT(narrowing.ExpansionLoss, narrowing.ViscousLoss);
+  EXPECT_GT(narrowing.ViscousLoss + narrowing.ExpansionLoss, 0.8 * main.PressureDrop);
+  EXPECT_LT(narrowing.ViscousLoss + narrowing.ExpansionLoss, main.PressureDrop);
   // The side branch runs through the same lesion.
   ASSERT_EQ(result.Paths[1].Narrowings.size(), 1u);
   EXPECT_NEAR(result.Paths[1].Narrowings[0].Throat, lesionAbscissa, 1.0);
