@@ -34,7 +34,7 @@ set(Devices_cores viBifurcatedStentGraft viBypassGraft viSideBranchStent viTubul
 set(Devices_headers)
 
 set(Flow_classes vtkCenterlineHemodynamics vtkFlowDomain)
-set(Flow_cores viCenterlineHemodynamics viFlowDomain viTetGenMesh)
+set(Flow_cores viCenterlineHemodynamics viFlowDomain viGmshMesh viTetGenMesh viVolumeMesh)
 set(Flow_headers)
 
 set(Struts_classes vtkStrutMap vtkStrutPatternSource)

@@ -1,14 +1,9 @@
 #include "viTetGenMesh.h"
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <random>
 #include <sstream>
-
-#include <sys/wait.h> // WEXITSTATUS of std::system's status (POSIX)
 
 namespace vi
 {
@@ -16,22 +11,6 @@ namespace
 {
 
 namespace fs = std::filesystem;
-
-// A directory of our own under the system's temporary one.
-fs::path ScratchDirectory()
-{
-  std::random_device random;
-  for (int attempt = 0; attempt < 100; ++attempt)
-  {
-    const fs::path directory = fs::temp_directory_path() / ("vi_tetgen_" + std::to_string(random()));
-    std::error_code error;
-    if (fs::create_directory(directory, error))
-    {
-      return directory;
-    }
-  }
-  return {};
-}
 
 void WriteSmesh(const fs::path& file, const TriangleSurface& closed, const std::vector<int>& faceIds)
 {
@@ -125,50 +104,6 @@ bool ReadMesh(const fs::path& stem, TetrahedralMesh& mesh)
   return true;
 }
 
-// TetGen's face order is its own: each boundary face is turned to face
-// away from the one tetrahedron it bounds.
-void OrientOutward(TetrahedralMesh& mesh)
-{
-  std::vector<std::vector<std::size_t>> tetsOf(mesh.Points.size());
-  for (std::size_t t = 0; t < mesh.Tetrahedra.size(); ++t)
-  {
-    for (vtkIdType v : mesh.Tetrahedra[t])
-    {
-      tetsOf[v].push_back(t);
-    }
-  }
-  for (Triangle& face : mesh.BoundaryFaces)
-  {
-    for (std::size_t t : tetsOf[face[0]])
-    {
-      const std::array<vtkIdType, 4>& tet = mesh.Tetrahedra[t];
-      vtkIdType apex = -1;
-      int shared = 0;
-      for (vtkIdType v : tet)
-      {
-        if (v == face[0] || v == face[1] || v == face[2])
-        {
-          ++shared;
-        }
-        else
-        {
-          apex = v;
-        }
-      }
-      if (shared == 3)
-      {
-        const Point3& a = mesh.Points[face[0]];
-        const Point3 normal = TriangleNormal(a, mesh.Points[face[1]], mesh.Points[face[2]]);
-        if (normal.dot(mesh.Points[apex] - a) > 0.0)
-        {
-          std::swap(face[1], face[2]);
-        }
-        break;
-      }
-    }
-  }
-}
-
 } // namespace
 
 TetrahedralMesh RunTetGen(const TriangleSurface& closed, const std::vector<int>& faceIds, const TetGenOptions& options)
@@ -185,7 +120,7 @@ TetrahedralMesh RunTetGen(const TriangleSurface& closed, const std::vector<int>&
                  "is TetGen's usual bound).";
     return mesh;
   }
-  const fs::path directory = ScratchDirectory();
+  const fs::path directory = MakeScratchDirectory("vi_tetgen_");
   if (directory.empty())
   {
     mesh.Error = "No scratch directory could be made under " + fs::temp_directory_path().string() +
@@ -200,15 +135,13 @@ TetrahedralMesh RunTetGen(const TriangleSurface& closed, const std::vector<int>&
     switches << "a" << std::setprecision(9) << options.MaximumVolume;
   }
   switches << "zQ"; // zero-based numbering, as written; quiet
-  const std::string command = "timeout " + std::to_string(std::max(1, options.TimeLimit)) + " '" +
-    options.Executable + "' " + switches.str() + " '" + (directory / "domain.smesh").string() + "' > '" +
-    (directory / "log.txt").string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  const int code = status >= 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const int code = RunMesherProgram(options.Executable,
+    switches.str() + " '" + (directory / "domain.smesh").string() + "'", options.TimeLimit, directory / "log.txt");
   if (code == 127)
   {
     mesh.Error = "The TetGen program '" + options.Executable +
-      "' was not found; install it (Debian: tetgen) or set TetGenExecutable to its path.";
+      "' was not found; install it (Debian: tetgen), set TetGenExecutable to its path, or set VolumeMesher "
+      "to Gmsh.";
   }
   else if (code == 124)
   {
@@ -227,7 +160,7 @@ TetrahedralMesh RunTetGen(const TriangleSurface& closed, const std::vector<int>&
   }
   if (mesh.Error.empty())
   {
-    OrientOutward(mesh);
+    OrientTetrahedralMesh(mesh);
   }
   std::error_code ignored;
   fs::remove_all(directory, ignored);

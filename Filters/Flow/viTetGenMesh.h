@@ -8,10 +8,8 @@
 
 #include "VirtualInterventionFiltersModule.h"
 
-#include "viTriangleSurface.h"
-#include "viTypes.h"
+#include "viVolumeMesh.h"
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -24,15 +22,6 @@ struct TetGenOptions
   double RadiusEdgeRatio = 1.414;    // TetGen's -q bound on the tetrahedra's quality
   double MaximumVolume = 0.0;        // -a bound, surface units cubed; 0: none
   int TimeLimit = 300;               // seconds: TetGen's refinement may not end on a poor surface
-};
-
-struct TetrahedralMesh
-{
-  std::vector<Point3> Points;
-  std::vector<std::array<vtkIdType, 4>> Tetrahedra;
-  std::vector<Triangle> BoundaryFaces; // facing out of the domain
-  std::vector<int> BoundaryFaceIds;    // the surface label each lies on
-  std::string Error;
 };
 
 // `faceIds`: one label (above 0) per triangle of `closed`.

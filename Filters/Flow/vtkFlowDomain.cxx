@@ -3,6 +3,7 @@
 #include "viConventions.h"
 #include "viFilterInput.h"
 #include "viFlowDomain.h"
+#include "viGmshMesh.h"
 #include "viOpenings.h"
 #include "viTetGenMesh.h"
 
@@ -123,6 +124,12 @@ int vtkFlowDomain::RequestData(vtkInformation*, vtkInformationVector** inputVect
   {
     return 1;
   }
+  if (this->GenerateVolumeMesh && this->VolumeMesher != TETGEN && this->VolumeMesher != GMSH)
+  {
+    vtkErrorMacro(<< "VolumeMesher is " << this->VolumeMesher
+                  << ", which names no mesher; set it to 0 (TetGen) or 1 (Gmsh).");
+    return 1;
+  }
   const std::optional<std::vector<int>> faceIds = vi::ReadModelFaceIds(triangles);
   vi::FlowDomainParameters parameters;
   if (this->UseInletPoint)
@@ -140,14 +147,33 @@ int vtkFlowDomain::RequestData(vtkInformation*, vtkInformationVector** inputVect
   this->UpdateProgress(0.2);
 
   vi::TetrahedralMesh mesh;
-  if (this->GenerateVolumeMesh)
+  if (this->GenerateVolumeMesh && this->VolumeMesher == GMSH)
   {
+    vi::GmshOptions options;
+    options.Executable = this->GmshExecutable;
+    options.MaximumVolume = this->MaximumTetrahedronVolume;
+    options.WallRefinement = this->WallRefinement;
+    options.WallLayerThickness = this->WallRefinementThickness * domain.Caps.front().EquivalentRadius;
+    options.TimeLimit = this->GmshTimeLimit;
+    mesh = vi::RunGmsh(domain.Surface, domain.FaceIds, options);
+  }
+  else if (this->GenerateVolumeMesh)
+  {
+    if (this->WallRefinement != 0.0)
+    {
+      vtkWarningMacro(<< "WallRefinement is " << this->WallRefinement
+                      << " but only Gmsh refines at the wall; set VolumeMesher to Gmsh for it.");
+    }
     vi::TetGenOptions options;
     options.Executable = this->TetGenExecutable;
     options.RadiusEdgeRatio = this->RadiusEdgeRatio;
     options.MaximumVolume = this->MaximumTetrahedronVolume;
     options.TimeLimit = this->TetGenTimeLimit;
     mesh = vi::RunTetGen(domain.Surface, domain.FaceIds, options);
+  }
+  if (this->GenerateVolumeMesh)
+  {
+    this->UpdateProgress(0.9);
     if (!mesh.Error.empty())
     {
       vtkErrorMacro(<< mesh.Error);
@@ -190,4 +216,9 @@ void vtkFlowDomain::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
   os << indent << "MaximumTetrahedronVolume: " << this->MaximumTetrahedronVolume << "\n";
   os << indent << "TetGenTimeLimit: " << this->TetGenTimeLimit << "\n";
+  os << indent << "VolumeMesher: " << (this->VolumeMesher == GMSH ? "Gmsh" : "TetGen") << "\n";
+  os << indent << "GmshExecutable: " << this->GmshExecutable << "\n";
+  os << indent << "GmshTimeLimit: " << this->GmshTimeLimit << "\n";
+  os << indent << "WallRefinement: " << this->WallRefinement << "\n";
+  os << indent << "WallRefinementThickness: " << this->WallRefinementThickness << "\n";
 }

@@ -22,16 +22,24 @@
  * (sqrt(area / pi)).
  *
  * Output 1, with GenerateVolumeMesh on, is a tetrahedral mesh of the
- * domain by the TetGen program (TetGenExecutable, run as a separate
- * process with -pq<RadiusEdgeRatio>[a<MaximumTetrahedronVolume>]: TetGen
- * is AGPL and is never linked), as VMTK writes meshes: the tetrahedra
- * (CellEntityIds 0), then the boundary triangles facing outward with the
- * label of the face they lie on, in CellEntityIds and ModelFaceID.
+ * domain by the mesher VolumeMesher names, run as a separate program and
+ * never linked (TetGen is AGPL, Gmsh GPL): TetGen (the default;
+ * TetGenExecutable, -pq<RadiusEdgeRatio>[a<MaximumTetrahedronVolume>]) or
+ * Gmsh (GmshExecutable, -3 on the surface's triangles as they are, its
+ * largest size the edge of the regular tetrahedron of
+ * MaximumTetrahedronVolume). With Gmsh, WallRefinement > 1 makes the
+ * tetrahedra's edges that many times shorter at the wall, growing back to
+ * the core's size over WallRefinementThickness inlet radii. Either way the
+ * mesh is laid out as VMTK writes meshes: the tetrahedra (CellEntityIds
+ * 0, positive volume), then the boundary triangles facing outward with
+ * the label of the face they lie on, in CellEntityIds and ModelFaceID,
+ * and the caps' field data.
  *
  * The output keeps the input's point and cell data (interpolated on new
  * points), with vtkOriginalPointIds and vtkOriginalCellIds (-1 on new
  * elements). Bad input gets one error and empty outputs: fewer than two
- * openings, a negative FlowExtensionLength, TetGen missing or failing.
+ * openings, a negative FlowExtensionLength, an unknown VolumeMesher, a
+ * WallRefinement between 0 and 1, the mesher missing or failing.
  */
 #ifndef vtkFlowDomain_h
 #define vtkFlowDomain_h
@@ -72,7 +80,7 @@ public:
 
   ///@{
   /**
-   * Whether output 1 gets a TetGen volume mesh (default off).
+   * Whether output 1 gets a volume mesh (default off).
    */
   vtkSetMacro(GenerateVolumeMesh, bool);
   vtkGetMacro(GenerateVolumeMesh, bool);
@@ -96,6 +104,48 @@ public:
   vtkGetMacro(TetGenTimeLimit, int);
   ///@}
 
+  enum VolumeMesherType
+  {
+    TETGEN = 0,
+    GMSH = 1
+  };
+
+  ///@{
+  /**
+   * The program that makes the volume mesh: TETGEN (default) or GMSH.
+   */
+  vtkSetMacro(VolumeMesher, int);
+  vtkGetMacro(VolumeMesher, int);
+  void SetVolumeMesherToTetGen() { this->SetVolumeMesher(TETGEN); }
+  void SetVolumeMesherToGmsh() { this->SetVolumeMesher(GMSH); }
+  ///@}
+
+  ///@{
+  /**
+   * The Gmsh program (default "gmsh", found on PATH) and the seconds it
+   * may run (default 300).
+   */
+  vtkSetStdStringFromCharMacro(GmshExecutable);
+  vtkGetCharFromStdStringMacro(GmshExecutable);
+  vtkSetMacro(GmshTimeLimit, int);
+  vtkGetMacro(GmshTimeLimit, int);
+  ///@}
+
+  ///@{
+  /**
+   * Gmsh only: how many times shorter the tetrahedra's edges are at the
+   * wall than in the core (default 0: no refinement; else at least 1),
+   * and the distance from the wall, in the inlet's equivalent radii, over
+   * which they grow back to the core's size (default 0.3). The core's size
+   * is the edge of the regular tetrahedron of MaximumTetrahedronVolume, or
+   * without that bound the wall triangles' mean edge.
+   */
+  vtkSetMacro(WallRefinement, double);
+  vtkGetMacro(WallRefinement, double);
+  vtkSetMacro(WallRefinementThickness, double);
+  vtkGetMacro(WallRefinementThickness, double);
+  ///@}
+
   /**
    * The volume mesh (output 1).
    */
@@ -116,6 +166,11 @@ protected:
   double RadiusEdgeRatio = 1.414;
   double MaximumTetrahedronVolume = 0.0;
   int TetGenTimeLimit = 300;
+  int VolumeMesher = TETGEN;
+  std::string GmshExecutable = "gmsh";
+  int GmshTimeLimit = 300;
+  double WallRefinement = 0.0;
+  double WallRefinementThickness = 0.3;
 
 private:
   vtkFlowDomain(const vtkFlowDomain&) = delete;

@@ -82,7 +82,7 @@ vi_add_tests(Devices
   REAL_DATA "*Real*")
 vi_add_tests(Flow
   SOURCES Flow/TestCenterlineHemodynamics.cxx Flow/TestFlowDomain.cxx
-  SLOW "*TetGenVolumeMesh*")
+  SLOW "*TetGenVolumeMesh*:*Gmsh*")
 vi_add_tests(Sources
   SOURCES Sources/TestVesselPhantomSource.cxx
   SLOW "*QuarterMillion*:*Fine*")

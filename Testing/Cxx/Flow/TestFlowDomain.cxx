@@ -1,8 +1,9 @@
 // vtkFlowDomain and its cores: every opening of the phantoms capped flat
 // and labelled (the inlet first, one label per outlet), watertight, caps
 // of the openings' areas; caps the input has kept; flow extensions where
-// they should be; TetGen's volume mesh with every boundary face labelled
-// and the labelled areas of the surface; bad input.
+// they should be; TetGen's and Gmsh's volume meshes with every boundary
+// face labelled, the labelled areas and the volume of the surface, the
+// same between the two; Gmsh's refinement at the wall; bad input.
 #include "viBoundaryLoops.h"
 #include "viFlowDomain.h"
 #include "viTestUtilities.h"
@@ -20,11 +21,15 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSphereSource.h>
+#include <vtkStaticPointLocator.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -38,30 +43,57 @@ struct DomainRun
   vtkSmartPointer<vtkPolyData> Surface;
   vtkSmartPointer<vtkUnstructuredGrid> Volume;
   std::vector<std::string> Errors;
+  double Seconds = 0.0;
 };
 
-DomainRun RunFlowDomain(vtkPolyData* input, double extension = 0.0, bool volume = false,
-  const vi::Point3* inlet = nullptr, const char* tetgen = "tetgen")
+// `configure` sets what the test is about on a filter at its defaults.
+DomainRun RunFlowDomain(vtkPolyData* input, const std::function<void(vtkFlowDomain*)>& configure)
 {
   vtkNew<vtkFlowDomain> filter;
   vtkNew<vitest::MessageCapture> messages;
   messages->Watch(filter);
   filter->SetInputData(input);
-  filter->SetFlowExtensionLength(extension);
-  filter->SetGenerateVolumeMesh(volume);
-  filter->SetTetGenExecutable(tetgen);
-  if (inlet)
-  {
-    filter->SetInletPoint(inlet->x(), inlet->y(), inlet->z());
-    filter->UseInletPointOn();
-  }
+  configure(filter);
+  const auto start = std::chrono::steady_clock::now();
   filter->Update();
   DomainRun run;
+  run.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.Surface = vitest::Copy(filter->GetOutput());
   run.Volume = vtkSmartPointer<vtkUnstructuredGrid>::New();
   run.Volume->DeepCopy(filter->GetVolumeMesh());
   run.Errors = messages->Errors;
   return run;
+}
+
+DomainRun RunFlowDomain(vtkPolyData* input, double extension = 0.0, bool volume = false,
+  const vi::Point3* inlet = nullptr, const char* tetgen = "tetgen")
+{
+  return RunFlowDomain(input, [&](vtkFlowDomain* filter) {
+    filter->SetFlowExtensionLength(extension);
+    filter->SetGenerateVolumeMesh(volume);
+    filter->SetTetGenExecutable(tetgen);
+    if (inlet)
+    {
+      filter->SetInletPoint(inlet->x(), inlet->y(), inlet->z());
+      filter->UseInletPointOn();
+    }
+  });
+}
+
+DomainRun RunGmsh(vtkPolyData* input, double extension, double wallRefinement = 0.0, const char* gmsh = "gmsh")
+{
+  return RunFlowDomain(input, [&](vtkFlowDomain* filter) {
+    filter->SetFlowExtensionLength(extension);
+    filter->GenerateVolumeMeshOn();
+    filter->SetVolumeMesherToGmsh();
+    filter->SetGmshExecutable(gmsh);
+    filter->SetWallRefinement(wallRefinement);
+  });
+}
+
+bool GmshIsInstalled()
+{
+  return std::system("command -v gmsh > /dev/null 2>&1") == 0;
 }
 
 std::vector<int> CellLabels(vtkDataSet* data, const char* name)
@@ -339,7 +371,9 @@ void ExpectLabelledVolumeMesh(const DomainRun& run)
         volume->GetPoint(ids[k], p[k]);
       }
       const vi::Point3 a(p[0]), b(p[1]), cc(p[2]), d(p[3]);
-      tetVolume += std::abs((b - a).dot((cc - a).cross(d - a))) / 6.0;
+      const double signedVolume = (b - a).cross(cc - a).dot(d - a) / 6.0; // VTK's order: positive
+      ASSERT_GT(signedVolume, 0.0) << "tetrahedron " << c;
+      tetVolume += signedVolume;
     }
     else
     {
@@ -393,6 +427,150 @@ TEST(FlowDomain, TetGenVolumeMeshOfTheExtendedCoronaryStenosis)
   EXPECT_EQ(std::set<int>(labels.begin(), labels.end()), (std::set<int>{ 0, 1, 2, 3, 4, 5, 6, 7 }));
 }
 
+namespace
+{
+struct TetrahedronSizes
+{
+  std::size_t Count = 0;
+  double Volume = 0.0;
+  // Mean volume of the tetrahedra whose centroid lies nearer the wall
+  // than `layer`, and of the others.
+  double MeanNearWall = 0.0, MeanInCore = 0.0;
+};
+
+TetrahedronSizes MeasureTetrahedra(vtkUnstructuredGrid* volume, double layer)
+{
+  // The wall's vertices, dense enough on the phantoms (edges well under
+  // `layer`) to stand for the wall.
+  const std::vector<int> labels = CellLabels(volume, "ModelFaceID");
+  vtkNew<vtkPoints> wall;
+  for (vtkIdType c = 0; c < volume->GetNumberOfCells(); ++c)
+  {
+    if (volume->GetCellType(c) == VTK_TRIANGLE && labels[c] == 1)
+    {
+      vtkIdType count = 0;
+      const vtkIdType* ids = nullptr;
+      volume->GetCellPoints(c, count, ids);
+      for (vtkIdType k = 0; k < count; ++k)
+      {
+        wall->InsertNextPoint(volume->GetPoint(ids[k]));
+      }
+    }
+  }
+  vtkNew<vtkPolyData> wallPoints;
+  wallPoints->SetPoints(wall);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(wallPoints);
+  locator->BuildLocator();
+  TetrahedronSizes sizes;
+  double nearSum = 0.0, coreSum = 0.0;
+  std::size_t nearCount = 0, coreCount = 0;
+  for (vtkIdType c = 0; c < volume->GetNumberOfCells(); ++c)
+  {
+    if (volume->GetCellType(c) != VTK_TETRA)
+    {
+      continue;
+    }
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    volume->GetCellPoints(c, count, ids);
+    const vi::Point3 a(volume->GetPoint(ids[0])), b(volume->GetPoint(ids[1])), cc(volume->GetPoint(ids[2])),
+      d(volume->GetPoint(ids[3]));
+    const double tetVolume = std::abs((b - a).cross(cc - a).dot(d - a)) / 6.0;
+    const vi::Point3 centroid = 0.25 * (a + b + cc + d);
+    const vtkIdType nearest = locator->FindClosestPoint(centroid.data());
+    const bool nearWall = (vi::Point3(wall->GetPoint(nearest)) - centroid).norm() < layer;
+    (nearWall ? nearSum : coreSum) += tetVolume;
+    ++(nearWall ? nearCount : coreCount);
+    sizes.Volume += tetVolume;
+    ++sizes.Count;
+  }
+  sizes.MeanNearWall = nearCount ? nearSum / static_cast<double>(nearCount) : 0.0;
+  sizes.MeanInCore = coreCount ? coreSum / static_cast<double>(coreCount) : 0.0;
+  return sizes;
+}
+} // namespace
+
+TEST(FlowDomain, GmshVolumeMeshOfTheTube)
+{
+  if (!GmshIsInstalled())
+  {
+    GTEST_SKIP() << "the gmsh program is not installed (Debian: gmsh)";
+  }
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::TUBE, 2.0);
+  const DomainRun run = RunGmsh(phantom.Surface, 0.0);
+  ASSERT_TRUE(run.Errors.empty()) << run.Errors.front();
+  ExpectLabelledVolumeMesh(run);
+  // The surface's own triangles, not a remeshed boundary.
+  EXPECT_EQ(LabelledAreas(run.Volume).size(), 3u);
+  std::size_t triangles = 0;
+  for (vtkIdType c = 0; c < run.Volume->GetNumberOfCells(); ++c)
+  {
+    triangles += run.Volume->GetCellType(c) == VTK_TRIANGLE ? 1 : 0;
+  }
+  EXPECT_EQ(triangles, static_cast<std::size_t>(run.Surface->GetNumberOfCells()));
+  EXPECT_EQ(run.Volume->GetFieldData()->GetArray("CapArea")->GetNumberOfTuples(), 2);
+}
+
+// The same extended CoronaryStenosis domain by both meshers: each label's
+// area and the whole volume within 1 % of each other, one outlet label
+// per opening but the inlet.
+TEST(FlowDomain, TetGenAndGmshMeshTheSameDomain)
+{
+  if (!GmshIsInstalled())
+  {
+    GTEST_SKIP() << "the gmsh program is not installed (Debian: gmsh)";
+  }
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::CORONARY_STENOSIS, 1.5);
+  const std::size_t openings = vi::DescribePhantom(vi::PhantomModel::CoronaryStenosis).Openings.size();
+  const DomainRun tetgen = RunFlowDomain(phantom.Surface, 3.0, true);
+  const DomainRun gmsh = RunGmsh(phantom.Surface, 3.0);
+  ASSERT_TRUE(tetgen.Errors.empty()) << tetgen.Errors.front();
+  ASSERT_TRUE(gmsh.Errors.empty()) << gmsh.Errors.front();
+  ExpectLabelledVolumeMesh(gmsh);
+  const std::map<int, double> tetgenAreas = LabelledAreas(tetgen.Volume), gmshAreas = LabelledAreas(gmsh.Volume);
+  ASSERT_EQ(tetgenAreas.size(), gmshAreas.size());
+  std::size_t outlets = 0;
+  for (const auto& [label, area] : tetgenAreas)
+  {
+    std::cout << "label " << label << ": TetGen " << area << ", Gmsh " << gmshAreas.at(label) << " ("
+              << 100.0 * (gmshAreas.at(label) / area - 1.0) << " %)\n";
+    EXPECT_NEAR(gmshAreas.at(label), area, 0.01 * area);
+    outlets += label > vi::InletFaceId && label <= static_cast<int>(openings) + 1 ? 1 : 0;
+  }
+  EXPECT_EQ(outlets, openings - 1);
+  const TetrahedronSizes a = MeasureTetrahedra(tetgen.Volume, 0.0), b = MeasureTetrahedra(gmsh.Volume, 0.0);
+  std::cout << "TetGen: " << a.Count << " tetrahedra, volume " << a.Volume << ", " << tetgen.Seconds
+            << " s; Gmsh: " << b.Count << " tetrahedra, volume " << b.Volume << ", " << gmsh.Seconds << " s\n";
+  EXPECT_NEAR(b.Volume, a.Volume, 0.01 * a.Volume);
+}
+
+// Near the wall (within a fifth of the tube's 4 mm radius) the tetrahedra
+// are less than half the core's with WallRefinement 3 over the default
+// 0.3 radii, and without it their share of the core's is more than twice
+// that. The default voxel: Gmsh 4.8 refines a layer only some two surface
+// edges thick or more, and at twice the voxel it is about one.
+TEST(FlowDomain, GmshRefinesAtTheWall)
+{
+  if (!GmshIsInstalled())
+  {
+    GTEST_SKIP() << "the gmsh program is not installed (Debian: gmsh)";
+  }
+  const vitest::Phantom phantom = vitest::MakePhantom(vtkVesselPhantomSource::TUBE);
+  const double layer = 0.2 * 4.0;
+  const DomainRun plain = RunGmsh(phantom.Surface, 0.0);
+  const DomainRun refined = RunGmsh(phantom.Surface, 0.0, 3.0);
+  ASSERT_TRUE(plain.Errors.empty()) << plain.Errors.front();
+  ASSERT_TRUE(refined.Errors.empty()) << refined.Errors.front();
+  ExpectLabelledVolumeMesh(refined);
+  const TetrahedronSizes off = MeasureTetrahedra(plain.Volume, layer), on = MeasureTetrahedra(refined.Volume, layer);
+  std::cout << "off: " << off.Count << " tetrahedra, mean volume " << off.MeanNearWall << " near the wall, "
+            << off.MeanInCore << " in the core; on: " << on.Count << ", " << on.MeanNearWall << ", " << on.MeanInCore
+            << "\n";
+  EXPECT_LT(on.MeanNearWall, 0.5 * on.MeanInCore);
+  EXPECT_GT(off.MeanNearWall / off.MeanInCore, 2.0 * on.MeanNearWall / on.MeanInCore);
+}
+
 TEST(FlowDomain, BadInputGetsOneErrorAndEmptyOutputs)
 {
   const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE, 2.0);
@@ -410,12 +588,37 @@ TEST(FlowDomain, BadInputGetsOneErrorAndEmptyOutputs)
   const Case cases[] = { { tube.Surface, -1.0, false, "tetgen", "FlowExtensionLength" },
     { tube.Surface, 0.0, true, "/nonexistent/tetgen", "TetGenExecutable" },
     { sphere->GetOutput(), 0.0, false, "tetgen", "open it" }, { empty, 0.0, false, "tetgen", "" } };
-  for (const Case& c : cases)
-  {
-    const DomainRun run = RunFlowDomain(c.Input, c.Extension, c.Volume, nullptr, c.TetGen);
-    ASSERT_EQ(run.Errors.size(), 1u) << c.Mentions;
-    EXPECT_NE(run.Errors[0].find(c.Mentions), std::string::npos) << run.Errors[0];
+  const auto expectOneError = [](const DomainRun& run, const std::vector<std::string>& mentions) {
+    ASSERT_EQ(run.Errors.size(), 1u) << mentions.front();
+    for (const std::string& mention : mentions)
+    {
+      EXPECT_NE(run.Errors[0].find(mention), std::string::npos) << run.Errors[0];
+    }
     EXPECT_EQ(run.Surface->GetNumberOfPoints(), 0);
     EXPECT_EQ(run.Volume->GetNumberOfPoints(), 0);
+  };
+  for (const Case& c : cases)
+  {
+    expectOneError(RunFlowDomain(c.Input, c.Extension, c.Volume, nullptr, c.TetGen), { c.Mentions });
   }
+  // A missing program names itself, its Debian package and the other
+  // mesher.
+  expectOneError(RunFlowDomain(tube.Surface, 0.0, true, nullptr, "/nonexistent/tetgen"), { "Debian: tetgen", "Gmsh" });
+  expectOneError(RunGmsh(tube.Surface, 0.0, 0.0, "/nonexistent/gmsh"), { "GmshExecutable", "Debian: gmsh", "TetGen" });
+  expectOneError(RunFlowDomain(tube.Surface,
+                   [](vtkFlowDomain* filter) {
+                     filter->GenerateVolumeMeshOn();
+                     filter->SetVolumeMesher(7);
+                   }),
+    { "VolumeMesher" });
+  expectOneError(RunGmsh(tube.Surface, 0.0, 0.5), { "WallRefinement" });
+  expectOneError(RunGmsh(tube.Surface, 0.0, -1.0), { "WallRefinement" });
+  expectOneError(RunFlowDomain(tube.Surface,
+                   [](vtkFlowDomain* filter) {
+                     filter->GenerateVolumeMeshOn();
+                     filter->SetVolumeMesherToGmsh();
+                     filter->SetWallRefinement(2.0);
+                     filter->SetWallRefinementThickness(0.0);
+                   }),
+    { "WallRefinementThickness" });
 }
