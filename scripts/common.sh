@@ -9,7 +9,7 @@ VI_JOBS="${VI_JOBS:-$(nproc)}"
 VI_COMMON_PACKAGES="cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev xvfb xauth"
 # python3-vtk9 and python3-paraview both install `vtkmodules` and conflict:
 # each build installs its own, and apt swaps them.
-VI_VTK_PACKAGES="$VI_COMMON_PACKAGES libvtk9-dev python3-vtk9 vtk9 libgtest-dev libgmock-dev libbenchmark-dev python3-pytest tetgen python3-distributed python3-matplotlib openfoam"
+VI_VTK_PACKAGES="$VI_COMMON_PACKAGES libvtk9-dev python3-vtk9 vtk9 libgtest-dev libgmock-dev libbenchmark-dev python3-pytest tetgen python3-distributed python3-matplotlib openfoam gmsh"
 VI_PARAVIEW_PACKAGES="$VI_COMMON_PACKAGES paraview paraview-dev python3-paraview"
 
 vi_sudo() {

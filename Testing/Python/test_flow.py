@@ -1,10 +1,12 @@
 """The flow classes from Python, and the real solver run that checks them:
 vtkCenterlineHemodynamics and vtkFlowDomain in a pipeline, the Gmsh file
 written for OpenFOAM, and (slow: VI_SLOW_TESTS=1, with OpenFOAM installed)
-simpleFoam on the Tube phantom against Poiseuille's drop."""
+simpleFoam on the Tube phantom, meshed by TetGen and by Gmsh, against
+Poiseuille's drop."""
 import math
 import os
 import re
+import shutil
 
 import pytest
 import vtk
@@ -40,10 +42,12 @@ def one_d_drop(phantom, inflow):
     return model.GetMaximumPressureDrop()
 
 
-def volume_mesh(phantom, largest_volume=0.0):
+def volume_mesh(phantom, largest_volume=0.0, gmsh=False):
     domain = vi.vtkFlowDomain()
     domain.SetInputConnection(phantom.GetOutputPort())
     domain.GenerateVolumeMeshOn()
+    if gmsh:
+        domain.SetVolumeMesherToGmsh()
     domain.SetMaximumTetrahedronVolume(largest_volume)
     domain.Update()
     return domain.GetVolumeMesh()
@@ -103,3 +107,22 @@ def test_simplefoam_gives_poiseuilles_drop(tmp_path):
     assert low == pytest.approx(0.0, abs=0.05 * drop)
     assert high == pytest.approx(drop, rel=0.05)
     assert wall.GetBounds()[1] == pytest.approx(mesh.GetBounds()[1], rel=1e-6)
+
+
+@pytest.mark.skipif(not os.environ.get("VI_SLOW_TESTS") or openfoam.find_bashrc() is None
+                    or shutil.which("gmsh") is None,
+                    reason="slow: set VI_SLOW_TESTS=1, with OpenFOAM and Gmsh installed")
+def test_simplefoam_on_gmshs_mesh_gives_poiseuilles_drop(tmp_path):
+    # The same surface and volume bound as TetGen's run above; Gmsh keeps
+    # the surface's triangles, so the wall is coarser than TetGen's.
+    inflow = 1e-6
+    phantom = tube(2.0)
+    mesh = volume_mesh(phantom, 0.05, gmsh=True)
+    result = openfoam.simulate(mesh, str(tmp_path / "case"), inflow)
+    drop = result.pressure_drop["outlet3"]
+    expected = poiseuille(phantom, inflow)
+    tetrahedra = sum(1 for c in range(mesh.GetNumberOfCells()) if mesh.GetCellType(c) == vtk.VTK_TETRA)
+    print("Gmsh: %d tetrahedra; simpleFoam %.4f Pa in %d iterations, Poiseuille %.4f Pa (%+.1f %%)"
+          % (tetrahedra, drop, result.iterations, expected, 100 * (drop / expected - 1)))
+    assert drop == pytest.approx(expected, rel=0.05)
+    assert result.iterations < 400

@@ -61,10 +61,11 @@
       </Hints>
     </SourceProxy>
     <SourceProxy name="FlowDomain" class="vtkFlowDomain" label="Flow Domain">
-      <Documentation short_help="Cap and label a vessel for a flow solver; optional TetGen volume mesh.">
+      <Documentation short_help="Cap and label a vessel for a flow solver; optional TetGen or Gmsh volume mesh.">
         Flat caps over every opening (the input's kept), ModelFaceID and CellEntityIds (wall 1, inlet 2,
         outlets from 3), cap centres, normals and areas as field data, optional flow extensions, and on
-        the second output a tetrahedral mesh by the TetGen program with its boundary faces labelled.
+        the second output a tetrahedral mesh by the TetGen or the Gmsh program (run, never linked) with its
+        boundary faces labelled; with Gmsh, optionally finer at the wall.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -98,26 +99,71 @@
       <IntVectorProperty name="GenerateVolumeMesh" command="SetGenerateVolumeMesh" number_of_elements="1"
                          default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>Mesh the domain with the TetGen program (run, never linked) on the second output.</Documentation>
+        <Documentation>Mesh the domain (VolumeMesher's program, run, never linked) on the second output.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VolumeMesher" command="SetVolumeMesher" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="TetGen"/>
+          <Entry value="1" text="Gmsh"/>
+        </EnumerationDomain>
+        <Documentation>The volume mesher: TetGen (Debian: tetgen) or Gmsh (Debian: gmsh).</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="TetGenExecutable" command="SetTetGenExecutable" number_of_elements="1"
                             default_values="tetgen">
         <Documentation>The TetGen program, on PATH or a path.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VolumeMesher" value="0"/>
+        </Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="RadiusEdgeRatio" command="SetRadiusEdgeRatio" number_of_elements="1"
                             default_values="1.414">
         <DoubleRangeDomain name="range" min="1"/>
         <Documentation>TetGen's bound on the tetrahedra's radius-edge ratio (-q).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VolumeMesher" value="0"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumTetrahedronVolume" command="SetMaximumTetrahedronVolume"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Largest tetrahedron, in the surface's unit cubed (-a); 0: no bound.</Documentation>
+        <Documentation>Largest tetrahedron, in the surface's unit cubed (TetGen's -a; Gmsh's largest size is the edge of the regular tetrahedron of it); 0: no bound.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="TetGenTimeLimit" command="SetTetGenTimeLimit" number_of_elements="1"
                          default_values="300">
         <Documentation>Seconds TetGen may run.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VolumeMesher" value="0"/>
+        </Hints>
       </IntVectorProperty>
+      <StringVectorProperty name="GmshExecutable" command="SetGmshExecutable" number_of_elements="1"
+                            default_values="gmsh">
+        <Documentation>The Gmsh program, on PATH or a path.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VolumeMesher" value="1"/>
+        </Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="GmshTimeLimit" command="SetGmshTimeLimit" number_of_elements="1" default_values="300">
+        <Documentation>Seconds Gmsh may run.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VolumeMesher" value="1"/>
+        </Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="WallRefinement" command="SetWallRefinement" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Gmsh: how many times shorter the tetrahedra's edges are at the wall than in the core; 0: off, else 1 or more.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VolumeMesher" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="WallRefinementThickness" command="SetWallRefinementThickness"
+                            number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Gmsh: the distance from the wall, in inlet radii, over which the sizes grow back to the core's.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VolumeMesher" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Virtual Intervention"/>
       </Hints>
