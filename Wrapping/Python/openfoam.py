@@ -260,18 +260,24 @@ def _inlet_face_centres(case_dir):
     centres = []
     for entry in faces[start_face:]:
         corners = [points[v] for v in entry]
-        # Triangles from gmshToFoam; a fan keeps any polygon right.
-        area_vector, centre, total = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], 0.0
+        # A fan from the first corner, each triangle's area signed along
+        # the face's normal: polyDualMesh's polygons around a cap's fan
+        # centre are not convex, and unsigned areas would overlap there.
         a = corners[0]
+        crosses = []
         for b, c in zip(corners[1:-1], corners[2:]):
             u = [b[k] - a[k] for k in range(3)]
             w = [c[k] - a[k] for k in range(3)]
-            cross = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]]
-            area = 0.5 * math.sqrt(sum(x * x for x in cross))
-            total += area
+            crosses.append(([u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]],
+                            [(a[k] + b[k] + c[k]) / 3.0 for k in range(3)]))
+        area_vector = [0.5 * sum(cross[k] for cross, _ in crosses) for k in range(3)]
+        total = math.sqrt(sum(x * x for x in area_vector))
+        normal = [x / total for x in area_vector]
+        centre = [0.0, 0.0, 0.0]
+        for cross, middle in crosses:
+            signed = 0.5 * sum(cross[k] * normal[k] for k in range(3))
             for k in range(3):
-                area_vector[k] += 0.5 * cross[k]
-                centre[k] += area * (a[k] + b[k] + c[k]) / 3.0
+                centre[k] += signed * middle[k]
         centres.append(([x / total for x in centre], total))
     return centres
 
