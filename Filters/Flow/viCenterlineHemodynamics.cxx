@@ -30,7 +30,7 @@ constexpr double Infinity = std::numeric_limits<double>::infinity();
 // Borda and Carnot's Kt = 1 of a sudden expansion rather than Young and
 // Tsai's 1.52, which made up for their viscous term's shortfall: against
 // simpleFoam on the CoronaryStenosis phantom (see README) Kt = 1 is
-// within a few percent from 0.25 to 1 ml/s, Kt = 1.52 some 30 % high.
+// within 10 % from 0.25 to 1 ml/s, Kt = 1.52 some 30 % high.
 constexpr double ExpansionCoefficient = 1.0;
 
 // A narrowing is a local minimum of the area at most this fraction of the

@@ -8,9 +8,12 @@
  * by vtkVesselCenterline's core when nothing is connected),
  * vtkCenterlineHemodynamics measures the lumen area square to each path
  * and solves steady flow along it: Poiseuille's loss 8 mu Q dL / (pi r^4)
- * with r from the area, and at each narrowing the stenosis loss of Young
- * and Tsai (1973), its viscous term in place of Poiseuille's over the
- * lesion and its expansion term where the jet widens. InflowRate enters
+ * with r from the area, and at each narrowing the expansion loss of the
+ * jet where it widens again, Kt rho / 2 (A0 / As - 1)^2 U0^2 in Young and
+ * Tsai's (1973) form with Borda and Carnot's Kt = 1 (the viscous term of
+ * theirs is Poiseuille's loss along the measured profile: with their
+ * fitted coefficients the loss of a gradual lesion came out twice
+ * simpleFoam's, with these within 10 %). InflowRate enters
  * at the inlet; it leaves through the outlets in the shares
  * OutletFlowFractions gives (one weight per path), or, without them, by
  * Murray's law (each outlet's share its radius cubed). A trunk carries

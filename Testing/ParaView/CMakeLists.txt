@@ -1,7 +1,7 @@
 # The plugin, loaded by real pvbatch, runs its proxies.
 find_program(VI_PVBATCH pvbatch REQUIRED)
 find_program(VI_XVFB_RUN xvfb-run REQUIRED)
-foreach(test_name IN ITEMS test_plugin test_struts)
+foreach(test_name IN ITEMS test_plugin test_struts test_flow)
   add_test(NAME ParaView.${test_name}
     COMMAND "${VI_XVFB_RUN}" -a "${VI_PVBATCH}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/${test_name}.py" "$<TARGET_FILE:VirtualIntervention>"

@@ -29,11 +29,16 @@ add_test(NAME Python.install
     -P "${CMAKE_CURRENT_SOURCE_DIR}/InstallAndImport.cmake")
 set_tests_properties(Python.install PROPERTIES TIMEOUT 300 LABELS fast)
 
-# simpleFoam on the Tube phantom (Testing/Python/test_flow.py), when
-# OpenFOAM is installed: a few minutes.
+# simpleFoam (Testing/Python/test_flow.py), when OpenFOAM is installed: on
+# the Tube phantom against Poiseuille, then before and after a stent on the
+# CoronaryStenosis and Coarctation phantoms against the 1D model; a few
+# minutes each.
 add_test(NAME Python.openfoam
   COMMAND "${Python3_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
-    "${CMAKE_CURRENT_SOURCE_DIR}/test_flow.py" -k simplefoam)
-set_tests_properties(Python.openfoam PROPERTIES
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_flow.py" -k "simplefoam and not stent_in")
+add_test(NAME Python.openfoam_stent
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_flow.py" -k "stent_in_simplefoam")
+set_tests_properties(Python.openfoam Python.openfoam_stent PROPERTIES
   ENVIRONMENT "PYTHONPATH=${vi_python_path};VI_SLOW_TESTS=1"
   TIMEOUT 900 LABELS slow)

@@ -33,18 +33,27 @@ def poiseuille(phantom, inflow):
     return 8.0 * VISCOSITY * length * inflow / (math.pi * 4e-3 ** 4)
 
 
-def one_d_drop(phantom, inflow):
+def one_d_drop(phantom, inflow, surface=None):
+    """The 1D model's largest drop on the phantom's surface, or on `surface`
+    (an edit of it) along the phantom's centerline."""
     model = vi.vtkCenterlineHemodynamics()
-    model.SetInputConnection(phantom.GetOutputPort(0))
+    if surface is None:
+        model.SetInputConnection(phantom.GetOutputPort(0))
+    else:
+        model.SetInputData(surface)
     model.SetCenterlineConnection(phantom.GetOutputPort(1))
     model.SetInflowRate(inflow)
     model.Update()
     return model.GetMaximumPressureDrop()
 
 
-def volume_mesh(phantom, largest_volume=0.0, gmsh=False):
+def volume_mesh(source, largest_volume=0.0, gmsh=False):
+    """vtkFlowDomain's volume mesh of a phantom (an algorithm) or a surface."""
     domain = vi.vtkFlowDomain()
-    domain.SetInputConnection(phantom.GetOutputPort())
+    if isinstance(source, vtk.vtkPolyData):
+        domain.SetInputData(source)
+    else:
+        domain.SetInputConnection(source.GetOutputPort())
     domain.GenerateVolumeMeshOn()
     if gmsh:
         domain.SetVolumeMesherToGmsh()
@@ -126,3 +135,82 @@ def test_simplefoam_on_gmshs_mesh_gives_poiseuilles_drop(tmp_path):
           % (tetrahedra, drop, result.iterations, expected, 100 * (drop / expected - 1)))
     assert drop == pytest.approx(expected, rel=0.05)
     assert result.iterations < 400
+
+
+def phantom_of(model, voxel_factor):
+    phantom = vi.vtkVesselPhantomSource()
+    getattr(phantom, "SetModelTo" + model)()
+    phantom.Update()
+    phantom.SetVoxelSize(voxel_factor * phantom.GetVoxelSizeUsed())
+    phantom.Update()
+    return phantom
+
+
+def stented(phantom, lesion_margins=None):
+    """vtkVirtualStent on the phantom: at its defaults, or from
+    lesion_margins[0] mm before the LesionPoint to lesion_margins[1] after
+    it along the main path."""
+    stent = vi.vtkVirtualStent()
+    stent.SetInputConnection(phantom.GetOutputPort(0))
+    stent.SetCenterlineConnection(phantom.GetOutputPort(1))
+    if lesion_margins:
+        centerline = phantom.GetOutput(1)
+        ids = centerline.GetCell(0).GetPointIds()
+        points = [centerline.GetPoint(ids.GetId(k)) for k in range(ids.GetNumberOfIds())]
+        arc = [0.0]
+        for a, b in zip(points, points[1:]):
+            arc.append(arc[-1] + math.dist(a, b))
+        lesion = phantom.GetOutput(0).GetFieldData().GetArray("LesionPoint").GetTuple3(0)
+        at = arc[min(range(len(points)), key=lambda k: math.dist(points[k], lesion))]
+        point_at = lambda s: points[min(range(len(points)), key=lambda k: abs(arc[k] - s))]
+        stent.SetProximalPoint(point_at(at - lesion_margins[0]))
+        stent.SetDistalPoint(point_at(at + lesion_margins[1]))
+    stent.Update()
+    assert stent.GetOutput().GetNumberOfCells() > 0
+    return stent.GetOutput()
+
+
+def simplefoam_and_1d_before_and_after(phantom, surface_after, inflow, case_dir):
+    """simpleFoam's drop (inlet to the first outlet) and the 1D model's
+    largest, on the phantom and on its edit."""
+    drops = {}
+    for name, surface in (("before", phantom.GetOutput(0)), ("after", surface_after)):
+        result = openfoam.simulate(volume_mesh(surface), str(case_dir / name), inflow)
+        simplefoam, one_d = result.pressure_drop["outlet3"], one_d_drop(phantom, inflow, surface)
+        print("%s: simpleFoam %.2f Pa (%d iterations), 1D %.2f Pa (%+.1f %%)"
+              % (name, simplefoam, result.iterations, one_d, 100 * (one_d / simplefoam - 1)))
+        drops[name] = (simplefoam, one_d, result.iterations)
+    return drops
+
+
+@pytest.mark.skipif(not os.environ.get("VI_SLOW_TESTS") or openfoam.find_bashrc() is None,
+                    reason="slow: set VI_SLOW_TESTS=1, with OpenFOAM installed")
+def test_stent_in_simplefoam_and_in_the_1d_model_on_the_coronary_stenosis(tmp_path):
+    # The 70 % stenosis at a resting 0.5 ml/s (Reynolds number about 230
+    # in the throat), the surface at 1.4 times the default voxel (65k
+    # polyhedra; the drop moved 0.3 % from there to half that voxel),
+    # stented as the paper's Fig. 17 from 5 mm before the lesion to 3.5 mm
+    # after it. Both outlets are at 0 Pa in simpleFoam, Murray's split in
+    # the 1D model.
+    inflow = 0.5e-6
+    phantom = phantom_of("CoronaryStenosis", 1.4)
+    drops = simplefoam_and_1d_before_and_after(phantom, stented(phantom, (5.0, 3.5)), inflow, tmp_path)
+    for name in ("before", "after"):
+        simplefoam, one_d, iterations = drops[name]
+        assert one_d == pytest.approx(simplefoam, rel=0.25), name
+        assert iterations < 400, name
+    assert drops["after"][0] < 0.2 * drops["before"][0]
+
+
+@pytest.mark.skipif(not os.environ.get("VI_SLOW_TESTS") or openfoam.find_bashrc() is None,
+                    reason="slow: set VI_SLOW_TESTS=1, with OpenFOAM installed")
+def test_stent_in_simplefoam_and_in_the_1d_model_on_the_coarctation(tmp_path):
+    # 5 ml/s, a Reynolds number about 260 in the coarctation's throat:
+    # steady laminar flow that simpleFoam converges on (the resting 80
+    # ml/s makes a jet of Reynolds number 4000).
+    inflow = 5e-6
+    phantom = phantom_of("Coarctation", 1.5)
+    drops = simplefoam_and_1d_before_and_after(phantom, stented(phantom), inflow, tmp_path)
+    for index in (0, 1):
+        assert drops["after"][index] < 0.5 * drops["before"][index]
+    assert drops["before"][2] < 400 and drops["after"][2] < 400

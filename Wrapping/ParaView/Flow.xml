@@ -2,7 +2,7 @@
   <ProxyGroup name="filters">
     <SourceProxy name="CenterlineHemodynamics" class="vtkCenterlineHemodynamics" label="Centerline Hemodynamics">
       <Documentation short_help="Pressure and FFR along the centerline by a steady 1D flow model.">
-        Lumen area square to the centerline, Poiseuille's loss, Young and Tsai's loss at narrowings, the
+        Lumen area square to the centerline, Poiseuille's loss, the expansion loss at narrowings (Kt = 1), the
         inflow split between the outlets by Murray's law. Output: the centerline with Area, Flow,
         Pressure and FFR; field data TotalPressureDrop, MinimumFFR and OutletFlowRate per path.
         Parameters in SI; UnitScale says what the surface is in.
