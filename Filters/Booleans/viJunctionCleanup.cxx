@@ -162,8 +162,10 @@ struct JunctionPlacement
 };
 
 // The vertex a collapse keeps takes the identity and roles of the one it
-// replaced where that one was fixed or on the crease: it now stands where
-// that one stood.
+// replaced where that one was fixed, or on the crease while the kept one
+// was neither: it now stands where that one stood. (A fixed vertex keeps
+// its own identity against a crease vertex: the placement kept it where
+// it was, and the triangles outside the junction still use it.)
 struct CarryRoles : SMS::Edge_collapse_visitor_base<Mesh>
 {
   VertexRoles Roles;
@@ -172,7 +174,8 @@ struct CarryRoles : SMS::Edge_collapse_visitor_base<Mesh>
   void OnCollapsed(const Profile& profile, const VertexIndex kept)
   {
     const VertexIndex gone = profile.v0() == kept ? profile.v1() : profile.v0();
-    if (this->Roles.Fixed[gone] || (this->Roles.OnCrease[gone] && !this->Roles.OnCrease[kept]))
+    if (this->Roles.Fixed[gone] ||
+      (!this->Roles.Fixed[kept] && this->Roles.OnCrease[gone] && !this->Roles.OnCrease[kept]))
     {
       this->Roles.Corner[kept] = this->Roles.Corner[gone];
     }
