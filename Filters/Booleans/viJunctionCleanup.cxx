@@ -4,9 +4,10 @@
 // Garland-Heckbert quadrics (which keep the crease between main vessel and
 // branch); the junction is then remeshed to the surfaces' edge length with
 // the crease held (the collapse alone leaves flat caps: three vertices
-// nearly in line, no short edge), and optionally smoothed. Only the
-// junction moves: its new triangles and the ring around them; every vertex
-// of another triangle, of either surface's boundary, stays bit for bit.
+// nearly in line, no short edge), its thin pairs of triangles flipped,
+// and optionally smoothed. Only the junction moves: its new triangles and
+// two rings around them; every vertex of another triangle, of either
+// surface's boundary, stays bit for bit.
 #include "viLocalUnion.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -56,16 +57,23 @@ struct CollapseLength
   double Edge[2] = { 0.0, 0.0 }; // main, branch
 
   int SideOf(FaceIndex f) const { return this->Source[f] < this->MainTriangles ? 0 : 1; }
-
+  // The side of both faces of the profile's edge, or 2 where it parts them.
   template <typename Profile>
-  double operator()(const Profile& profile) const
+  int SideOf(const Profile& profile) const
   {
     const Mesh& mesh = profile.surface_mesh();
     const FaceIndex left = mesh.face(profile.v0_v1());
     const FaceIndex right = mesh.face(profile.v1_v0());
     const int a = left != Mesh::null_face() ? this->SideOf(left) : this->SideOf(right);
     const int b = right != Mesh::null_face() ? this->SideOf(right) : a;
-    return a != b ? 0.5 * std::max(this->Edge[0], this->Edge[1]) : 0.6 * this->Edge[a];
+    return a != b ? 2 : a;
+  }
+
+  template <typename Profile>
+  double operator()(const Profile& profile) const
+  {
+    const int side = this->SideOf(profile);
+    return side == 2 ? 0.5 * std::max(this->Edge[0], this->Edge[1]) : 0.6 * this->Edge[side];
   }
 };
 
@@ -157,6 +165,15 @@ struct JunctionPlacement
     {
       return crease0 ? profile.p0() : profile.p1();
     }
+    if (crease0)
+    {
+      // Both on the crease, where the quadrics' planes meet along a line
+      // and their optimum is poorly posed (it turned the thin triangles
+      // beside short crease edges, which then stayed): the middle of the
+      // edge, on the crease where the edge is one, and in the plane of
+      // the triangles it bounds.
+      return CGAL::midpoint(profile.p0(), profile.p1());
+    }
     return (*this->Policy)(profile);
   }
 };
@@ -203,6 +220,85 @@ bool IsFlat(const Mesh& mesh, Mesh::Halfedge_index h)
   const Kernel::Vector_3 b = normal(mesh.opposite(h));
   const double lengths = std::sqrt(a.squared_length() * b.squared_length());
   return lengths > 0.0 && a * b > FlatSeamCosine * lengths;
+}
+
+// The smallest angle's cosine in the triangle (a, b, c): larger is worse.
+double WorstCosine(const Kernel::Point_3& a, const Kernel::Point_3& b, const Kernel::Point_3& c)
+{
+  auto cosine = [](const Kernel::Point_3& p, const Kernel::Point_3& q, const Kernel::Point_3& r) {
+    const Kernel::Vector_3 u = q - p, v = r - p;
+    const double lengths = std::sqrt(u.squared_length() * v.squared_length());
+    return lengths > 0.0 ? (u * v) / lengths : 1.0;
+  };
+  return std::max({ cosine(a, b, c), cosine(b, c, a), cosine(c, a, b) });
+}
+
+// The remeshing flips edges for valence, not for angles, and cannot move
+// the junction's fixed vertices nor its crease's: between them it leaves
+// triangles thinner than a flip would make them. Each edge inside one
+// patch of the junction is flipped where that widens the smallest angle of
+// its two triangles and the two lie nearly in one plane (so that the flip
+// moves the surface by a small fraction of the edge), until none is.
+template <typename JunctionMap, typename PatchMap, typename IsCrease>
+void FlipToWidenAngles(Mesh& mesh, const JunctionMap& junction, const PatchMap& patch, const IsCrease& isCrease)
+{
+  const double flatEnough = std::cos(15.0 * 3.14159265358979323846 / 180.0);
+  const double nearlyInLine = std::cos(2.0 * 3.14159265358979323846 / 180.0);
+  for (int round = 0; round < 8; ++round)
+  {
+    bool flipped = false;
+    for (Mesh::Edge_index e : mesh.edges())
+    {
+      const Mesh::Halfedge_index h = mesh.halfedge(e);
+      const Mesh::Halfedge_index o = mesh.opposite(h);
+      if (mesh.is_border(e) || !junction[mesh.face(h)] || !junction[mesh.face(o)] ||
+        patch[mesh.face(h)] != patch[mesh.face(o)] || isCrease(e))
+      {
+        continue;
+      }
+      const VertexIndex a = mesh.source(h), b = mesh.target(h);
+      const VertexIndex c = mesh.target(mesh.next(h)), d = mesh.target(mesh.next(o));
+      if (c == d || CGAL::halfedge(c, d, mesh).second || mesh.degree(a) <= 3 || mesh.degree(b) <= 3)
+      {
+        continue;
+      }
+      const Kernel::Point_3 &pa = mesh.point(a), &pb = mesh.point(b), &pc = mesh.point(c), &pd = mesh.point(d);
+      const Kernel::Vector_3 n1 = CGAL::normal(pa, pb, pc), n2 = CGAL::normal(pb, pa, pd);
+      const Kernel::Vector_3 m1 = CGAL::normal(pa, pd, pc), m2 = CGAL::normal(pb, pc, pd);
+      auto agree = [](const Kernel::Vector_3& u, const Kernel::Vector_3& v, double cosine) {
+        const double lengths = std::sqrt(u.squared_length() * v.squared_length());
+        return lengths > 0.0 && u * v > cosine * lengths;
+      };
+      // A triangle with its corners in line (three on the crease) has no
+      // plane of its own: the quad is its neighbour's triangle, whose
+      // plane both new ones must keep.
+      const bool flat1 = WorstCosine(pa, pb, pc) > nearlyInLine, flat2 = WorstCosine(pb, pa, pd) > nearlyInLine;
+      if (flat1 != flat2)
+      {
+        const Kernel::Vector_3& plane = flat1 ? n2 : n1;
+        if (!agree(m1, plane, flatEnough) || !agree(m2, plane, flatEnough))
+        {
+          continue;
+        }
+      }
+      else if (!agree(n1, n2, flatEnough) || !agree(m1, n1, 0.0) || !agree(m1, n2, 0.0) || !agree(m2, n1, 0.0) ||
+        !agree(m2, n2, 0.0))
+      {
+        continue;
+      }
+      const double before = std::max(WorstCosine(pa, pb, pc), WorstCosine(pb, pa, pd));
+      const double after = std::max(WorstCosine(pa, pd, pc), WorstCosine(pb, pc, pd));
+      if (after < before - 1e-3)
+      {
+        CGAL::Euler::flip_edge(h, mesh);
+        flipped = true;
+      }
+    }
+    if (!flipped)
+    {
+      break;
+    }
+  }
 }
 
 } // namespace
@@ -252,11 +348,28 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
     corners[f] = tri;
   }
 
-  // The junction: the new triangles and every triangle sharing a vertex
-  // with one. The rest of the union, and both surfaces' boundaries, stay.
+  // The junction: the new triangles and two rings of triangles around
+  // them (those sharing a vertex with one, and those sharing a vertex with
+  // these). The rest of the union, and both surfaces' boundaries, stay.
+  // With one ring, the surfaces' own short edges on its rim (a lofted
+  // wall's, or the marching cubes') sat a triangle away from the crease,
+  // both ends held: 7-13 degrees.
+  const int junctionRings = 2;
   for (FaceIndex f : mesh.faces())
   {
-    if (isNew[f])
+    junction[f] = isNew[f];
+  }
+  for (int ring = 0; ring < junctionRings; ++ring)
+  {
+    std::vector<FaceIndex> inner;
+    for (FaceIndex f : mesh.faces())
+    {
+      if (junction[f])
+      {
+        inner.push_back(f);
+      }
+    }
+    for (FaceIndex f : inner)
     {
       for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       {
@@ -439,6 +552,7 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
         filled = filled && source[f] >= 0;
       }
     }
+    FlipToWidenAngles(mesh, junction, patch, isCrease);
   }
   if (smooth)
   {

@@ -51,9 +51,11 @@ LocalUnion NefUnion(const LocalMesh& patch, const LocalMesh& branch);
 // (placed by Garland-Heckbert quadrics, a crease end or a fixed end kept),
 // then isotropic remeshing of each side to its edge length, the crease
 // held (a seam where main and branch lie in one plane, as at a coplanar
-// contact, is no crease); with `smooth`, angle-based smoothing. The junction is the new triangles and
-// those sharing a vertex with one; vertices of other triangles and of the
-// boundaries stay bit for bit. `points` holds the join's points (those the
+// contact, is no crease), then flips of the edges whose two triangles,
+// nearly in one plane, the flip widens; with `smooth`, angle-based
+// smoothing. The junction is the new triangles and two rings of triangles
+// around them; vertices of other triangles and of the boundaries stay bit
+// for bit. `points` holds the join's points (those the
 // cleanup moves are updated); triangles with a source below
 // `mainTriangles` are the main surface's. Where the cleanup would make the
 // union intersect itself, it leaves the union as it was. Returns an error
