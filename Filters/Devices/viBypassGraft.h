@@ -30,7 +30,17 @@ struct BypassGraftParameters
   double Bow = 0.0;           // <= 0: four graft radii, scaled until the path's bend suits the graft
   double ImmersionDepth = 0.0; // <= 0: at each end the vessel's radius there
   double AnastomosisAngle = 45.0; // degrees between the graft and the vessel's axis at each end
-  JoinParameters Join;
+  // The join smooths its junction by angles after the remeshing: beside a
+  // lofted wall's short edges, which its rim keeps, the remeshing alone
+  // leaves 12-degree triangles.
+  JoinParameters Join = SmoothedJoin();
+
+  static JoinParameters SmoothedJoin()
+  {
+    JoinParameters join;
+    join.SmoothJunction = true;
+    return join;
+  }
 };
 
 // The surface with the graft in the input's index space (see

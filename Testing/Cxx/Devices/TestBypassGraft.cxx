@@ -100,12 +100,9 @@ void ExpectEveryPromiseKept(const BypassCase& c)
   }
   EXPECT_GT(counts[3], 0);
   EXPECT_GT(counts[4], 0);
-  // Issue 13 asks 15 degrees after the join's cleanup, and that is not met
-  // yet: the remeshed junction keeps 7.3-18 degrees on these cases (the
-  // default graft is as wide as the vessel, so that the two surfaces nearly
-  // touch along the junction's flanks). Held to 5, against slivers, until
-  // the cleanup gets there.
-  EXPECT_GE(junctionAngle, 5.0);
+  // The junction's triangles after the join's cleanup: at least 15 degrees
+  // (15.2-27.6 on these cases).
+  EXPECT_GE(junctionAngle, 15.0);
   std::vector<char> used(graft.Points.size(), 0);
   for (const vi::Triangle& tri : graft.Triangles)
   {
