@@ -298,23 +298,38 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
   }
 
   // The two full paths, parent to child: given, or a Y whose branch point
-  // lies on the parent's normal at BisectionPosition of the way.
+  // lies on its trunk at BisectionPosition of the way from the parent's
+  // centre to the children's (along the trunk, then straight on). Its limbs
+  // are moved to start beside the septum below, once the septum stands.
   std::array<std::vector<Point3>, 2> given = parameters.Paths;
-  if (given[0].size() < 2 || given[1].size() < 2)
+  const bool defaultY = given[0].size() < 2 || given[1].size() < 2;
+  std::vector<Point3> trunk = parameters.Trunk;
+  double branchAbscissa = 0.0;
+  if (defaultY)
   {
-    const double reach = (childMiddle - main.Center).dot(mainNormal);
-    double low = 0.0, high = reach;
+    if (trunk.size() < 2)
+    {
+      trunk = { main.Center, main.Center + (childMiddle - main.Center).dot(mainNormal) * mainNormal };
+    }
+    else if ((trunk.back() - main.Center).norm() < (trunk.front() - main.Center).norm())
+    {
+      std::reverse(trunk.begin(), trunk.end());
+    }
+    const std::vector<double> trunkArc = ArcLengths(trunk);
+    double low = 0.0, high = trunkArc.back();
     for (int iteration = 0; iteration < 60; ++iteration)
     {
       const double tau = 0.5 * (low + high);
-      const Point3 branch = main.Center + tau * mainNormal;
+      const Point3 branch = LocateAbscissa(trunk, trunkArc, tau).Point;
       const double rest = 0.5 * ((ends[0].Center - branch).norm() + (ends[1].Center - branch).norm());
       (tau / (tau + rest) < t3 ? low : high) = tau;
     }
-    const Point3 branch = main.Center + 0.5 * (low + high) * mainNormal;
+    branchAbscissa = 0.5 * (low + high);
+    trunk = PathBetween(trunk, 0.0, branchAbscissa);
     for (int i = 0; i < 2; ++i)
     {
-      given[i] = { main.Center, branch, ends[i].Center };
+      given[i] = trunk;
+      given[i].push_back(ends[i].Center);
     }
   }
   const double edge = std::min({ mainEdge, endEdge[0], endEdge[1] });
@@ -625,67 +640,109 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     const double clear = r + LimbClearance * septumEdge;
     const Point3 outward = side * septum.U;
     const Point3 start = septum.Center + clear * outward;
-    const double childClear = outward.dot(ends[i].Center - septum.Center) - clear;
-    const bool hold = childClear >= r;
-    const double holdWidth = 0.5 * r;
-    const Path& source = hold ? limbPath[i] : full[i];
-    const double fromSeptum = ClosestPointOnPolyline(source.Points, full[i].At(septumAbscissa)).Abscissa;
-    std::vector<Point3> rest = PathBetween(source.Points, fromSeptum, source.Length());
-    if (hold)
+    Path limb;
+    if (defaultY)
     {
-      rest = HeldClear(rest, septum.Center, outward, clear, holdWidth);
-    }
-    const std::vector<double> restArc = ArcLengths(rest);
-    const double restLength = restArc.back();
-    const double turnLength = std::min(4.0 * r, restLength / 2.2);
-    const double bendLength = std::min(4.0 * ends[i].Radius, source.Length() / 2.2);
-    Path limb =
-      MakePath(LeaveSeptum(rest, start, septum.Tangent, hold ? turnLength : restLength / 1.1, turnLength));
-    // Free from where the path stands clear of the plane between the limbs
-    // (and the turn at Pi3 has faded) to where the bend onto the child's
-    // circle begins; without the hold, nowhere.
-    double held = hold ? 0.0 : limb.Length();
-    for (std::size_t k = 0; hold && k < rest.size(); ++k)
-    {
-      if (outward.dot(rest[k] - septum.Center) < clear + holdWidth)
+      // The default Y's limb, from its start beside the septum to the
+      // child's centre: where it is long enough to turn square to the
+      // septum at one end and onto the child's normal at the other over
+      // four limb radii each and still run two straight between, a straight
+      // line that the device follows with those turns (as a bridge's axis
+      // at its contours); shorter, the cubic that leaves the septum square
+      // to it and reaches the child along its normal, spreading both turns
+      // over the whole limb, and the device follows that. Either way the Y
+      // takes the line the device's limb can keep as its own limb: a limb
+      // from the Y's branch point would leave the septum's plane a limb
+      // radius inside where the device's limb must start, and the device
+      // could not part at its angle (in the bend back onto the child's
+      // centre it would fold).
+      const Point3 target = ends[i].Center;
+      const double span = (target - start).norm();
+      const std::size_t steps = std::max<std::size_t>(8, static_cast<std::size_t>(std::ceil(span / sampling)));
+      const bool straight = span >= 10.0 * r;
+      std::vector<Point3> line;
+      for (std::size_t k = 0; k <= steps; ++k)
       {
-        held = restArc[k];
-      }
-    }
-    result.LimbFreeStretch[i] = { std::max(held, turnLength), std::max(held, limb.Length() - bendLength) };
-    if (hold && result.LimbFreeStretch[i][1] - result.LimbFreeStretch[i][0] < 2.0 * r)
-    {
-      // Too short for the hold to leave the limbs a stretch at their
-      // path's angle: the limb follows its path (as given, smoothed over
-      // half its own radius only, so that a Y's corner at the septum stays
-      // one) moved as a whole onto its place beside the septum, turned
-      // there from square to the septum onto the path's direction within
-      // a limb radius or so, and brought back onto the child's circle by
-      // the bend at its end.
-      const std::vector<Point3> sharp = AlignedEnds(SmoothedAxis(result.Paths[i], edge, r), main.Center, mainNormal,
-        ends[i].Center, limbDirection[i], ends[i].Radius);
-      const double from = ClosestPointOnPolyline(sharp, full[i].At(septumAbscissa)).Abscissa;
-      std::vector<Point3> own = PathBetween(sharp, from, ArcLengths(sharp).back());
-      {
-        // The path's first limb radius straightened along its direction
-        // there: a Y's corner at or just past the septum, even smoothed,
-        // would otherwise turn the limb's first rings inward and then out
-        // again within an edge or two.
-        const Path bent = MakePath(own);
-        const double reach = std::min(r, 0.5 * bent.Length());
-        const Point3 joint = bent.At(reach), along = bent.TangentAt(reach);
-        for (std::size_t k = 0; k < own.size() && bent.Arc[k] < reach; ++k)
+        const double u = static_cast<double>(k) / static_cast<double>(steps);
+        if (straight)
         {
-          own[k] = joint - (reach - bent.Arc[k]) * along;
+          line.push_back(start + u * (target - start));
+          continue;
+        }
+        const double h00 = (1.0 + 2.0 * u) * (1.0 - u) * (1.0 - u), h10 = u * (1.0 - u) * (1.0 - u);
+        const double h01 = u * u * (3.0 - 2.0 * u), h11 = u * u * (u - 1.0);
+        line.push_back(h00 * start + h01 * target + span * (h10 * septum.Tangent + h11 * limbDirection[i]));
+      }
+      result.Paths[i] = trunk;
+      result.Paths[i].insert(result.Paths[i].end(), line.begin(), line.end());
+      limb = MakePath(straight ? AlignedEnds(line, start, septum.Tangent, target, limbDirection[i], r) : line);
+      result.LimbFreeStretch[i] = straight ? std::array<double, 2>{ 4.0 * r, limb.Length() - 4.0 * r }
+                                           : std::array<double, 2>{ limb.Length(), limb.Length() };
+    }
+    else
+    {
+      const double childClear = outward.dot(ends[i].Center - septum.Center) - clear;
+      const bool hold = childClear >= r;
+      const double holdWidth = 0.5 * r;
+      const Path& source = hold ? limbPath[i] : full[i];
+      const double fromSeptum = ClosestPointOnPolyline(source.Points, full[i].At(septumAbscissa)).Abscissa;
+      std::vector<Point3> rest = PathBetween(source.Points, fromSeptum, source.Length());
+      if (hold)
+      {
+        rest = HeldClear(rest, septum.Center, outward, clear, holdWidth);
+      }
+      const std::vector<double> restArc = ArcLengths(rest);
+      const double restLength = restArc.back();
+      const double turnLength = std::min(4.0 * r, restLength / 2.2);
+      const double bendLength = std::min(4.0 * ends[i].Radius, source.Length() / 2.2);
+      limb =
+        MakePath(LeaveSeptum(rest, start, septum.Tangent, hold ? turnLength : restLength / 1.1, turnLength));
+      // Free from where the path stands clear of the plane between the limbs
+      // (and the turn at Pi3 has faded) to where the bend onto the child's
+      // circle begins; without the hold, nowhere.
+      double held = hold ? 0.0 : limb.Length();
+      for (std::size_t k = 0; hold && k < rest.size(); ++k)
+      {
+        if (outward.dot(rest[k] - septum.Center) < clear + holdWidth)
+        {
+          held = restArc[k];
         }
       }
-      const double ownLength = ArcLengths(own).back();
-      const double ownBend = std::min(4.0 * ends[i].Radius, ownLength / 2.2);
-      double turned = 0.0;
-      limb = MakePath(FollowFromSeptum(own, start, septum.Tangent, r, ownBend, turned));
-      // The bend onto the child's circle (four of its radii) reaches back
-      // into the turn: no stretch runs free of both.
-      result.LimbFreeStretch[i] = { limb.Length(), limb.Length() };
+      result.LimbFreeStretch[i] = { std::max(held, turnLength), std::max(held, limb.Length() - bendLength) };
+      if (hold && result.LimbFreeStretch[i][1] - result.LimbFreeStretch[i][0] < 2.0 * r)
+      {
+        // Too short for the hold to leave the limbs a stretch at their
+        // path's angle: the limb follows its path (as given, smoothed over
+        // half its own radius only, so that a Y's corner at the septum stays
+        // one) moved as a whole onto its place beside the septum, turned
+        // there from square to the septum onto the path's direction within
+        // a limb radius or so, and brought back onto the child's circle by
+        // the bend at its end.
+        const std::vector<Point3> sharp = AlignedEnds(SmoothedAxis(result.Paths[i], edge, r), main.Center, mainNormal,
+          ends[i].Center, limbDirection[i], ends[i].Radius);
+        const double from = ClosestPointOnPolyline(sharp, full[i].At(septumAbscissa)).Abscissa;
+        std::vector<Point3> own = PathBetween(sharp, from, ArcLengths(sharp).back());
+        {
+          // The path's first limb radius straightened along its direction
+          // there: a Y's corner at or just past the septum, even smoothed,
+          // would otherwise turn the limb's first rings inward and then out
+          // again within an edge or two.
+          const Path bent = MakePath(own);
+          const double reach = std::min(r, 0.5 * bent.Length());
+          const Point3 joint = bent.At(reach), along = bent.TangentAt(reach);
+          for (std::size_t k = 0; k < own.size() && bent.Arc[k] < reach; ++k)
+          {
+            own[k] = joint - (reach - bent.Arc[k]) * along;
+          }
+        }
+        const double ownLength = ArcLengths(own).back();
+        const double ownBend = std::min(4.0 * ends[i].Radius, ownLength / 2.2);
+        double turned = 0.0;
+        limb = MakePath(FollowFromSeptum(own, start, septum.Tangent, r, ownBend, turned));
+        // The bend onto the child's circle (four of its radii) reaches back
+        // into the turn: no stretch runs free of both.
+        result.LimbFreeStretch[i] = { limb.Length(), limb.Length() };
+      }
     }
     const double length = limb.Length();
     // The septum's edge for a ring past Pi3, the child contour's at its

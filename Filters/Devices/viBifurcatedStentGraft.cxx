@@ -106,15 +106,15 @@ bool OtherBranchBetween(
   return false;
 }
 
-// The device centerline (section 6.2, step 4), as two paths from the
-// parent's circle's centre `top` to each child's `ends[i]`: the computed
-// centerline down the parent to the device's branch point, and from there
-// straight to each child's centre, so that the limbs part at the septum at
-// the small angle between those lines. The branch point lies at `position`
-// of each path's length (as bisection places the septum); where that falls
-// below the bifurcation the computed paths part by themselves and are
-// taken as they are.
-std::array<std::vector<Point3>, 2> DeviceCenterline(const CenterlinePath& pathA, const CenterlinePath& pathB,
+// The device centerline (section 6.2, step 4), from the parent's circle's
+// centre `top` to each child's `ends[i]`: the computed centerline down the
+// parent as the Y's trunk, from which bisection branches the limbs at the
+// septum, each from where the device's limb starts beside the septum
+// straight to its child's centre, so that the limbs part at the small angle
+// between those lines (BisectionParameters::Trunk). Where the septum, at
+// `position` of the way, would fall below the bifurcation the computed paths
+// part by themselves and are taken as they are.
+void SetDeviceCenterline(BisectionParameters& bisection, const CenterlinePath& pathA, const CenterlinePath& pathB,
   const ChildPaths& chosen, const Point3& top, const std::array<Point3, 2>& ends, double position)
 {
   const std::array<const CenterlinePath*, 2> paths{ &pathA, &pathB };
@@ -126,40 +126,19 @@ std::array<std::vector<Point3>, 2> DeviceCenterline(const CenterlinePath& pathA,
     to[i] = ClosestPointOnPolyline(paths[i]->Points, ends[i]).Abscissa;
   }
   const std::vector<double> arc = ArcLengths(pathA.Points);
-  auto branchAt = [&](double s) { return LocateAbscissa(pathA.Points, arc, from[0] + s).Point; };
   // The fraction of the Y's mean path length that a branch point `s` down
   // the parent leaves above it; it grows with s.
   auto fraction = [&](double s) {
-    const Point3 branch = branchAt(s);
+    const Point3 branch = LocateAbscissa(pathA.Points, arc, from[0] + s).Point;
     return s / (s + 0.5 * ((ends[0] - branch).norm() + (ends[1] - branch).norm()));
   };
   const double trunk = std::max(0.0, std::min(partings[0] - from[0], partings[1] - from[1]));
   if (trunk <= 0.0 || fraction(trunk) <= position)
   {
-    return { PathBetween(pathA.Points, from[0], to[0]), PathBetween(pathB.Points, from[1], to[1]) };
+    bisection.Paths = { PathBetween(pathA.Points, from[0], to[0]), PathBetween(pathB.Points, from[1], to[1]) };
+    return;
   }
-  double low = 0.0, high = trunk;
-  for (int iteration = 0; iteration < 60; ++iteration)
-  {
-    const double s = 0.5 * (low + high);
-    (fraction(s) < position ? low : high) = s;
-  }
-  const double branch = 0.5 * (low + high);
-  std::array<std::vector<Point3>, 2> device;
-  for (int i = 0; i < 2; ++i)
-  {
-    device[i] = PathBetween(pathA.Points, from[0], from[0] + branch);
-    // The straight limb sampled like the centerline, for bisection's
-    // smoothing.
-    const Point3 start = device[i].back();
-    const double spacing = arc.back() / static_cast<double>(std::max<std::size_t>(pathA.Points.size() - 1, 1));
-    const int steps = std::max(2, static_cast<int>(std::ceil((ends[i] - start).norm() / spacing)));
-    for (int k = 1; k <= steps; ++k)
-    {
-      device[i].push_back(start + (static_cast<double>(k) / steps) * (ends[i] - start));
-    }
-  }
-  return device;
+  bisection.Trunk = PathBetween(pathA.Points, from[0], from[0] + trunk);
 }
 
 } // namespace
@@ -296,7 +275,7 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
   bisection.Parent = OrientedLike(split.Contours[0], upstream.Triangles);
   bisection.Children = { OrientedLike(split.Contours[1], child1.Triangles),
     OrientedLike(split.Contours[2], child2.Triangles) };
-  bisection.Paths = DeviceCenterline(pathA, pathB, chosen, morphs[0].FirstCenter,
+  SetDeviceCenterline(bisection, pathA, pathB, chosen, morphs[0].FirstCenter,
     { morphs[1].FirstCenter, morphs[2].FirstCenter }, parameters.BisectionPosition);
   bisection.BisectionPosition = parameters.BisectionPosition;
   bisection.MainRadius = morphs[0].Radius;
@@ -401,7 +380,7 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
                    "stretches.");
   }
 
-  result.DevicePaths = bisection.Paths;
+  result.DevicePaths = result.Device.Paths;
   result.Contours = { bisection.Parent, bisection.Children[0], bisection.Children[1] };
   result.MainRadius = morphs[0].Radius;
   result.LimbRadii = { morphs[1].Radius, morphs[2].Radius };

@@ -435,15 +435,20 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
   // septum at 0.7), 16.5 against 40.0 (the 40-degree Y), 58.8 against 60.0;
   // now at the Y's angle to 1e-4 but for the 60-degree Y.
   // Where a child's centre stands within a limb radius of the clearance
-  // (the real aorta cut two radii into the iliacs) the Y's angle cannot be
-  // kept: the limb starts a limb radius and a little off the plane between
-  // the limbs and ends less than two off it, four limb radii on, where the
-  // Y's limb climbs from the plane itself; moved out beside the septum at
-  // the Y's angle, the limb folds in the bend back onto its child (min
-  // angle 1.7 degrees, self-intersections). There each limb bends from the
-  // septum onto its child over its whole length, and what is kept is that
-  // the limbs part, at less than the Y's angle (14.6-20.5 degrees against
-  // 41-45).
+  // (the real aorta cut two radii into the iliacs) a Y whose limbs leave
+  // its branch point cannot be kept: the device's limb starts a limb radius
+  // and a little off the plane between the limbs and ends less than two off
+  // it, four limb radii on, where the Y's limb climbs from the plane itself;
+  // moved out beside the septum at the Y's angle, the limb folds in the
+  // bend back onto its child (min angle 1.7 degrees, self-intersections).
+  // The default Y's limbs start where the device's do, beside the septum,
+  // and reach the children along their normals, so the device keeps its
+  // angle: 18.30 degrees against 18.32 on the real aorta (before, with
+  // limbs from the branch point, 14.6-16.5 against 41.3). A centerline as
+  // given (the vessel's, parting at the crotch) still leaves the device
+  // bending from the septum onto its child over its whole length, and what
+  // is kept there is that the limbs part, at less than its angle (20.4-20.5
+  // degrees against 45.1).
   const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(device);
   const vitest::LimbAngles ends = vitest::MeasureLimbEndAngles(device);
   if (limbsShort)
@@ -454,8 +459,16 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
   if (childrenNearTheSeptum)
   {
     ASSERT_GE(std::min(parting.Rings[0], parting.Rings[1]), 2u) << "no rings two limb radii past the septum";
-    EXPECT_GT(parting.Device, 5.0);
-    EXPECT_LT(parting.Device, parting.Centerline);
+    if (centerline)
+    {
+      EXPECT_GT(parting.Device, 5.0);
+      EXPECT_LT(parting.Device, parting.Centerline);
+    }
+    else
+    {
+      EXPECT_GT(parting.Centerline, 5.0);
+      EXPECT_NEAR(parting.Device, parting.Centerline, std::max(2.0, 0.1 * parting.Centerline));
+    }
   }
   std::cout << cut.Name << (centerline ? ", given centerline" : ", default Y") << ", position " << position
             << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at " << parting.Centerline

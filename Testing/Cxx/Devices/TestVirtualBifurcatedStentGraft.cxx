@@ -310,9 +310,12 @@ void ExpectEveryPromiseKept(const GraftCase& c)
   // limb radii past it (vitest::MeasureLimbPartingAngles), within 2
   // degrees or a tenth of it, as the bisection's test holds them. On the
   // real aorta (cut two radii into the iliacs) the children stand within a
-  // limb radius of the limbs' clearance, the limbs bend from the septum
-  // straight onto their children, and they part, at less than the Y's
-  // angle (the bisection's test says why).
+  // limb radius of the limbs' clearance; the device centerline's limbs
+  // start where the device's do, beside the septum (its trunk is the
+  // computed centerline, BisectionParameters::Trunk), and the device parts
+  // at their angle there too: 20.22 degrees against 20.25 at the test's
+  // points, 24.22 against 24.32 at the defaults (before, with the Y's limbs
+  // from its branch point, 20.1 against 43.7 and 36.5 against 53.9).
   const vitest::LimbAngles limbs = vitest::MeasureLimbAngles(graft.Device);
   if (vi::ReadLandmark(input, "LesionPoint") && !c.ShortLimbs)
   {
@@ -328,14 +331,10 @@ void ExpectEveryPromiseKept(const GraftCase& c)
   {
     ASSERT_GE(std::min(parting.Rings[0], parting.Rings[1]), 2u) << "no rings two limb radii past the septum";
   }
-  if (c.ShortLimbs)
+  if (c.ShortLimbs || c.ChildrenNearTheSeptum)
   {
+    EXPECT_GT(parting.Centerline, 5.0);
     EXPECT_NEAR(parting.Device, parting.Centerline, std::max(2.0, 0.1 * parting.Centerline));
-  }
-  if (c.ChildrenNearTheSeptum)
-  {
-    EXPECT_GT(parting.Device, 5.0);
-    EXPECT_LT(parting.Device, parting.Centerline);
   }
   std::cout << c.Name << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at "
             << parting.Centerline << " (rings " << parting.Rings[0] << "+" << parting.Rings[1]
@@ -632,10 +631,13 @@ TEST(VirtualBifurcatedStentGraft, DefaultsOnTheCoronaryStenosisGiveAGraftOrNameT
         const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(graft.Device);
         const vitest::LimbAngles ends = vitest::MeasureLimbEndAngles(graft.Device);
         // The side branch's centre stands within a limb radius of the
-        // limbs' clearance, as the real aorta's: the limbs part, at less
-        // than the Y's angle (the bisection's test says why).
-        EXPECT_GT(parting.Device, 5.0);
-        EXPECT_LT(parting.Device, parting.Centerline);
+        // limbs' clearance, as the real aorta's; the device centerline's
+        // limbs start beside the septum, where the device's do, and the
+        // limbs part at their angle: 31.3-45.9 degrees against 31.1-45.8
+        // (before, with the Y's limbs from its branch point, 34.0-51.9
+        // against 49.1-57.9).
+        EXPECT_GT(parting.Centerline, 5.0);
+        EXPECT_NEAR(parting.Device, parting.Centerline, std::max(2.0, 0.1 * parting.Centerline));
         std::cout << c.Name << ": past the septum the limbs part at " << parting.Device << " degrees, the Y at "
                   << parting.Centerline << " (rings " << parting.Rings[0] << "+" << parting.Rings[1]
                   << "), at the children's contours " << ends.Device << " against " << ends.Centerline << "\n";
