@@ -634,16 +634,20 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     // across the septum's plane), the whole limb bends from its place at
     // the septum to its child instead, and parts at a smaller angle than
     // its path: moved out beside the septum at the path's angle, it would
-    // fold in the bend back onto its child. Where the hold leaves no free
+    // fold in the bend back onto its child (a given path; the default Y's
+    // limb then starts beside the septum itself). Where the hold leaves no free
     // stretch (short limbs), the limb is moved out whole instead (see
     // below).
     const double clear = r + LimbClearance * septumEdge;
     const Point3 outward = side * septum.U;
     const Point3 start = septum.Center + clear * outward;
+    const double childClear = outward.dot(ends[i].Center - septum.Center) - clear;
+    const bool hold = childClear >= r;
     Path limb;
-    if (defaultY)
+    if (defaultY && !hold)
     {
-      // The default Y's limb, from its start beside the septum to the
+      // The default Y's limb where the child stands too close to the
+      // clearance for the hold, from its start beside the septum to the
       // child's centre: where it is long enough to turn square to the
       // septum at one end and onto the child's normal at the other over
       // four limb radii each and still run two straight between, a straight
@@ -681,8 +685,6 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     }
     else
     {
-      const double childClear = outward.dot(ends[i].Center - septum.Center) - clear;
-      const bool hold = childClear >= r;
       const double holdWidth = 0.5 * r;
       const Path& source = hold ? limbPath[i] : full[i];
       const double fromSeptum = ClosestPointOnPolyline(source.Points, full[i].At(septumAbscissa)).Abscissa;

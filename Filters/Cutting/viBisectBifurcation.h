@@ -41,11 +41,13 @@ struct BisectionParameters
   // through the branch point to one child's (Paths[i] to Children[i]);
   // either direction. Fewer than two points in either: a default Y whose
   // trunk runs down `Trunk` (or, empty, from the parent's centre along its
-  // normal) to a branch point at Pi3, and whose limbs start where the
-  // device's limbs start, beside the septum (each a limb radius and a
-  // little off the plane between the limbs), and run straight to the
-  // children's centres: the limbs the device can follow, and so the angle
-  // they part at.
+  // normal) to a branch point at Pi3, and whose limbs run on to the
+  // children's centres: straight from the branch point where a child
+  // stands a limb radius beyond the limbs' clearance; nearer, from where
+  // the device's limb starts, beside the septum (a limb radius and a
+  // little off the plane between the limbs), leaving it square and
+  // reaching the child along its normal: a limb the device can follow,
+  // and so the angle its limbs part at.
   std::array<std::vector<Point3>, 2> Paths;
   // The default Y's trunk: from the parent's contour down the parent (say
   // a vessel centerline), at least as far as Pi3 falls; ignored when Paths
@@ -80,9 +82,9 @@ struct BisectionResult
   std::array<std::vector<double>, 2> LimbRingRadii;
   // Ids of each limb's full rings after Pi3 (excluding the child contour).
   std::array<std::vector<std::vector<vtkIdType>>, 2> LimbRings;
-  // The device centerline as taken (the given paths, or the default Y:
-  // its trunk to the branch point, the start of limb i beside the septum,
-  // child i's centre), each from the parent's contour to its child's.
+  // The device centerline as taken (the given paths, or the default Y
+  // with its limbs as the device took them), each from the parent's
+  // contour to its child's.
   std::array<std::vector<Point3>, 2> Paths;
   // Each LimbAxes point's distance from Pi3 along its limb's axis, and the
   // stretch of that axis, from Pi3, where the limb runs free along the

@@ -109,9 +109,10 @@ bool OtherBranchBetween(
 // The device centerline (section 6.2, step 4), from the parent's circle's
 // centre `top` to each child's `ends[i]`: the computed centerline down the
 // parent as the Y's trunk, from which bisection branches the limbs at the
-// septum, each from where the device's limb starts beside the septum
-// straight to its child's centre, so that the limbs part at the small angle
-// between those lines (BisectionParameters::Trunk). Where the septum, at
+// septum to the children's centres, from where the device's limbs start
+// beside the septum where a child stands that close to it, so that the
+// limbs part at the small angle the Y has (BisectionParameters::Trunk).
+// Where the septum, at
 // `position` of the way, would fall below the bifurcation the computed paths
 // part by themselves and are taken as they are.
 void SetDeviceCenterline(BisectionParameters& bisection, const CenterlinePath& pathA, const CenterlinePath& pathB,

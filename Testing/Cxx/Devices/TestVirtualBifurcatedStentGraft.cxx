@@ -631,10 +631,11 @@ TEST(VirtualBifurcatedStentGraft, DefaultsOnTheCoronaryStenosisGiveAGraftOrNameT
         const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(graft.Device);
         const vitest::LimbAngles ends = vitest::MeasureLimbEndAngles(graft.Device);
         // The side branch's centre stands within a limb radius of the
-        // limbs' clearance, as the real aorta's; the device centerline's
-        // limbs start beside the septum, where the device's do, and the
-        // limbs part at their angle: 31.3-45.9 degrees against 31.1-45.8
-        // (before, with the Y's limbs from its branch point, 34.0-51.9
+        // limbs' clearance, as the real aorta's; that limb of the device
+        // centerline starts beside the septum, where the device's does (the
+        // main vessel's, clear of it, from the branch point, held clear),
+        // and the limbs part at the Y's angle: 35.2-48.7 degrees against
+        // 38.6-49.5 (before, with both from the branch point, 34.0-51.9
         // against 49.1-57.9).
         EXPECT_GT(parting.Centerline, 5.0);
         EXPECT_NEAR(parting.Device, parting.Centerline, std::max(2.0, 0.1 * parting.Centerline));
