@@ -685,6 +685,13 @@ BisectionResult BuildBisection(TriangleSurface& surface, const BisectionParamete
     }
     else
     {
+      if (!hold && result.Warning.empty())
+      {
+        result.Warning = "Limb " + std::to_string(i + 1) +
+          "'s child stands too close to the septum for the limb to follow the device centerline, so the limbs "
+          "part at a smaller angle than its limbs; cut the children farther from the bifurcation, make the limbs "
+          "narrower, or connect no centerline to get a default Y that the limbs follow.";
+      }
       const double holdWidth = 0.5 * r;
       const Path& source = hold ? limbPath[i] : full[i];
       const double fromSeptum = ClosestPointOnPolyline(source.Points, full[i].At(septumAbscissa)).Abscissa;

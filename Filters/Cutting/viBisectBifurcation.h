@@ -64,6 +64,10 @@ struct BisectionParameters
 struct BisectionResult
 {
   std::string Error;
+  // Set where a given device centerline cannot be followed: a child's
+  // centre stands within a limb radius of where the limb must pass the
+  // septum, and the limb bends onto it at a smaller angle than the path's.
+  std::string Warning;
   std::vector<Triangle> Triangles;
   std::vector<vtkIdType> NewPoints;
   // The septum's vertices from a to b (both seams' last vertices at its

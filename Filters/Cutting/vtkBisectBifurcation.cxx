@@ -123,6 +123,10 @@ void vtkBisectBifurcation::EditSurface(
     vtkErrorMacro(<< bisected.Error);
     return;
   }
+  if (!bisected.Device.Warning.empty())
+  {
+    vtkWarningMacro(<< bisected.Device.Warning);
+  }
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(vi::MakeEditedSurface(triangles, bisected, bisected.Region));
   this->UpdateProgress(1.0);
 }

@@ -122,6 +122,10 @@ void vtkVirtualBifurcatedStentGraft::EditSurface(
     vtkErrorMacro(<< graft.Error);
     return;
   }
+  if (!graft.Device.Warning.empty())
+  {
+    vtkWarningMacro(<< graft.Device.Warning);
+  }
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(vi::MakeEditedSurface(triangles, graft, graft.Region));
   this->UpdateProgress(1.0);
 }

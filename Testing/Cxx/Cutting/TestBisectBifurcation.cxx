@@ -448,9 +448,15 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
   // given (the vessel's, parting at the crotch) still leaves the device
   // bending from the septum onto its child over its whole length, and what
   // is kept there is that the limbs part, at less than its angle (20.4-20.5
-  // degrees against 45.1).
+  // degrees against 45.1), and the filter says so in a warning that names
+  // what to change; where the device follows its centerline it says
+  // nothing.
   const vitest::LimbAngles parting = vitest::MeasureLimbPartingAngles(device);
   const vitest::LimbAngles ends = vitest::MeasureLimbEndAngles(device);
+  if (!childrenNearTheSeptum || !centerline)
+  {
+    EXPECT_EQ(device.Warning, "");
+  }
   if (limbsShort)
   {
     ASSERT_GE(std::min(parting.Rings[0], parting.Rings[1]), 2u) << "no rings two limb radii past the septum";
@@ -463,6 +469,7 @@ void CheckBisection(const Bifurcation& cut, vtkPolyData* centerline, double posi
     {
       EXPECT_GT(parting.Device, 5.0);
       EXPECT_LT(parting.Device, parting.Centerline);
+      EXPECT_NE(device.Warning.find("connect no centerline"), std::string::npos) << device.Warning;
     }
     else
     {
