@@ -233,27 +233,48 @@ double MeanRadius(const std::vector<Point3>& points, const std::vector<vtkIdType
 
 std::size_t CountBoundaryEdges(const std::vector<Triangle>& triangles)
 {
-  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
-  edges.reserve(3 * triangles.size());
+  // Each edge listed under its lower vertex, in one bucket per vertex: the
+  // buckets hold a vertex's valence or so, and sorting them is a third of
+  // the time of sorting all edges at once (a 200k-triangle vessel).
+  vtkIdType top = -1;
+  for (const Triangle& tri : triangles)
+  {
+    top = std::max({ top, tri[0], tri[1], tri[2] });
+  }
+  std::vector<std::size_t> first(static_cast<std::size_t>(top + 2), 0);
+  for (const Triangle& tri : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++first[static_cast<std::size_t>(std::min(tri[k], tri[(k + 1) % 3])) + 1];
+    }
+  }
+  for (std::size_t v = 1; v < first.size(); ++v)
+  {
+    first[v] += first[v - 1];
+  }
+  std::vector<vtkIdType> higher(first.back());
+  std::vector<std::size_t> next(first.begin(), first.end() - 1);
   for (const Triangle& tri : triangles)
   {
     for (int k = 0; k < 3; ++k)
     {
       const vtkIdType a = tri[k], b = tri[(k + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b));
+      higher[next[static_cast<std::size_t>(std::min(a, b))]++] = std::max(a, b);
     }
   }
-  std::sort(edges.begin(), edges.end());
   std::size_t boundary = 0;
-  for (std::size_t k = 0; k < edges.size();)
+  for (std::size_t v = 0; v + 1 < first.size(); ++v)
   {
-    std::size_t same = k + 1;
-    while (same < edges.size() && edges[same] == edges[k])
+    const auto begin = higher.begin() + static_cast<std::ptrdiff_t>(first[v]);
+    const auto end = higher.begin() + static_cast<std::ptrdiff_t>(first[v + 1]);
+    std::sort(begin, end);
+    for (auto k = begin; k != end;)
     {
-      ++same;
+      const auto same = std::find_if(k, end, [k](vtkIdType w) { return w != *k; });
+      boundary += same - k == 1;
+      k = same;
     }
-    boundary += same - k == 1;
-    k = same;
   }
   return boundary;
 }
