@@ -10,8 +10,12 @@
 // surface's boundary, stays bit for bit.
 #include "viLocalUnion.h"
 
+#include "viTriangleSurface.h"
+
+#include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
@@ -19,10 +23,12 @@
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_policies.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/box_intersection_d.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 
 namespace vi
 {
@@ -306,6 +312,118 @@ void FlipToWidenAngles(Mesh& mesh, const JunctionMap& junction, const PatchMap& 
 std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, LocalUnion& united, bool collapse,
   bool smooth)
 {
+  auto position = [&](vtkIdType corner) -> const Point3& {
+    return corner >= 0 ? points[corner] : united.NewPoints[-corner - 1];
+  };
+  // The union's corners numbered densely (the join's points, then the new
+  // ones), for the stars.
+  const vtkIdType pointCount = static_cast<vtkIdType>(points.size());
+  const std::size_t cornerCount = points.size() + united.NewPoints.size();
+  const std::size_t triangleCount = united.Triangles.size();
+  std::vector<Triangle> dense(triangleCount);
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType corner = united.Triangles[t][k];
+      dense[t][k] = corner >= 0 ? corner : pointCount + (-corner - 1);
+    }
+  }
+  const VertexStars stars = BuildVertexStars(cornerCount, dense);
+
+  // The junction: the new triangles and two rings of triangles around
+  // them (those sharing a vertex with one, and those sharing a vertex with
+  // these). The rest of the union, and both surfaces' boundaries, stay.
+  // With one ring, the surfaces' own short edges on its rim (a lofted
+  // wall's, or the marching cubes') sat a triangle away from the crease,
+  // both ends held: 7-13 degrees. One more ring, fixed, completes the
+  // stars of the junction's vertices; the cleanup works on a copy of
+  // these alone (CGAL's remeshing and smoothing do work over the whole
+  // mesh they are given at every step, and the union holds the graft's
+  // ends or the vessel's patch, many times the junction).
+  const int junctionRings = 2;
+  const int contextRing = junctionRings + 1;
+  const int outside = contextRing + 1;
+  std::vector<int> ringOf(triangleCount, outside);
+  std::vector<vtkIdType> front, next;
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
+    if (united.New[t])
+    {
+      ringOf[t] = 0;
+      front.push_back(static_cast<vtkIdType>(t));
+    }
+  }
+  for (int ring = 1; ring <= contextRing; ++ring)
+  {
+    next.clear();
+    for (vtkIdType t : front)
+    {
+      for (vtkIdType v : dense[t])
+      {
+        for (vtkIdType i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+        {
+          const vtkIdType g = stars.Triangles[i];
+          if (ringOf[g] == outside)
+          {
+            ringOf[g] = ring;
+            next.push_back(g);
+          }
+        }
+      }
+    }
+    front.swap(next);
+  }
+
+  // The surfaces' own edges, away from the junction (an edge of a
+  // triangle outside it, between two of one side): the size the
+  // junction's triangles should have. Over the whole union, not the copy.
+  double edgeSum[2] = { 0.0, 0.0 };
+  std::size_t edgeCount[2] = { 0, 0 };
+  {
+    struct EdgeRecord
+    {
+      vtkIdType Low, High, Face;
+      bool operator<(const EdgeRecord& other) const
+      {
+        return Low != other.Low ? Low < other.Low : High < other.High;
+      }
+    };
+    std::vector<EdgeRecord> records;
+    records.reserve(3 * triangleCount);
+    for (std::size_t t = 0; t < triangleCount; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = dense[t][k], b = dense[t][(k + 1) % 3];
+        records.push_back({ std::min(a, b), std::max(a, b), static_cast<vtkIdType>(t) });
+      }
+    }
+    std::sort(records.begin(), records.end());
+    for (std::size_t i = 0; i + 1 < records.size(); ++i)
+    {
+      const EdgeRecord& e = records[i];
+      const EdgeRecord& o = records[i + 1];
+      if (e.Low != o.Low || e.High != o.High)
+      {
+        continue; // a boundary edge
+      }
+      ++i;
+      const bool onMain = united.Source[e.Face] < mainTriangles;
+      if (onMain != (united.Source[o.Face] < mainTriangles) ||
+        (ringOf[e.Face] <= junctionRings && ringOf[o.Face] <= junctionRings))
+      {
+        continue;
+      }
+      auto at = [&](vtkIdType d) -> const Point3& {
+        return d < pointCount ? points[d] : united.NewPoints[d - pointCount];
+      };
+      edgeSum[onMain ? 0 : 1] += (at(e.Low) - at(e.High)).norm();
+      ++edgeCount[onMain ? 0 : 1];
+    }
+  }
+
+  // The copy: the junction and its context ring, in the union's order.
   Mesh mesh;
   VertexRoles roles;
   // Vertices the remeshing adds have no corner yet.
@@ -317,71 +435,35 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
   auto isNew = mesh.add_property_map<FaceIndex, bool>("f:vi_new", false).first;
   auto junction = mesh.add_property_map<FaceIndex, bool>("f:vi_junction", false).first;
   auto corners = mesh.add_property_map<FaceIndex, Triangle>("f:vi_corners").first;
-
-  auto position = [&](vtkIdType corner) -> const Point3& {
-    return corner >= 0 ? points[corner] : united.NewPoints[-corner - 1];
-  };
-  std::map<vtkIdType, VertexIndex> vertexOf;
-  for (const Triangle& tri : united.Triangles)
+  std::vector<VertexIndex> vertexOf(cornerCount);
+  for (std::size_t t = 0; t < triangleCount; ++t)
   {
-    for (vtkIdType corner : tri)
+    if (ringOf[t] > contextRing)
     {
-      if (vertexOf.find(corner) == vertexOf.end())
-      {
-        const Point3& p = position(corner);
-        const VertexIndex v = mesh.add_vertex(Kernel::Point_3(p.x(), p.y(), p.z()));
-        roles.Corner[v] = corner;
-        vertexOf.emplace(corner, v);
-      }
+      continue;
     }
-  }
-  for (std::size_t t = 0; t < united.Triangles.size(); ++t)
-  {
     const Triangle& tri = united.Triangles[t];
-    const FaceIndex f = mesh.add_face(vertexOf[tri[0]], vertexOf[tri[1]], vertexOf[tri[2]]);
+    std::array<VertexIndex, 3> corner;
+    for (int k = 0; k < 3; ++k)
+    {
+      VertexIndex& v = vertexOf[dense[t][k]];
+      if (v == Mesh::null_vertex())
+      {
+        const Point3& p = position(tri[k]);
+        v = mesh.add_vertex(Kernel::Point_3(p.x(), p.y(), p.z()));
+        roles.Corner[v] = tri[k];
+      }
+      corner[k] = v;
+    }
+    const FaceIndex f = mesh.add_face(corner[0], corner[1], corner[2]);
     if (f == Mesh::null_face())
     {
       return "The union is not 2-manifold at the junction; move the branch by a fraction of its radius.";
     }
     source[f] = united.Source[t];
     isNew[f] = united.New[t] != 0;
+    junction[f] = ringOf[t] <= junctionRings;
     corners[f] = tri;
-  }
-
-  // The junction: the new triangles and two rings of triangles around
-  // them (those sharing a vertex with one, and those sharing a vertex with
-  // these). The rest of the union, and both surfaces' boundaries, stay.
-  // With one ring, the surfaces' own short edges on its rim (a lofted
-  // wall's, or the marching cubes') sat a triangle away from the crease,
-  // both ends held: 7-13 degrees.
-  const int junctionRings = 2;
-  for (FaceIndex f : mesh.faces())
-  {
-    junction[f] = isNew[f];
-  }
-  for (int ring = 0; ring < junctionRings; ++ring)
-  {
-    std::vector<FaceIndex> inner;
-    for (FaceIndex f : mesh.faces())
-    {
-      if (junction[f])
-      {
-        inner.push_back(f);
-      }
-    }
-    for (FaceIndex f : inner)
-    {
-      for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-      {
-        for (FaceIndex g : CGAL::faces_around_target(mesh.halfedge(v), mesh))
-        {
-          if (g != Mesh::null_face())
-          {
-            junction[g] = true;
-          }
-        }
-      }
-    }
   }
   for (VertexIndex v : mesh.vertices())
   {
@@ -399,29 +481,12 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
     return !mesh.is_border(e) &&
       (source[mesh.face(h)] < mainTriangles) != (source[mesh.face(mesh.opposite(h))] < mainTriangles) && !IsFlat(mesh, h);
   };
-  double edgeSum[2] = { 0.0, 0.0 };
-  std::size_t edgeCount[2] = { 0, 0 };
   for (Mesh::Edge_index e : mesh.edges())
   {
-    const auto h = mesh.halfedge(e);
-    if (mesh.is_border(e))
+    if (isCrease(e))
     {
-      continue;
-    }
-    const bool onMain = source[mesh.face(h)] < mainTriangles;
-    if (onMain != (source[mesh.face(mesh.opposite(h))] < mainTriangles))
-    {
-      if (isCrease(e))
-      {
-        roles.OnCrease[mesh.source(h)] = roles.OnCrease[mesh.target(h)] = true;
-      }
-    }
-    else if (!junction[mesh.face(h)] || !junction[mesh.face(mesh.opposite(h))])
-    {
-      // The surfaces' own edges, away from the junction: the size the
-      // junction's triangles should have.
-      edgeSum[onMain ? 0 : 1] += std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
-      ++edgeCount[onMain ? 0 : 1];
+      const auto h = mesh.halfedge(e);
+      roles.OnCrease[mesh.source(h)] = roles.OnCrease[mesh.target(h)] = true;
     }
   }
   CollapseLength collapseLength;
@@ -577,7 +642,49 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
         .vertex_is_constrained_map(constrained)
         .edge_is_constrained_map(crease));
   }
-  if (PMP::does_self_intersect(mesh))
+  // Only the junction's triangles moved: any intersection the cleanup
+  // made is one of them against the copy (which holds every triangle that
+  // shares a vertex with one) or against the rest of the union, which
+  // shares none with them.
+  auto meetsTheRest = [&]() {
+    using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+    std::vector<Box> moving, rest;
+    for (FaceIndex f : mesh.faces())
+    {
+      if (junction[f])
+      {
+        moving.emplace_back(PMP::face_bbox(f, mesh), static_cast<std::size_t>(f));
+      }
+    }
+    auto triangleOf = [&](std::size_t t) {
+      const Triangle& tri = united.Triangles[t];
+      auto at = [&](int k) {
+        const Point3& p = position(tri[k]);
+        return Kernel::Point_3(p.x(), p.y(), p.z());
+      };
+      return Kernel::Triangle_3(at(0), at(1), at(2));
+    };
+    for (std::size_t t = 0; t < triangleCount; ++t)
+    {
+      if (ringOf[t] > contextRing)
+      {
+        rest.emplace_back(triangleOf(t).bbox(), t);
+      }
+    }
+    bool meets = false;
+    CGAL::box_intersection_d(moving.begin(), moving.end(), rest.begin(), rest.end(), [&](const Box& a, const Box& b) {
+      if (meets)
+      {
+        return;
+      }
+      const auto h = mesh.halfedge(FaceIndex(static_cast<Mesh::size_type>(a.info())));
+      const Kernel::Triangle_3 moved(
+        mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h))));
+      meets = CGAL::do_intersect(moved, triangleOf(b.info()));
+    });
+    return meets;
+  };
+  if (PMP::does_self_intersect(mesh) || meetsTheRest())
   {
     return {}; // the union as the boolean left it: valid, if not pretty
   }
@@ -587,6 +694,15 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
   LocalUnion cleaned;
   cleaned.NewPoints = united.NewPoints;
   cleaned.NewPointTriangle = united.NewPointTriangle;
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
+    if (ringOf[t] > contextRing)
+    {
+      cleaned.Triangles.push_back(united.Triangles[t]);
+      cleaned.Source.push_back(united.Source[t]);
+      cleaned.New.push_back(united.New[t]);
+    }
+  }
   auto moved = mesh.add_property_map<VertexIndex, bool>("v:vi_moved", false).first;
   for (VertexIndex v : mesh.vertices())
   {
