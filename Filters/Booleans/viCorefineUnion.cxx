@@ -170,7 +170,13 @@ Side SideAtIntersection(const ExactLocal& local, HalfedgeIndex h, const ExactLoc
   {
     return Side::Undecided;
   }
-  const CGAL::Orientation bend = sideOfFace(g, otherMesh.point(otherMesh.target(otherMesh.next(otherMesh.opposite(g)))));
+  // Two pieces of one input triangle lie in one plane, exactly; the
+  // predicate would say so only after falling back to exact arithmetic on
+  // constructed points, the costliest call of the union.
+  const bool onePlane = other.TriangleId[f1] >= 0 && other.TriangleId[f1] == other.TriangleId[f2];
+  const CGAL::Orientation bend = onePlane
+    ? CGAL::COPLANAR
+    : sideOfFace(g, otherMesh.point(otherMesh.target(otherMesh.next(otherMesh.opposite(g)))));
   bool outside = false;
   if (bend == CGAL::NEGATIVE)
   {
