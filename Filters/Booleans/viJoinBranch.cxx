@@ -9,6 +9,7 @@
 #include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -88,44 +89,72 @@ std::vector<vtkIdType> TrianglesNearBranch(const std::vector<Point3>& points, co
   std::vector<Box> branchBoxes;
   branchBoxes.reserve(branch.size());
   CGAL::Bbox_3 branchBox;
-  // Boxes of runs of branch triangles too (a long oblique tube's box holds
-  // far more of the main surface than the tube meets), and of runs of
-  // those runs (a bypass's two ends, far apart, hold the vessel between
-  // them in their common box, and a few hundred runs per main triangle
-  // would cost more than the union).
-  constexpr std::size_t run = 32;
-  std::vector<CGAL::Bbox_3> runBoxes((branch.size() + run - 1) / run);
-  std::vector<CGAL::Bbox_3> groupBoxes((runBoxes.size() + run - 1) / run);
+  double extentSum = 0.0;
   for (std::size_t t = 0; t < branch.size(); ++t)
   {
     branchBoxes.emplace_back(TriangleBox(points, branch[t]), t);
-    branchBox += branchBoxes.back().bbox();
-    runBoxes[t / run] += branchBoxes.back().bbox();
-    groupBoxes[t / (run * run)] += branchBoxes.back().bbox();
+    const CGAL::Bbox_3& box = branchBoxes.back().bbox();
+    branchBox += box;
+    extentSum += std::max({ box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin() });
   }
-  auto meetsARun = [&](const CGAL::Bbox_3& box) {
-    for (std::size_t g = 0; g < groupBoxes.size(); ++g)
+  // A grid over the branch's box marks the cells its triangles' boxes
+  // cover; a main triangle whose box covers no marked cell meets no branch
+  // triangle's box. (A long oblique tube's box holds far more of the main
+  // surface than the tube meets, and a bypass's two ends, far apart, hold
+  // the vessel between them in their common box.) Cells of two triangles'
+  // sizes, at most 128 along the longest side.
+  const double lo[3] = { branchBox.xmin(), branchBox.ymin(), branchBox.zmin() };
+  const double hi[3] = { branchBox.xmax(), branchBox.ymax(), branchBox.zmax() };
+  const double longest = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+  const double cell = std::max(2.0 * extentSum / static_cast<double>(std::max<std::size_t>(branch.size(), 1)),
+    longest / 128.0);
+  std::array<long, 3> cells{};
+  for (int k = 0; k < 3; ++k)
+  {
+    cells[k] = cell > 0.0 ? static_cast<long>((hi[k] - lo[k]) / cell) + 1 : 1;
+  }
+  auto cellRange = [&](const CGAL::Bbox_3& box, std::array<long, 3>& first, std::array<long, 3>& last) {
+    for (int k = 0; k < 3; ++k)
     {
-      if (!CGAL::do_overlap(box, groupBoxes[g]))
+      auto index = [&](double x) {
+        const long i = cell > 0.0 ? static_cast<long>(std::floor((x - lo[k]) / cell)) : 0;
+        return std::min(std::max(i, 0L), cells[k] - 1);
+      };
+      first[k] = index(box.min(k));
+      last[k] = index(box.max(k));
+    }
+  };
+  std::vector<char> marked(static_cast<std::size_t>(cells[0] * cells[1] * cells[2]), 0);
+  auto visitCells = [&](const CGAL::Bbox_3& box, auto&& visit) {
+    std::array<long, 3> first, last;
+    cellRange(box, first, last);
+    for (long i = first[0]; i <= last[0]; ++i)
+    {
+      for (long j = first[1]; j <= last[1]; ++j)
       {
-        continue;
-      }
-      const std::size_t last = std::min(runBoxes.size(), (g + 1) * run);
-      for (std::size_t r = g * run; r < last; ++r)
-      {
-        if (CGAL::do_overlap(box, runBoxes[r]))
+        for (long k = first[2]; k <= last[2]; ++k)
         {
-          return true;
+          if (visit((i * cells[1] + j) * cells[2] + k))
+          {
+            return true;
+          }
         }
       }
     }
     return false;
   };
+  for (const Box& box : branchBoxes)
+  {
+    visitCells(box.bbox(), [&](long c) {
+      marked[c] = 1;
+      return false;
+    });
+  }
   std::vector<Box> mainBoxes;
   for (std::size_t t = 0; t < main.size(); ++t)
   {
     const CGAL::Bbox_3 box = TriangleBox(points, main[t]);
-    if (CGAL::do_overlap(box, branchBox) && meetsARun(box))
+    if (CGAL::do_overlap(box, branchBox) && visitCells(box, [&](long c) { return marked[c] != 0; }))
     {
       mainBoxes.emplace_back(box, t);
     }
