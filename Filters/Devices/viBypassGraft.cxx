@@ -394,8 +394,8 @@ BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::ve
   // radius past where the axis stands one and a half graft radii clear of
   // the wall: its middle cannot meet the vessel, and joins the ends again
   // along their cut after the union (which keeps a branch's openings bit
-  // for bit). The union's cleanup relaxes every vertex normal of what it
-  // unites, so each length of graft kept out of it is time saved.
+  // for bit). The exact union's work grows with what it unites, so each
+  // length of graft kept out of it is time saved.
   const std::vector<double> axisArc = ArcLengths(tube.Axis);
   double nearEnd = 0.0, nearOtherEnd = axisArc.back();
   for (std::size_t k = 0; k < tube.Axis.size() && vessel.OutsideBy(tube.Axis[k]) < 1.5 * graftRadius; ++k)
