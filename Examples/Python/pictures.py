@@ -3,9 +3,7 @@ surface coloured by InterventionRegion, a caption in a corner and a window
 saved as PNG, written once for all of them."""
 import vtk
 
-# Wall, transition, device, graft, junction: the InterventionRegion values
-# 0 to 4 (a value maps to its own entry however many of them a surface has).
-REGION_COLOURS = ((0.85, 0.35, 0.3), (0.95, 0.65, 0.2), (0.6, 0.6, 0.65), (0.45, 0.7, 0.45), (0.25, 0.45, 0.85))
+from virtualintervention.plan_cases import REGION_COLOURS, colour_mapper_by_region
 
 
 def add_tube(renderer, line, radius, color, sides=10):
@@ -27,17 +25,7 @@ def colour_by_region(mapper, surface):
     it has one; returns whether it had."""
     if surface.GetCellData().GetArray("InterventionRegion") is None:
         return False
-    colours = vtk.vtkLookupTable()
-    colours.SetNumberOfTableValues(len(REGION_COLOURS))
-    for value, colour in enumerate(REGION_COLOURS):
-        colours.SetTableValue(value, *colour, 1.0)
-    colours.SetTableRange(0, len(REGION_COLOURS) - 1)
-    colours.Build()
-    mapper.SetScalarModeToUseCellFieldData()
-    mapper.SelectColorArray("InterventionRegion")
-    mapper.SetLookupTable(colours)
-    mapper.SetScalarRange(0, len(REGION_COLOURS) - 1)
-    mapper.SetColorModeToMapScalars()  # unsigned char would be taken as colours
+    colour_mapper_by_region(mapper)
     mapper.ScalarVisibilityOn()
     return True
 

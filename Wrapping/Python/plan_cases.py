@@ -427,7 +427,25 @@ def write_surface(surface, path):
         raise VariantError("%s could not be written; check that OUTDIR is writable from every worker." % path)
 
 
+# Wall, transition, device, graft, junction: the InterventionRegion values
+# 0 to 4 (a value maps to its own entry however many of them a surface has).
 REGION_COLOURS = ((0.85, 0.35, 0.3), (0.95, 0.65, 0.2), (0.6, 0.6, 0.65), (0.45, 0.7, 0.45), (0.25, 0.45, 0.85))
+
+
+def colour_mapper_by_region(mapper):
+    """Sets the mapper to colour cells by their InterventionRegion, one of
+    REGION_COLOURS per value (the examples' pictures use it too)."""
+    colours = vtk.vtkLookupTable()
+    colours.SetNumberOfTableValues(len(REGION_COLOURS))
+    for value, colour in enumerate(REGION_COLOURS):
+        colours.SetTableValue(value, *colour, 1.0)
+    colours.SetTableRange(0, len(REGION_COLOURS) - 1)
+    colours.Build()
+    mapper.SetScalarModeToUseCellFieldData()
+    mapper.SelectColorArray("InterventionRegion")
+    mapper.SetLookupTable(colours)
+    mapper.SetScalarRange(0, len(REGION_COLOURS) - 1)
+    mapper.SetColorModeToMapScalars()  # the unsigned chars are values, not colours
 
 
 class _PictureWindow:
@@ -436,18 +454,8 @@ class _PictureWindow:
     the third or so failed to connect and aborted the process."""
 
     def __init__(self):
-        colours = vtk.vtkLookupTable()
-        colours.SetNumberOfTableValues(len(REGION_COLOURS))
-        for value, colour in enumerate(REGION_COLOURS):
-            colours.SetTableValue(value, *colour, 1.0)
-        colours.SetTableRange(0, len(REGION_COLOURS) - 1)
-        colours.Build()
         self.mapper = vtk.vtkPolyDataMapper()
-        self.mapper.SetScalarModeToUseCellFieldData()
-        self.mapper.SelectColorArray("InterventionRegion")
-        self.mapper.SetLookupTable(colours)
-        self.mapper.SetScalarRange(0, len(REGION_COLOURS) - 1)
-        self.mapper.SetColorModeToMapScalars()  # the unsigned chars are values, not colours
+        colour_mapper_by_region(self.mapper)
         actor = vtk.vtkActor()
         actor.SetMapper(self.mapper)
         actor.GetProperty().SetColor(REGION_COLOURS[0])
