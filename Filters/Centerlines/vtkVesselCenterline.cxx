@@ -63,7 +63,7 @@ int vtkVesselCenterline::RequestData(
   vi::CenterlineOptions options;
   if (this->UseInletPoint)
   {
-    options.InletPoint = vi::Point3(this->InletPoint[0], this->InletPoint[1], this->InletPoint[2]);
+    options.InletPoint = vi::ReadPointParameter(this->InletPoint);
   }
   options.VoxelSize = this->VoxelSize;
   options.ModelFaceIds = faceIds ? &*faceIds : nullptr;

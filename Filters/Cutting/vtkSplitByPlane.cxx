@@ -114,7 +114,7 @@ bool vtkSplitByPlane::UpdateDefaults(vtkPolyData* surface, vtkPolyData* line)
 void vtkSplitByPlane::EditSurface(vtkPolyData* triangles, vtkPolyData* centerline, vtkInformationVector* outputVector)
 {
   vi::PlaneSplitParameters parameters;
-  parameters.Origin = vi::Point3(this->Origin[0], this->Origin[1], this->Origin[2]);
+  parameters.Origin = vi::ReadPointParameter(this->Origin);
   parameters.Normal = vi::Point3(this->Normal[0], this->Normal[1], this->Normal[2]);
   parameters.OptimizeNormal = this->OptimizeNormal;
   if (!parameters.Origin.allFinite())

@@ -63,8 +63,8 @@ void vtkVirtualStent::EditSurface(vtkPolyData* triangles, vtkPolyData* centerlin
   }
   this->UpdateProgress(0.2);
   vi::TubularStentParameters parameters;
-  parameters.ProximalPoint = vi::Point3(this->ProximalPoint[0], this->ProximalPoint[1], this->ProximalPoint[2]);
-  parameters.DistalPoint = vi::Point3(this->DistalPoint[0], this->DistalPoint[1], this->DistalPoint[2]);
+  parameters.ProximalPoint = vi::ReadPointParameter(this->ProximalPoint);
+  parameters.DistalPoint = vi::ReadPointParameter(this->DistalPoint);
   if (this->PointsUnset())
   {
     const std::optional<std::pair<vi::Point3, vi::Point3>> ends =

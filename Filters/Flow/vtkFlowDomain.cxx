@@ -134,7 +134,7 @@ int vtkFlowDomain::RequestData(vtkInformation*, vtkInformationVector** inputVect
   vi::FlowDomainParameters parameters;
   if (this->UseInletPoint)
   {
-    parameters.InletPoint = vi::Point3(this->InletPoint[0], this->InletPoint[1], this->InletPoint[2]);
+    parameters.InletPoint = vi::ReadPointParameter(this->InletPoint);
   }
   parameters.FlowExtensionLength = this->FlowExtensionLength;
   const vi::FlowDomain domain =
