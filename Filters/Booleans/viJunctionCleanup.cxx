@@ -214,7 +214,7 @@ struct CarryRoles : SMS::Edge_collapse_visitor_base<Mesh>
 // seam would freeze the coplanar facet's fan of needles. Two degrees is
 // far flatter than any crease a branch makes with the wall, and far
 // steeper than the tilt a perturbation of a thousandth of an edge gives.
-const double FlatSeamCosine = std::cos(2.0 * 3.14159265358979323846 / 180.0);
+const double FlatSeamCosine = std::cos(2.0 * Pi / 180.0);
 
 bool IsFlat(const Mesh& mesh, Mesh::Halfedge_index h)
 {
@@ -248,8 +248,8 @@ double WorstCosine(const Kernel::Point_3& a, const Kernel::Point_3& b, const Ker
 template <typename JunctionMap, typename PatchMap, typename IsCrease>
 void FlipToWidenAngles(Mesh& mesh, const JunctionMap& junction, const PatchMap& patch, const IsCrease& isCrease)
 {
-  const double flatEnough = std::cos(15.0 * 3.14159265358979323846 / 180.0);
-  const double nearlyInLine = std::cos(2.0 * 3.14159265358979323846 / 180.0);
+  const double flatEnough = std::cos(15.0 * Pi / 180.0);
+  const double nearlyInLine = std::cos(2.0 * Pi / 180.0);
   for (int round = 0; round < 8; ++round)
   {
     bool flipped = false;

@@ -47,7 +47,7 @@ bool OnBoundary(vtkIdType v, const VertexStars& stars, const std::vector<Triangl
 }
 
 // Plane 2 may tilt this far from square to the centerline (radians).
-constexpr double MaximumSecondPlaneTilt = 20.0 * 3.14159265358979323846 / 180.0;
+constexpr double MaximumSecondPlaneTilt = 20.0 * Pi / 180.0;
 
 TransitionResult Failure(const std::string& error)
 {
