@@ -151,7 +151,10 @@ double LargestCurvature(const std::vector<Point3>& path)
   return largest;
 }
 
-BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines,
+namespace
+{
+
+BypassGraftResult PlaceAtGraftRadius(const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines,
   const BypassGraftParameters& parameters, const ProgressCallback& progressReport)
 {
   auto progress = [&](double value) { ReportProgress(progressReport, value); };
@@ -322,7 +325,10 @@ BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::ve
         std::ostringstream message;
         message << "No bowed path between ProximalPoint and DistalPoint (" << span << " apart) bends gently enough "
                 << "for GraftRadius " << graftRadius << " and stays clear of the vessel; make GraftRadius smaller.";
-        return Failure(message.str());
+        BypassGraftResult failed = Failure(message.str());
+        failed.GraftRadius = graftRadius;
+        failed.NoGentlePath = true;
+        return failed;
       }
     }
   }
@@ -463,6 +469,35 @@ BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::ve
   result.JunctionPoints = joined.JunctionPoints;
   result.JunctionTriangles = joined.JunctionTriangles;
   progress(1.0);
+  return result;
+}
+
+} // namespace
+
+BypassGraftResult PlaceBypassGraft(const TriangleSurface& surface, const std::vector<CenterlinePath>& centerlines,
+  const BypassGraftParameters& parameters, const ProgressCallback& progress)
+{
+  BypassGraftResult result = PlaceAtGraftRadius(surface, centerlines, parameters, progress);
+  // Left at its default, the graft is as wide as the narrower vessel at
+  // its ends; where those stand too close for so wide a graft to bend out
+  // of the vessel and back (an aorta's default points, two radii apart),
+  // narrower grafts are tried, down to half that width, as a surgeon would
+  // take a smaller conduit. GraftRadius given is kept as given.
+  if (parameters.GraftRadius > 0.0 || !result.NoGentlePath)
+  {
+    return result;
+  }
+  const double vesselWide = result.GraftRadius;
+  for (double fraction : { 0.75, 0.5 })
+  {
+    BypassGraftParameters narrower = parameters;
+    narrower.GraftRadius = fraction * vesselWide;
+    result = PlaceAtGraftRadius(surface, centerlines, narrower, progress);
+    if (!result.NoGentlePath)
+    {
+      break;
+    }
+  }
   return result;
 }
 

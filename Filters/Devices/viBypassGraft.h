@@ -26,7 +26,7 @@ struct BypassGraftParameters
   // The graft's path from one anastomosis to the other; fewer than two
   // points: made from the points (see BypassPath).
   std::vector<Point3> Path;
-  double GraftRadius = 0.0;   // <= 0: the smaller of the vessel's radii at the anastomoses
+  double GraftRadius = 0.0;   // <= 0: the smaller of the vessel's radii at the anastomoses (3/4 or 1/2 of it where no path suits that)
   double Bow = 0.0;           // <= 0: four graft radii, scaled until the path's bend suits the graft
   double ImmersionDepth = 0.0; // <= 0: at each end the vessel's radius there
   double AnastomosisAngle = 45.0; // degrees between the graft and the vessel's axis at each end
@@ -52,6 +52,9 @@ struct BypassGraftResult : TriangleSurface
   std::vector<unsigned char> Region;
   std::vector<Point3> GraftAxis; // as built, from the proximal immersed end to the distal one
   double GraftRadius = 0.0;
+  // The bowed-path search found no path gentle enough for GraftRadius
+  // (the error then says to make it smaller).
+  bool NoGentlePath = false;
   double Bow = 0.0; // the bowed path's, 0 for a given path
   std::array<Point3, 2> Anastomoses; // where the path meets the wall
   std::array<Point3, 2> ImmersedEnds, EndNormals; // the discs' centres, and their normals into the vessel

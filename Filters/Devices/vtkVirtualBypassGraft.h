@@ -23,7 +23,9 @@
  * square to the vessel's axis.
  *
  * GraftRadius <= 0 takes the smaller of the vessel's radii at the two
- * anastomoses; Bow <= 0 four graft radii, or the nearest height to it at
+ * anastomoses, or three quarters or half of it where no path bends gently
+ * enough for a graft that wide (anastomoses close together on a wide
+ * vessel); Bow <= 0 four graft radii, or the nearest height to it at
  * which the path bends gently enough for the graft between the two
  * anastomoses (higher on a long span, lower on a short one);
  * ImmersionDepth <= 0 the vessel's radius at each end. DefaultGraftRadius

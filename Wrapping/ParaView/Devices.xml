@@ -345,7 +345,8 @@
         <Property function="WorldPosition" name="DistalPoint"/>
       </PropertyGroup>
       <DoubleVectorProperty name="GraftRadius" command="SetGraftRadius" number_of_elements="1" default_values="0">
-        <Documentation>The graft's radius; 0: the smaller of the vessel's radii at the two anastomoses.</Documentation>
+        <Documentation>The graft's radius; 0: the smaller of the vessel's radii at the two anastomoses, or three
+          quarters or half of it where no path bends gently enough for a graft that wide.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Bow" command="SetBow" number_of_elements="1" default_values="0">
         <Documentation>How far the path bows away from the vessel between the anastomoses; 0: four graft radii, or

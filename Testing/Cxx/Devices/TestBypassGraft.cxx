@@ -293,9 +293,11 @@ INSTANTIATE_TEST_SUITE_P(Devices, BypassAtDefaults,
 
 // The real abdominal aorta with nothing set: the longest branch-free
 // stretch is short, its third and two thirds 14 mm apart for a graft as
-// wide as the aorta (7 mm), so no bow bends gently enough: one sentence
-// that says to make GraftRadius smaller; done, a clean bypass.
-TEST(VirtualBypassGraft, RealAbdominalAortaAtItsDefaultsAsksForASmallerGraft)
+// wide as the aorta (7 mm), so no bow bends gently enough; the default
+// radius then narrows (three quarters, then half of the aorta's) until one
+// does: a clean bypass. A GraftRadius given that wide is kept, and gets
+// the sentence that says to make it smaller.
+TEST(VirtualBypassGraft, RealAbdominalAortaAtItsDefaultsTakesANarrowerGraft)
 {
   for (bool capped : { false, true })
   {
@@ -310,22 +312,25 @@ TEST(VirtualBypassGraft, RealAbdominalAortaAtItsDefaultsAsksForASmallerGraft)
     messages->Watch(bypass);
     bypass->SetInputData(surface);
     bypass->Update();
-    ASSERT_EQ(messages->Errors.size(), 1u);
-    const std::string& error = messages->Errors.front();
-    EXPECT_NE(error.find("GraftRadius"), std::string::npos) << error;
-    EXPECT_NE(error.find("smaller"), std::string::npos) << error;
-    EXPECT_EQ(error.find("give a path"), std::string::npos) << error;
-    EXPECT_EQ(bypass->GetOutput()->GetNumberOfCells(), 0);
-    EXPECT_GT((Point3(bypass->GetDefaultProximalPoint()) - Point3(bypass->GetDefaultDistalPoint())).norm(), 10.0);
-
-    // Half the aorta's radius.
-    bypass->SetGraftRadius(3.5);
-    messages->Errors.clear();
-    bypass->Update();
     ASSERT_TRUE(messages->Errors.empty()) << messages->Errors.front();
     vitest::ExpectOneCleanManifold(bypass->GetOutput());
     vitest::ExpectOpeningsKept(surface, bypass->GetOutput());
     EXPECT_GT(bypass->GetNumberOfJunctionTriangles(), 0);
+    EXPECT_GT((Point3(bypass->GetDefaultProximalPoint()) - Point3(bypass->GetDefaultDistalPoint())).norm(), 10.0);
+    const double narrowed = bypass->GetDefaultGraftRadius();
+    std::cout << (capped ? "capped" : "open") << ": graft radius " << narrowed << "\n";
+    EXPECT_GE(narrowed, 3.0);
+    EXPECT_LE(narrowed, 5.5);
+
+    // As wide as the aorta, given: kept, and refused with the sentence.
+    bypass->SetGraftRadius(7.0);
+    messages->Errors.clear();
+    bypass->Update();
+    ASSERT_EQ(messages->Errors.size(), 1u);
+    const std::string& error = messages->Errors.front();
+    EXPECT_NE(error.find("GraftRadius"), std::string::npos) << error;
+    EXPECT_NE(error.find("smaller"), std::string::npos) << error;
+    EXPECT_EQ(bypass->GetOutput()->GetNumberOfCells(), 0);
   }
 }
 
