@@ -112,9 +112,9 @@ bool OtherBranchBetween(
 // septum to the children's centres, from where the device's limbs start
 // beside the septum where a child stands that close to it, so that the
 // limbs part at the small angle the Y has (BisectionParameters::Trunk).
-// Where the septum, at
-// `position` of the way, would fall below the bifurcation the computed paths
-// part by themselves and are taken as they are.
+// Where the septum, at `position` of the way, would fall below the
+// bifurcation the computed paths part by themselves and are taken as they
+// are.
 void SetDeviceCenterline(BisectionParameters& bisection, const CenterlinePath& pathA, const CenterlinePath& pathB,
   const ChildPaths& chosen, const Point3& top, const std::array<Point3, 2>& ends, double position)
 {
@@ -381,7 +381,6 @@ BifurcatedStentGraftResult PlaceBifurcatedStentGraft(const TriangleSurface& surf
                    "stretches.");
   }
 
-  result.DevicePaths = result.Device.Paths;
   result.Contours = { bisection.Parent, bisection.Children[0], bisection.Children[1] };
   result.MainRadius = morphs[0].Radius;
   result.LimbRadii = { morphs[1].Radius, morphs[2].Radius };

@@ -42,9 +42,6 @@ struct BifurcatedStentGraftResult : TriangleSurface
 {
   std::string Error;
   std::vector<unsigned char> Region;
-  // The device centerline: from the parent's circle's centre to each
-  // child's (Paths[i] ends at DistalPoint<i+1>'s cut).
-  std::array<std::vector<Point3>, 2> DevicePaths;
   double MainRadius = 0.0;
   std::array<double, 2> LimbRadii{ 0.0, 0.0 };
   // The three cuts (parent, child of DistalPoint1, of DistalPoint2): a point
@@ -55,6 +52,9 @@ struct BifurcatedStentGraftResult : TriangleSurface
   // The circles on the cut planes (parent, child of DistalPoint1, of
   // DistalPoint2), as the wall beside each runs along it.
   std::array<std::vector<vtkIdType>, 3> Contours;
+  // The bisected device; its Paths are the device centerline, from the
+  // parent's circle's centre to each child's (Paths[i] ends at
+  // DistalPoint<i+1>'s cut).
   BisectionResult Device;
 };
 

@@ -116,8 +116,8 @@ std::size_t CountFarBetweenCuts(const vi::BifurcatedStentGraftResult& graft, con
     {
       continue;
     }
-    const double distance = std::min(vi::ClosestPointOnPolyline(graft.DevicePaths[0], p).Distance,
-      vi::ClosestPointOnPolyline(graft.DevicePaths[1], p).Distance);
+    const double distance = std::min(vi::ClosestPointOnPolyline(graft.Device.Paths[0], p).Distance,
+      vi::ClosestPointOnPolyline(graft.Device.Paths[1], p).Distance);
     far += distance > limit;
   }
   return far;
