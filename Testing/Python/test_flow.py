@@ -17,14 +17,19 @@ from virtualintervention import openfoam
 VISCOSITY = 0.0035
 
 
-def tube(voxel_factor=1.0):
+def phantom_of(model, voxel_factor=1.0):
+    """The phantom `model` at voxel_factor times its default voxel."""
     phantom = vi.vtkVesselPhantomSource()
-    phantom.SetModelToTube()
+    getattr(phantom, "SetModelTo" + model)()
     phantom.Update()
     if voxel_factor != 1.0:
         phantom.SetVoxelSize(voxel_factor * phantom.GetVoxelSizeUsed())
         phantom.Update()
     return phantom
+
+
+def tube(voxel_factor=1.0):
+    return phantom_of("Tube", voxel_factor)
 
 
 def poiseuille(phantom, inflow):
@@ -135,15 +140,6 @@ def test_simplefoam_on_gmshs_mesh_gives_poiseuilles_drop(tmp_path):
           % (tetrahedra, drop, result.iterations, expected, 100 * (drop / expected - 1)))
     assert drop == pytest.approx(expected, rel=0.05)
     assert result.iterations < 400
-
-
-def phantom_of(model, voxel_factor):
-    phantom = vi.vtkVesselPhantomSource()
-    getattr(phantom, "SetModelTo" + model)()
-    phantom.Update()
-    phantom.SetVoxelSize(voxel_factor * phantom.GetVoxelSizeUsed())
-    phantom.Update()
-    return phantom
 
 
 def stented(phantom, lesion_margins=None):
