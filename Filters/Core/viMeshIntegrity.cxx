@@ -8,9 +8,12 @@
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
+#include <vtkSMPTools.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace vi
@@ -129,11 +132,24 @@ bool TrianglesIntersect(const TriangleSoup& soup, const Triangle& a, const Trian
   return false;
 }
 
+using TriangleBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+
+// Sequential box intersection as CGAL's PMP calls it: its parallel
+// version copies the boxes and measured slower here on two cores, and a
+// large cutoff leaves small subproblems to the quadratic scan, which is
+// faster on meshes whose boxes are all small.
+constexpr std::ptrdiff_t BoxCutoff = 2000;
+
+// The intersecting pairs among the non-degenerate triangles, counted on
+// as many slabs across the longest side as VTK's SMP backend has threads.
+// A slab holds every box that reaches into it, and counts a pair only
+// where the two boxes' overlap along that side begins in it: so each pair
+// is counted once, by the one slab that holds both.
 vtkIdType CountIntersectingPairs(const TriangleSoup& soup, const std::vector<bool>& degenerate)
 {
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
-  std::vector<Box> boxes;
+  std::vector<TriangleBox> boxes;
   boxes.reserve(soup.Triangles.size());
+  CGAL::Bbox_3 all;
   for (std::size_t f = 0; f < soup.Triangles.size(); ++f)
   {
     if (degenerate[f])
@@ -143,22 +159,72 @@ vtkIdType CountIntersectingPairs(const TriangleSoup& soup, const std::vector<boo
     const Triangle& t = soup.Triangles[f];
     const CGAL::Bbox_3 box = soup.Points[t[0]].bbox() + soup.Points[t[1]].bbox() + soup.Points[t[2]].bbox();
     boxes.emplace_back(box, f);
+    all += box;
   }
-  // Sequential on purpose: CGAL's parallel version copies the boxes and
-  // measured slower here on two cores. A large cutoff (CGAL's PMP uses the
-  // same) leaves small subproblems to the quadratic scan, which is faster
-  // on meshes whose boxes are all small.
-  vtkIdType count = 0;
-  const std::ptrdiff_t cutoff = 2000;
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
-    [&](const Box& a, const Box& b) {
-      if (TrianglesIntersect(soup, soup.Triangles[a.info()], soup.Triangles[b.info()]))
+  auto intersecting = [&](const TriangleBox& a, const TriangleBox& b) {
+    return TrianglesIntersect(soup, soup.Triangles[a.info()], soup.Triangles[b.info()]);
+  };
+  // Below ten thousand triangles a slab the threads cost more than they
+  // save.
+  const std::size_t slabs = std::max<std::size_t>(1,
+    std::min<std::size_t>(static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads()), boxes.size() / 10000));
+  if (slabs == 1)
+  {
+    vtkIdType count = 0;
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
+      [&](const TriangleBox& a, const TriangleBox& b) { count += intersecting(a, b) ? 1 : 0; }, BoxCutoff);
+    return count;
+  }
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+  {
+    if (all.max(k) - all.min(k) > all.max(axis) - all.min(axis))
+    {
+      axis = k;
+    }
+  }
+  // Slab s spans [bounds[s], bounds[s + 1]) along the axis, each holding
+  // about as many boxes' lower ends.
+  std::vector<double> lower(boxes.size());
+  for (std::size_t b = 0; b < boxes.size(); ++b)
+  {
+    lower[b] = boxes[b].min_coord(axis);
+  }
+  std::vector<double> bounds(slabs + 1);
+  bounds.front() = -std::numeric_limits<double>::infinity();
+  bounds.back() = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 1; s < slabs; ++s)
+  {
+    auto at = lower.begin() + static_cast<std::ptrdiff_t>(s * lower.size() / slabs);
+    std::nth_element(lower.begin(), at, lower.end());
+    bounds[s] = *at;
+  }
+  std::vector<vtkIdType> counts(slabs, 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(slabs), 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType s = begin; s < end; ++s)
+    {
+      const double from = bounds[s], to = bounds[s + 1];
+      std::vector<TriangleBox> held;
+      for (const TriangleBox& box : boxes)
       {
-        ++count;
+        if (box.min_coord(axis) < to && box.max_coord(axis) >= from)
+        {
+          held.push_back(box);
+        }
       }
-    },
-    cutoff);
-  return count;
+      vtkIdType& count = counts[s];
+      CGAL::box_self_intersection_d(held.begin(), held.end(),
+        [&](const TriangleBox& a, const TriangleBox& b) {
+          const double overlapBegins = std::max(a.min_coord(axis), b.min_coord(axis));
+          if (overlapBegins >= from && overlapBegins < to)
+          {
+            count += intersecting(a, b) ? 1 : 0;
+          }
+        },
+        BoxCutoff);
+    }
+  });
+  return std::accumulate(counts.begin(), counts.end(), vtkIdType{ 0 });
 }
 
 double MinimumAngleDegrees(const TriangleSoup& soup, const Triangle& t)

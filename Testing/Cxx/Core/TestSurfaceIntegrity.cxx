@@ -14,6 +14,7 @@
 #include <vtkPlaneSource.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 
 #include <Eigen/Geometry>
 
@@ -181,6 +182,41 @@ TEST(SurfaceIntegrity, FindsATrianglePiercingTheWall)
   auto integrity = Check(s.Build());
   EXPECT_GE(integrity->GetNumberOfSelfIntersections(), 1);
   EXPECT_EQ(integrity->GetNumberOfConnectedComponents(), 2);
+}
+
+// The count runs on slabs across the mesh, one per thread of VTK's SMP
+// backend: a pair must be counted once whichever slab holds it. Small
+// triangles piercing every 40th wall triangle at its centre, each
+// crossing that triangle alone, all along the tube (and so across every
+// slab's boundary), count once each with one thread, two and four.
+TEST(SurfaceIntegrity, CountsEachPairOnceOnEveryNumberOfThreads)
+{
+  const vitest::Phantom tube = vitest::MakePhantom(vtkVesselPhantomSource::TUBE, 0.5);
+  EditableSurface s(tube.Surface);
+  ASSERT_GT(s.Triangles.size(), 40000u); // room for four slabs
+  const std::size_t wall = s.Triangles.size();
+  std::size_t planted = 0;
+  for (std::size_t t = 0; t < wall; t += 40)
+  {
+    const auto v = s.Triangles[t];
+    const Eigen::Vector3d c = (s.Points[v[0]] + s.Points[v[1]] + s.Points[v[2]]) / 3.0;
+    const Eigen::Vector3d n = s.Normal(t);
+    const Eigen::Vector3d along = (s.Points[v[1]] - s.Points[v[0]]).normalized();
+    const double h = 0.05 * (s.Points[v[1]] - s.Points[v[0]]).norm();
+    const vtkIdType first = static_cast<vtkIdType>(s.Points.size());
+    s.Points.push_back(c - h * n - h * along);
+    s.Points.push_back(c - h * n + h * along);
+    s.Points.push_back(c + h * n);
+    s.Triangles.push_back({ first, first + 1, first + 2 });
+    ++planted;
+  }
+  const vi::TriangleSurface pierced = vi::ToTriangleSurface(s.Build());
+  for (int threads : { 1, 2, 4 })
+  {
+    vtkSMPTools::Initialize(threads);
+    EXPECT_EQ(vi::CountSelfIntersections(pierced), static_cast<vtkIdType>(planted)) << threads << " threads";
+  }
+  vtkSMPTools::Initialize(0);
 }
 
 TEST(SurfaceIntegrity, FindsADegenerateTriangle)
