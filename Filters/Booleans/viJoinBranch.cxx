@@ -2,6 +2,7 @@
 
 #include "viBoundaryLoops.h"
 #include "viConventions.h"
+#include "viDisjointSets.h"
 #include "viLocalUnion.h"
 
 #include <CGAL/Bbox_3.h>
@@ -11,7 +12,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <numeric>
 #include <random>
+
+#include <vtkSMPTools.h>
 
 namespace vi
 {
@@ -82,9 +87,10 @@ double ClosedVolume(const TriangleSurface& surface)
 
 // The main triangles whose bounding boxes meet a branch triangle's: every
 // main triangle that can touch the branch, so that the patch's rim cannot;
-// `branchNear` marks the branch triangles they meet.
+// `branchNear` marks the branch triangles they meet, and `meeting` (sets
+// of points) joins a vertex of each such pair.
 std::vector<vtkIdType> TrianglesNearBranch(const std::vector<Point3>& points, const std::vector<Triangle>& main,
-  const std::vector<Triangle>& branch, std::vector<char>& branchNear)
+  const std::vector<Triangle>& branch, std::vector<char>& branchNear, DisjointSets& meeting)
 {
   std::vector<Box> branchBoxes;
   branchBoxes.reserve(branch.size());
@@ -165,6 +171,7 @@ std::vector<vtkIdType> TrianglesNearBranch(const std::vector<Point3>& points, co
     [&](const Box& a, const Box& b) {
       near[a.info()] = 1;
       branchNear[b.info()] = 1;
+      meeting.Join(main[a.info()][0], branch[b.info()][0]);
     });
   std::vector<vtkIdType> result;
   for (const Box& box : mainBoxes)
@@ -398,6 +405,65 @@ std::array<double, 3> Barycentric(const Point3& p, const Point3& a, const Point3
   return w;
 }
 
+// The patch and the branch split into junctions that meet nowhere else:
+// the sets of patch and branch triangles that share vertices or whose
+// boxes meet (`meeting`, over the points, holds the latter). One set when
+// any branch part meets no patch, which the union must then see whole.
+struct JunctionParts
+{
+  std::vector<vtkIdType> Patch;  // main triangle ids, in the patch's order
+  std::vector<vtkIdType> Branch; // branch triangle ids (from 0), in order
+};
+std::vector<JunctionParts> SeparateJunctions(const std::vector<vtkIdType>& patch, const std::vector<Triangle>& main,
+  const std::vector<Triangle>& branch, DisjointSets& meeting)
+{
+  for (vtkIdType t : patch)
+  {
+    meeting.Join(main[t][0], main[t][1]);
+    meeting.Join(main[t][0], main[t][2]);
+  }
+  for (const Triangle& tri : branch)
+  {
+    meeting.Join(tri[0], tri[1]);
+    meeting.Join(tri[0], tri[2]);
+  }
+  std::vector<JunctionParts> junctions;
+  std::vector<std::pair<vtkIdType, std::size_t>> indexOfRoot; // few: a junction per anastomosis
+  auto junctionOf = [&](vtkIdType point) -> JunctionParts& {
+    const vtkIdType root = meeting.Find(point);
+    for (const auto& known : indexOfRoot)
+    {
+      if (known.first == root)
+      {
+        return junctions[known.second];
+      }
+    }
+    indexOfRoot.emplace_back(root, junctions.size());
+    junctions.emplace_back();
+    return junctions.back();
+  };
+  for (vtkIdType t : patch)
+  {
+    junctionOf(main[t][0]).Patch.push_back(t);
+  }
+  for (std::size_t t = 0; t < branch.size(); ++t)
+  {
+    junctionOf(branch[t][0]).Branch.push_back(static_cast<vtkIdType>(t));
+  }
+  for (const JunctionParts& junction : junctions)
+  {
+    if (junction.Patch.empty() || junction.Branch.empty())
+    {
+      JunctionParts whole;
+      whole.Patch = patch;
+      whole.Branch.resize(branch.size());
+      std::iota(whole.Branch.begin(), whole.Branch.end(), vtkIdType{ 0 });
+      return { whole };
+    }
+  }
+  return junctions;
+}
+
 } // namespace
 
 JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurface& branch,
@@ -442,7 +508,8 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
   ReportProgress(progress, 0.05);
 
   std::vector<char> branchNear;
-  std::vector<vtkIdType> patch = TrianglesNearBranch(points, mainTris, branchTris, branchNear);
+  DisjointSets meeting(points.size());
+  std::vector<vtkIdType> patch = TrianglesNearBranch(points, mainTris, branchTris, branchNear, meeting);
   if (patch.empty())
   {
     joined.Error = "The branch does not cross the main surface; place it so that its closed end lies inside the main "
@@ -460,27 +527,48 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
   joined.PatchTriangles = static_cast<vtkIdType>(patch.size());
   ReportProgress(progress, 0.15);
 
+  // Each junction (a bypass has two) is united and cleaned on its own,
+  // concurrently: the exact union's work and the cleanup's grow faster
+  // than what they are given.
+  const std::vector<JunctionParts> junctions = SeparateJunctions(patch, mainTris, branchTris, meeting);
+  const std::size_t junctionCount = junctions.size();
   std::vector<vtkIdType> localOf(points.size(), -1);
-  const LocalMesh patchMesh = MakeLocalMesh(points, mainTris, patch, localOf);
-  // Every branch point, in order, so that local point v is branch point v.
-  LocalMesh branchMesh;
-  branchMesh.Points = branch.Points;
-  branchMesh.Triangles = outwardBranch.Triangles;
-  for (std::size_t v = 0; v < branch.Points.size(); ++v)
+  std::vector<LocalMesh> patchMeshes(junctionCount), branchMeshes(junctionCount);
+  for (std::size_t j = 0; j < junctionCount; ++j)
   {
-    branchMesh.PointIds.push_back(mainPoints + static_cast<vtkIdType>(v));
+    patchMeshes[j] = MakeLocalMesh(points, mainTris, junctions[j].Patch, localOf);
   }
-  for (std::size_t t = 0; t < branchTris.size(); ++t)
-  {
-    branchMesh.TriangleIds.push_back(mainTriangles + static_cast<vtkIdType>(t));
-  }
+  // The branch's local meshes over its points as perturbed.
+  auto makeBranchMeshes = [&]() {
+    for (std::size_t j = 0; j < junctionCount; ++j)
+    {
+      LocalMesh& local = branchMeshes[j];
+      if (junctions[j].Branch.size() == branchTris.size())
+      {
+        // The whole branch: every point, in order (local point v is branch
+        // point v).
+        local.Points.assign(points.begin() + mainPoints, points.end());
+        local.Triangles = outwardBranch.Triangles;
+        local.PointIds.resize(branch.Points.size());
+        std::iota(local.PointIds.begin(), local.PointIds.end(), mainPoints);
+        local.TriangleIds.resize(branchTris.size());
+        std::iota(local.TriangleIds.begin(), local.TriangleIds.end(), mainTriangles);
+        continue;
+      }
+      local = MakeLocalMesh(points, branchTris, junctions[j].Branch, localOf);
+      for (vtkIdType& t : local.TriangleIds)
+      {
+        t += mainTriangles;
+      }
+    }
+  };
 
   // Degenerate contact is resolved by moving the branch's vertices that
   // can touch the main surface (off its openings, which stay) by a small
   // amount, larger at each try. A thousandth of an edge at first: the
   // slivers a smaller one leaves are too thin for the cleanup's collapse,
   // which refuses triangles 1e8 times smaller than their neighbours.
-  std::vector<char> movable(branchMesh.Points.size(), 0);
+  std::vector<char> movable(branch.Points.size(), 0);
   for (std::size_t t = 0; t < branchNear.size(); ++t)
   {
     if (branchNear[t])
@@ -498,68 +586,98 @@ JoinedSurface JoinBranch(const TriangleSurface& mainSurface, const TriangleSurfa
       movable[v] = 0;
     }
   }
-  const std::vector<Point3> branchPoints = branchMesh.Points;
   const double branchEdge = MeanEdgeLength(outwardBranch);
   constexpr int tries = 4;
-  LocalUnion united;
-  for (int attempt = 0; attempt < tries; ++attempt)
+  std::vector<LocalUnion> unions(junctionCount);
+  auto forEachJunction = [&](const std::function<void(std::size_t)>& work) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(junctionCount), 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType j = begin; j < end; ++j)
+      {
+        work(static_cast<std::size_t>(j));
+      }
+    });
+  };
+  bool degenerate = true;
+  for (int attempt = 0; attempt < tries && degenerate; ++attempt)
   {
     if (attempt > 0)
     {
       const double size = branchEdge * std::pow(10.0, attempt - 4);
       std::mt19937 random(12345u + static_cast<unsigned>(attempt));
       std::uniform_real_distribution<double> offset(-size, size);
-      for (std::size_t v = 0; v < branchPoints.size(); ++v)
+      for (std::size_t v = 0; v < branch.Points.size(); ++v)
       {
         if (movable[v])
         {
-          branchMesh.Points[v] = branchPoints[v] + Point3(offset(random), offset(random), offset(random));
+          points[mainPoints + v] = outwardBranch.Points[v] + Point3(offset(random), offset(random), offset(random));
         }
       }
       joined.Perturbations = attempt;
       joined.PerturbationSize = std::sqrt(3.0) * size;
     }
-    united = parameters.Method == BooleanMethod::Nef ? NefUnion(patchMesh, branchMesh)
-                                                     : CorefineUnion(patchMesh, branchMesh);
-    if (!united.Degenerate)
-    {
-      break;
-    }
+    makeBranchMeshes();
+    forEachJunction([&](std::size_t j) {
+      unions[j] = parameters.Method == BooleanMethod::Nef ? NefUnion(patchMeshes[j], branchMeshes[j])
+                                                          : CorefineUnion(patchMeshes[j], branchMeshes[j]);
+    });
+    degenerate = std::any_of(unions.begin(), unions.end(), [](const LocalUnion& u) { return u.Degenerate; });
   }
-  if (united.Degenerate)
+  if (degenerate)
   {
     joined.Error = "The branch only touches the main surface (tangent, coplanar or vertex-on-vertex contact) even "
                    "after perturbation; move the branch so that it crosses the wall by a fraction of its radius.";
     return joined;
   }
-  if (!united.Error.empty())
+  for (const LocalUnion& united : unions)
   {
-    // Where the wall is open at the junction, the union's own sentence
-    // (an intersection, an enclosed part) names a consequence, not the
-    // cause.
-    joined.Error = PatchIsOpen(patch, mainTris, mainStars)
-      ? "The main surface is open where the branch meets it (a hole, or duplicate points never merged); fill the "
-        "hole or merge the points (vtkCleanPolyData) first, or move the branch away from the opening."
-      : united.Error;
-    return joined;
+    if (!united.Error.empty())
+    {
+      // Where the wall is open at the junction, the union's own sentence
+      // (an intersection, an enclosed part) names a consequence, not the
+      // cause.
+      joined.Error = PatchIsOpen(patch, mainTris, mainStars)
+        ? "The main surface is open where the branch meets it (a hole, or duplicate points never merged); fill the "
+          "hole or merge the points (vtkCleanPolyData) first, or move the branch away from the opening."
+        : united.Error;
+      return joined;
+    }
   }
   ReportProgress(progress, 0.6);
 
-  // The perturbed branch points are the result's, moved (the openings'
-  // are not).
-  for (std::size_t v = 0; v < branchMesh.Points.size(); ++v)
-  {
-    points[branchMesh.PointIds[v]] = branchMesh.Points[v];
-  }
+  // (The perturbed branch points are the result's already; each cleanup
+  // moves only its own junction's points.)
   if (parameters.CleanJunction || parameters.SmoothJunction)
   {
-    const std::string error =
-      CleanJunction(points, mainTriangles, united, parameters.CleanJunction, parameters.SmoothJunction);
-    if (!error.empty())
+    std::vector<std::string> errors(junctionCount);
+    forEachJunction([&](std::size_t j) {
+      errors[j] = CleanJunction(points, mainTriangles, unions[j], parameters.CleanJunction, parameters.SmoothJunction);
+    });
+    for (const std::string& error : errors)
     {
-      joined.Error = error;
-      return joined;
+      if (!error.empty())
+      {
+        joined.Error = error;
+        return joined;
+      }
     }
+  }
+  // The junctions' unions as one, their new points numbered on.
+  LocalUnion united;
+  for (const LocalUnion& part : unions)
+  {
+    const vtkIdType before = static_cast<vtkIdType>(united.NewPoints.size());
+    united.NewPoints.insert(united.NewPoints.end(), part.NewPoints.begin(), part.NewPoints.end());
+    united.NewPointTriangle.insert(united.NewPointTriangle.end(), part.NewPointTriangle.begin(), part.NewPointTriangle.end());
+    for (Triangle tri : part.Triangles)
+    {
+      for (vtkIdType& v : tri)
+      {
+        v = v >= 0 ? v : v - before;
+      }
+      united.Triangles.push_back(tri);
+    }
+    united.Source.insert(united.Source.end(), part.Source.begin(), part.Source.end());
+    united.New.insert(united.New.end(), part.New.begin(), part.New.end());
   }
   ReportProgress(progress, 0.9);
   const vtkIdType inputPoints = static_cast<vtkIdType>(points.size());

@@ -63,7 +63,10 @@ struct JoinedSurface : TriangleSurface
 // triangles, tangent contact) the branch's vertices near the main surface
 // (not those of its openings) are moved by a pseudo-random thousandth of
 // its edge, more at each of three tries, and the union tried again. The
-// union faces as the main surface does (inward if it faces inward). Every
+// union faces as the main surface does (inward if it faces inward). Parts
+// of the branch that meet the main surface apart from each other (a
+// bypass's two ends) are united and cleaned each with its own patch, on
+// VTK's SMP threads. Every
 // main vertex outside the patch keeps its coordinates bit for bit, and so
 // does every vertex of either input's openings.
 VIRTUALINTERVENTIONFILTERS_EXPORT JoinedSurface JoinBranch(const TriangleSurface& main, const TriangleSurface& branch,

@@ -275,10 +275,16 @@ void FlipToWidenAngles(Mesh& mesh, const JunctionMap& junction, const PatchMap& 
         const double lengths = std::sqrt(u.squared_length() * v.squared_length());
         return lengths > 0.0 && u * v > cosine * lengths;
       };
-      // A triangle with its corners in line (three on the crease) has no
-      // plane of its own: the quad is its neighbour's triangle, whose
+      // A triangle with its corners in line, or one that fills the bend of
+      // the crease between two of its edges, has no plane of its own (the
+      // remeshing may move none of its corners, and leaves it thin where
+      // the crease turns): the quad is its neighbour's triangle, whose
       // plane both new ones must keep.
-      const bool flat1 = WorstCosine(pa, pb, pc) > nearlyInLine, flat2 = WorstCosine(pb, pa, pd) > nearlyInLine;
+      auto creasedTwice = [&](Mesh::Halfedge_index g) {
+        return isCrease(mesh.edge(mesh.next(g))) && isCrease(mesh.edge(mesh.prev(g)));
+      };
+      const bool flat1 = WorstCosine(pa, pb, pc) > nearlyInLine || creasedTwice(h);
+      const bool flat2 = WorstCosine(pb, pa, pd) > nearlyInLine || creasedTwice(o);
       if (flat1 != flat2)
       {
         const Kernel::Vector_3& plane = flat1 ? n2 : n1;
