@@ -12,6 +12,9 @@
 
 #include "viTriangleSurface.h"
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
@@ -641,12 +644,33 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
         constrained[mesh.vertex(e, 0)] = constrained[mesh.vertex(e, 1)] = true;
       }
     }
+    // The smoothing's own projection back onto the junction checks the
+    // whole copy for self-intersections first, at every iteration (half
+    // its time); the moved vertices go back onto the junction as it was
+    // once, after the last (they had left it by up to 7 % of an edge
+    // beside the crease), and the check below stays.
+    std::vector<Kernel::Triangle_3> unsmoothed;
+    for (FaceIndex f : faces)
+    {
+      const auto h = mesh.halfedge(f);
+      unsmoothed.emplace_back(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h))));
+    }
     PMP::angle_and_area_smoothing(faces, mesh,
       CGAL::parameters::number_of_iterations(3)
         .use_area_smoothing(false)
         .use_safety_constraints(true)
+        .do_project(false)
         .vertex_is_constrained_map(constrained)
         .edge_is_constrained_map(crease));
+    using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Kernel::Triangle_3>::const_iterator>;
+    const CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> onJunction(unsmoothed.cbegin(), unsmoothed.cend());
+    for (VertexIndex v : mesh.vertices())
+    {
+      if (!constrained[v])
+      {
+        mesh.point(v) = onJunction.closest_point(mesh.point(v));
+      }
+    }
   }
   // Only the junction's triangles moved: any intersection the cleanup
   // made is one of them against the copy (which holds every triangle that
