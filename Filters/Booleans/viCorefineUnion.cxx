@@ -303,15 +303,18 @@ Verdict ClassifyPieces(ExactLocal& local, const ExactLocal& other, std::vector<c
   return Verdict::Classified;
 }
 
-// The double nearest an intersection point's coordinate: its interval when
-// that is as narrow as a double allows (nearly always, and much cheaper),
-// else its exact value.
+// An intersection point's coordinate as a double: the middle of its
+// interval where that is narrower than a millionth of a millionth of the
+// value (nearly always, and far cheaper), else its exact value rounded.
+// Making each exact (a rational evaluation of its construction) took a
+// sixth of the union.
 double Rounded(const ExactKernel::FT& x)
 {
   const std::pair<double, double> interval = CGAL::to_interval(x);
-  if (std::nextafter(interval.first, interval.second) >= interval.second)
+  const double width = interval.second - interval.first;
+  if (width <= 1e-12 * (std::abs(interval.first) + std::abs(interval.second)))
   {
-    return interval.first;
+    return 0.5 * (interval.first + interval.second);
   }
   return CGAL::to_double(CGAL::exact(x));
 }

@@ -165,14 +165,34 @@ std::vector<vtkIdType> TrianglesNearBranch(const std::vector<Point3>& points, co
       mainBoxes.emplace_back(box, t);
     }
   }
+  // Likewise the branch triangles near those (most of a long branch is
+  // far from the main surface), and the two short lists matched; a large
+  // cutoff, as in CGAL's PMP, leaves small subproblems to the quadratic
+  // scan, which is faster on boxes this small.
+  std::fill(marked.begin(), marked.end(), 0);
+  for (const Box& box : mainBoxes)
+  {
+    visitCells(box.bbox(), [&](long c) {
+      marked[c] = 1;
+      return false;
+    });
+  }
+  std::vector<Box> nearBranchBoxes;
+  for (const Box& box : branchBoxes)
+  {
+    if (visitCells(box.bbox(), [&](long c) { return marked[c] != 0; }))
+    {
+      nearBranchBoxes.push_back(box);
+    }
+  }
   std::vector<char> near(main.size(), 0);
   branchNear.assign(branch.size(), 0);
-  CGAL::box_intersection_d(mainBoxes.begin(), mainBoxes.end(), branchBoxes.begin(), branchBoxes.end(),
+  CGAL::box_intersection_d(mainBoxes.begin(), mainBoxes.end(), nearBranchBoxes.begin(), nearBranchBoxes.end(),
     [&](const Box& a, const Box& b) {
       near[a.info()] = 1;
       branchNear[b.info()] = 1;
       meeting.Join(main[a.info()][0], branch[b.info()][0]);
-    });
+    }, std::ptrdiff_t{ 2000 });
   std::vector<vtkIdType> result;
   for (const Box& box : mainBoxes)
   {
