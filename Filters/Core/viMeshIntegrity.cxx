@@ -5,6 +5,7 @@
 
 #include "viCgalKernel.h"
 
+#include <CGAL/Box_intersection_d/Box_with_handle_d.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
@@ -132,7 +133,30 @@ bool TrianglesIntersect(const TriangleSoup& soup, const Triangle& a, const Trian
   return false;
 }
 
-using TriangleBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+// A triangle's box in floats, rounded outwards, with the triangle as its
+// handle and identity: 32 bytes instead of 64, and the box intersection
+// moves them about more than it compares them.
+using TriangleBox = CGAL::Box_intersection_d::Box_with_handle_d<float, 3, const Triangle*,
+  CGAL::Box_intersection_d::ID_FROM_HANDLE>;
+
+TriangleBox FloatBox(const CGAL::Bbox_3& box, const Triangle* triangle)
+{
+  float lo[3], hi[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    lo[k] = static_cast<float>(box.min(k));
+    hi[k] = static_cast<float>(box.max(k));
+    if (static_cast<double>(lo[k]) > box.min(k))
+    {
+      lo[k] = std::nextafter(lo[k], -std::numeric_limits<float>::infinity());
+    }
+    if (static_cast<double>(hi[k]) < box.max(k))
+    {
+      hi[k] = std::nextafter(hi[k], std::numeric_limits<float>::infinity());
+    }
+  }
+  return TriangleBox(lo, hi, triangle);
+}
 
 // Sequential box intersection as CGAL's PMP calls it: its parallel
 // version copies the boxes and measured slower here on two cores, and a
@@ -158,11 +182,11 @@ vtkIdType CountIntersectingPairs(const TriangleSoup& soup, const std::vector<boo
     }
     const Triangle& t = soup.Triangles[f];
     const CGAL::Bbox_3 box = soup.Points[t[0]].bbox() + soup.Points[t[1]].bbox() + soup.Points[t[2]].bbox();
-    boxes.emplace_back(box, f);
+    boxes.push_back(FloatBox(box, &t));
     all += box;
   }
   auto intersecting = [&](const TriangleBox& a, const TriangleBox& b) {
-    return TrianglesIntersect(soup, soup.Triangles[a.info()], soup.Triangles[b.info()]);
+    return TrianglesIntersect(soup, *a.handle(), *b.handle());
   };
   // Below ten thousand triangles a slab the threads cost more than they
   // save.
