@@ -655,6 +655,11 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
       const auto h = mesh.halfedge(f);
       unsmoothed.emplace_back(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h))));
     }
+    auto before = mesh.add_property_map<VertexIndex, Kernel::Point_3>("v:vi_unsmoothed").first;
+    for (VertexIndex v : mesh.vertices())
+    {
+      before[v] = mesh.point(v);
+    }
     PMP::angle_and_area_smoothing(faces, mesh,
       CGAL::parameters::number_of_iterations(3)
         .use_area_smoothing(false)
@@ -666,7 +671,7 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
     const CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> onJunction(unsmoothed.cbegin(), unsmoothed.cend());
     for (VertexIndex v : mesh.vertices())
     {
-      if (!constrained[v])
+      if (!constrained[v] && mesh.point(v) != before[v])
       {
         mesh.point(v) = onJunction.closest_point(mesh.point(v));
       }
