@@ -32,6 +32,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace vi
 {
@@ -591,9 +592,25 @@ std::string CleanJunction(std::vector<Point3>& points, vtkIdType mainTriangles, 
     // Four rounds of two relaxation steps each: three of one left fans of
     // 13-15 degrees around crease vertices, which the remeshing may not
     // move (a cap coplanar with the wall, perturbed).
-    for (std::size_t id = 0; id < patches.size(); ++id)
+    // One remeshing for every patch whose edge length is within a tenth
+    // of the finest's left: each call relaxes and re-normals the whole
+    // copy at every step, and a branch made to the main surface's edge
+    // (the devices' grafts and stents) gives patches of all but equal
+    // lengths.
+    std::vector<std::size_t> byLength(patches.size());
+    std::iota(byLength.begin(), byLength.end(), std::size_t{ 0 });
+    std::sort(byLength.begin(), byLength.end(), [&](std::size_t a, std::size_t b) { return patchEdge[a] < patchEdge[b]; });
+    for (std::size_t first = 0; first < byLength.size();)
     {
-      PMP::isotropic_remeshing(patches[id], patchEdge[id], mesh,
+      const double length = patchEdge[byLength[first]];
+      std::vector<FaceIndex> faces;
+      std::size_t next = first;
+      for (; next < byLength.size() && patchEdge[byLength[next]] <= 1.1 * length; ++next)
+      {
+        faces.insert(faces.end(), patches[byLength[next]].begin(), patches[byLength[next]].end());
+      }
+      first = next;
+      PMP::isotropic_remeshing(faces, length, mesh,
         CGAL::parameters::number_of_iterations(4)
           .number_of_relaxation_steps(2)
           .edge_is_constrained_map(held)
