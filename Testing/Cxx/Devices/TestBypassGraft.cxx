@@ -22,6 +22,7 @@
 #include <vtkNew.h>
 
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 
 #include <gtest/gtest.h>
 
@@ -176,6 +177,26 @@ INSTANTIATE_TEST_SUITE_P(Devices, BypassOfCoronaryStenosis,
   [](const testing::TestParamInfo<BypassOfCoronaryStenosis::ParamType>& info) {
     return vitest::TriangulationName(std::get<0>(info.param)) + (std::get<1>(info.param) ? "Capped" : "Open");
   });
+
+// The two anastomoses are united and cleaned on VTK's SMP threads, and
+// the final check counts on slabs, one per thread: one thread or four,
+// the graft is the same to the bit.
+TEST(BypassGraft, TheSameOnEveryNumberOfThreads)
+{
+  const BypassCase c = CoronaryCase(0, false);
+  const vi::TriangleSurface input = vi::ToTriangleSurface(c.Surface);
+  vtkSMPTools::Initialize(1);
+  const vi::BypassGraftResult alone = vi::PlaceBypassGraft(input, c.Paths, c.Parameters);
+  vtkSMPTools::Initialize(4);
+  const vi::BypassGraftResult shared = vi::PlaceBypassGraft(input, c.Paths, c.Parameters);
+  vtkSMPTools::Initialize(0);
+  ASSERT_TRUE(alone.Error.empty()) << alone.Error;
+  ASSERT_TRUE(shared.Error.empty()) << shared.Error;
+  EXPECT_EQ(alone.Points, shared.Points);
+  EXPECT_EQ(alone.Triangles, shared.Triangles);
+  EXPECT_EQ(alone.Region, shared.Region);
+  EXPECT_EQ(alone.JunctionTriangles, shared.JunctionTriangles);
+}
 
 // The CoronaryTree phantom between its landmarks on the LAD (8 and 20 mm
 // along it, the stenosis at 14), both on the axis: the graft bows out of
