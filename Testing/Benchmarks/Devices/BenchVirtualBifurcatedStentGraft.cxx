@@ -6,7 +6,9 @@
 // surface of that size) and vtkVirtualStent as a straight tube graft over
 // the same aneurysm, from ProximalPoint to the aorta 15 mm above the
 // bifurcation, where the sac has ended (what the bifurcated device costs
-// over the tubular one). The goal: under 150 ms at 200k.
+// over the tubular one). The goal: under 150 ms at 200k. Times
+// are wall-clock: the final self-intersection check counts on one slab
+// of the mesh per thread of VTK's SMP backend.
 #include <vtkVesselPhantomSource.h>
 #include <vtkVirtualBifurcatedStentGraft.h>
 #include <vtkVirtualStent.h>
@@ -52,7 +54,7 @@ static void BM_vtkVirtualBifurcatedStentGraft(benchmark::State& state)
   graft->SetDistalPoint2(Landmark(phantom, "DistalPoint2").data());
   vibench::TimeUpdates(state, graft, phantom.Surface);
 }
-BENCHMARK(BM_vtkVirtualBifurcatedStentGraft)->Arg(84)->Arg(42)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vtkVirtualBifurcatedStentGraft)->Arg(84)->Arg(42)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_vtkVirtualStent_AbdominalAneurysm(benchmark::State& state)
 {
@@ -74,7 +76,7 @@ static void BM_vtkVirtualStent_AbdominalAneurysm(benchmark::State& state)
   stent->SetDistalPoint(distal);
   vibench::TimeUpdates(state, stent, phantom.Surface);
 }
-BENCHMARK(BM_vtkVirtualStent_AbdominalAneurysm)->Arg(84)->Arg(42)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vtkVirtualStent_AbdominalAneurysm)->Arg(84)->Arg(42)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_vtkCleanPolyData_AbdominalAneurysm(benchmark::State& state)
 {
@@ -83,4 +85,4 @@ static void BM_vtkCleanPolyData_AbdominalAneurysm(benchmark::State& state)
   clean->SetInputData(phantom.Surface);
   vibench::TimeUpdates(state, clean, phantom.Surface, false);
 }
-BENCHMARK(BM_vtkCleanPolyData_AbdominalAneurysm)->Arg(84)->Arg(42)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vtkCleanPolyData_AbdominalAneurysm)->Arg(84)->Arg(42)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -7,7 +7,9 @@
 // the same meshes are the ones to compare with). The filter computes the
 // vessel's centerline itself (port 1 is the graft's path, not a
 // centerline) on its first update and keeps it for the next ones of the
-// same input, as in ParaView; the timed updates reuse it.
+// same input, as in ParaView; the timed updates reuse it. Times are
+// wall-clock: the two anastomoses are united and cleaned on VTK's SMP
+// threads, and the final check counts on one slab per thread.
 #include <vtkVesselPhantomSource.h>
 #include <vtkVirtualBypassGraft.h>
 
@@ -45,4 +47,4 @@ static void BM_vtkVirtualBypassGraft(benchmark::State& state)
   vibench::TimeUpdates(state, graft, phantom.Surface);
   state.counters["junction"] = static_cast<double>(graft->GetNumberOfJunctionTriangles());
 }
-BENCHMARK(BM_vtkVirtualBypassGraft)->Arg(84)->Arg(46)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vtkVirtualBypassGraft)->Arg(84)->Arg(46)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -8,6 +8,8 @@
 // size) and vtkVirtualStent as a plain tubular stent over the same lesion,
 // from ProximalPoint to 2 mm past the stenosis, short of the side branch's
 // ostium (what the side stent and the union cost over the tubular one).
+// Times are wall-clock: the self-intersection checks count on one slab of
+// the mesh per thread of VTK's SMP backend.
 #include <vtkVesselPhantomSource.h>
 #include <vtkVirtualSideBranchStent.h>
 #include <vtkVirtualStent.h>
@@ -54,7 +56,7 @@ static void BM_vtkVirtualSideBranchStent(benchmark::State& state)
   vibench::TimeUpdates(state, stent, phantom.Surface);
   state.counters["junction"] = static_cast<double>(stent->GetNumberOfJunctionTriangles());
 }
-BENCHMARK(BM_vtkVirtualSideBranchStent)->Arg(84)->Arg(46)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vtkVirtualSideBranchStent)->Arg(84)->Arg(46)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_vtkVirtualStent_CoronaryStenosis(benchmark::State& state)
 {
@@ -79,7 +81,7 @@ static void BM_vtkVirtualStent_CoronaryStenosis(benchmark::State& state)
   stent->SetDistalPoint(distal);
   vibench::TimeUpdates(state, stent, phantom.Surface);
 }
-BENCHMARK(BM_vtkVirtualStent_CoronaryStenosis)->Arg(84)->Arg(46)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vtkVirtualStent_CoronaryStenosis)->Arg(84)->Arg(46)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_vtkCleanPolyData_CoronaryStenosis(benchmark::State& state)
 {
@@ -88,4 +90,4 @@ static void BM_vtkCleanPolyData_CoronaryStenosis(benchmark::State& state)
   clean->SetInputData(phantom.Surface);
   vibench::TimeUpdates(state, clean, phantom.Surface, false);
 }
-BENCHMARK(BM_vtkCleanPolyData_CoronaryStenosis)->Arg(84)->Arg(46)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vtkCleanPolyData_CoronaryStenosis)->Arg(84)->Arg(46)->Unit(benchmark::kMillisecond)->UseRealTime();
