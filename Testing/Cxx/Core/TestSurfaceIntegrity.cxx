@@ -70,6 +70,21 @@ struct EditableSurface
     return (Points[v[1]] - Points[v[0]]).cross(Points[v[2]] - Points[v[0]]).normalized();
   }
   vtkSmartPointer<vtkPolyData> Build() const { return Soup(Points, Triangles); }
+  // Adds a small triangle through the centre of triangle t, square to it,
+  // `size` times its first edge across.
+  void Pierce(std::size_t t, double size)
+  {
+    const auto v = Triangles[t];
+    const Eigen::Vector3d c = (Points[v[0]] + Points[v[1]] + Points[v[2]]) / 3.0;
+    const Eigen::Vector3d n = Normal(t);
+    const Eigen::Vector3d along = (Points[v[1]] - Points[v[0]]).normalized();
+    const double h = 0.5 * size * (Points[v[1]] - Points[v[0]]).norm();
+    const vtkIdType first = static_cast<vtkIdType>(Points.size());
+    Points.push_back(c - h * n - h * along);
+    Points.push_back(c - h * n + h * along);
+    Points.push_back(c + h * n);
+    Triangles.push_back({ first, first + 1, first + 2 });
+  }
 };
 
 vtkSmartPointer<vtkSurfaceIntegrity> Check(vtkPolyData* surface)
@@ -168,17 +183,7 @@ TEST(SurfaceIntegrity, FindsAFlippedTriangle)
 TEST(SurfaceIntegrity, FindsATrianglePiercingTheWall)
 {
   EditableSurface s(Tube().Surface);
-  const std::size_t t = MiddleTriangle(s);
-  const auto v = s.Triangles[t];
-  const Eigen::Vector3d c = (s.Points[v[0]] + s.Points[v[1]] + s.Points[v[2]]) / 3.0;
-  const Eigen::Vector3d n = s.Normal(t);
-  const Eigen::Vector3d along = (s.Points[v[1]] - s.Points[v[0]]).normalized();
-  const double h = 0.3 * (s.Points[v[1]] - s.Points[v[0]]).norm();
-  const vtkIdType first = static_cast<vtkIdType>(s.Points.size());
-  s.Points.push_back(c - h * n - h * along);
-  s.Points.push_back(c - h * n + h * along);
-  s.Points.push_back(c + h * n);
-  s.Triangles.push_back({ first, first + 1, first + 2 });
+  s.Pierce(MiddleTriangle(s), 0.6);
   auto integrity = Check(s.Build());
   EXPECT_GE(integrity->GetNumberOfSelfIntersections(), 1);
   EXPECT_EQ(integrity->GetNumberOfConnectedComponents(), 2);
@@ -198,16 +203,7 @@ TEST(SurfaceIntegrity, CountsEachPairOnceOnEveryNumberOfThreads)
   std::size_t planted = 0;
   for (std::size_t t = 0; t < wall; t += 40)
   {
-    const auto v = s.Triangles[t];
-    const Eigen::Vector3d c = (s.Points[v[0]] + s.Points[v[1]] + s.Points[v[2]]) / 3.0;
-    const Eigen::Vector3d n = s.Normal(t);
-    const Eigen::Vector3d along = (s.Points[v[1]] - s.Points[v[0]]).normalized();
-    const double h = 0.05 * (s.Points[v[1]] - s.Points[v[0]]).norm();
-    const vtkIdType first = static_cast<vtkIdType>(s.Points.size());
-    s.Points.push_back(c - h * n - h * along);
-    s.Points.push_back(c - h * n + h * along);
-    s.Points.push_back(c + h * n);
-    s.Triangles.push_back({ first, first + 1, first + 2 });
+    s.Pierce(t, 0.1);
     ++planted;
   }
   const vi::TriangleSurface pierced = vi::ToTriangleSurface(s.Build());
