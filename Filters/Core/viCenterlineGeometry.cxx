@@ -27,6 +27,18 @@ std::vector<double> ArcLengths(const std::vector<Point3>& points)
   return s;
 }
 
+PolylineLocation ClosestPointOnSegment(const std::vector<Point3>& points, std::size_t segment, const Point3& query)
+{
+  const Point3 d = points[segment + 1] - points[segment];
+  const double length2 = d.squaredNorm();
+  PolylineLocation at;
+  at.Segment = segment;
+  at.T = length2 > 0.0 ? std::clamp((query - points[segment]).dot(d) / length2, 0.0, 1.0) : 0.0;
+  at.Point = points[segment] + at.T * d;
+  at.Distance = (query - at.Point).norm();
+  return at;
+}
+
 PolylineLocation ClosestPointOnPolyline(const std::vector<Point3>& points, const Point3& query, double tie)
 {
   PolylineLocation best;
@@ -35,19 +47,12 @@ PolylineLocation ClosestPointOnPolyline(const std::vector<Point3>& points, const
   double abscissa = 0.0;
   for (std::size_t i = 0; i + 1 < points.size(); ++i)
   {
-    const Point3 d = points[i + 1] - points[i];
-    const double length2 = d.squaredNorm();
-    const double t = length2 > 0.0 ? std::clamp((query - points[i]).dot(d) / length2, 0.0, 1.0) : 0.0;
-    const Point3 p = points[i] + t * d;
-    const double distance = (query - p).norm();
-    const double length = std::sqrt(length2);
-    if (i == 0 ? distance < best.Distance : distance < best.Distance - tie)
+    const PolylineLocation at = ClosestPointOnSegment(points, i, query);
+    const double length = (points[i + 1] - points[i]).norm();
+    if (i == 0 ? at.Distance < best.Distance : at.Distance < best.Distance - tie)
     {
-      best.Segment = i;
-      best.T = t;
-      best.Point = p;
-      best.Distance = distance;
-      best.Abscissa = abscissa + t * length;
+      best = at;
+      best.Abscissa = abscissa + at.T * length;
     }
     abscissa += length;
   }

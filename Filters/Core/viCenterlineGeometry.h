@@ -38,6 +38,11 @@ struct PolylineLocation
   double Abscissa = 0.0; // arc length from the first point
 };
 
+// Closest point of segment `segment` (Points[segment] to Points[segment +
+// 1]) to `query`; its Abscissa is left 0.
+VIRTUALINTERVENTIONFILTERS_EXPORT PolylineLocation ClosestPointOnSegment(
+  const std::vector<Point3>& points, std::size_t segment, const Point3& query);
+
 // Closest point of the polyline to `query` (a single point is its own
 // polyline). Requires at least one point. On the inside of a bend two
 // segments can be equally near (a lofted mesh puts whole rings of vertices

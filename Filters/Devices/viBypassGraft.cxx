@@ -114,17 +114,10 @@ private:
       }
       for (std::size_t i = run.First; i < run.Last; ++i)
       {
-        const Point3 d = points[i + 1] - points[i];
-        const double length2 = d.squaredNorm();
-        const double t = length2 > 0.0 ? std::clamp((q - points[i]).dot(d) / length2, 0.0, 1.0) : 0.0;
-        const Point3 p = points[i] + t * d;
-        const double distance = (q - p).norm();
-        if (distance < onPath.Distance)
+        const PolylineLocation at = ClosestPointOnSegment(points, i, q);
+        if (at.Distance < onPath.Distance)
         {
-          onPath.Segment = i;
-          onPath.T = t;
-          onPath.Point = p;
-          onPath.Distance = distance;
+          onPath = at;
         }
       }
     }
